@@ -1,0 +1,6 @@
+set(classes
+  vtkProxyImageGenerator)
+
+vtk_module_add_module(ProxyImages::Filters
+  CLASSES ${classes})
+vtk_module_link(ProxyImages::Filters PRIVATE ProxyImagesCore)

@@ -1,0 +1,66 @@
+/**
+ * @class   IntervalBinning
+ * @brief   Maps scalar values to the L intensity intervals of the attenuation proxy.
+ *
+ * Intervals are half open, [e_k, e_k+1), except the last, which is closed. Values below the
+ * first edge go to interval 0 and values above the last edge go to interval L-1, so the
+ * attenuation components always sum to the opacity. Edges are strictly increasing.
+ * `EqualCount` places the edges at quantiles of a histogram of the volume's finite values
+ * inside [lo, hi] (adaptive intervals): each interval holds about the same number of voxels.
+ */
+#ifndef IntervalBinning_h
+#define IntervalBinning_h
+
+#include <cstddef>
+#include <vector>
+
+namespace proxyimages
+{
+
+class IntervalBinning
+{
+public:
+  /// L equal-width intervals over [lo, hi]. A zero-width range is widened symmetrically.
+  static IntervalBinning Uniform(double lo, double hi, int count);
+
+  /// L intervals holding about equal numbers of the finite values in [lo, hi].
+  /// Falls back to uniform intervals where the values do not separate (e.g. a constant volume).
+  static IntervalBinning EqualCount(
+    const float* values, std::size_t n, double lo, double hi, int count);
+
+  /// Builds from explicit edges (count + 1 of them, strictly increasing).
+  static IntervalBinning FromEdges(const std::vector<double>& edges);
+
+  int Count() const { return static_cast<int>(this->Edges_.size()) - 1; }
+  const std::vector<double>& Edges() const { return this->Edges_; }
+
+  /// Interval index of a (finite) value, clamped to [0, Count() - 1].
+  int Bin(double value) const
+  {
+    const int L = this->Count();
+    if (this->IsUniform)
+    {
+      const double x = (value - this->Edges_.front()) * this->InvWidth;
+      if (!(x > 0.0))
+      {
+        return 0;
+      }
+      const int k = static_cast<int>(x);
+      return k >= L ? L - 1 : k;
+    }
+    return this->BinSearch(value);
+  }
+
+private:
+  int BinSearch(double value) const;
+  std::vector<double> Edges_;
+  bool IsUniform = true;
+  double InvWidth = 1.0; // L / (hi - lo)
+};
+
+/// Widens a zero-width or inverted range [lo, hi] to a usable one (constant volumes).
+void WidenDegenerateRange(double& lo, double& hi);
+
+} // namespace proxyimages
+
+#endif

@@ -1,0 +1,208 @@
+#include "ProxyCamera.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace proxyimages
+{
+
+const char* CameraModelName(CameraModelType model)
+{
+  switch (model)
+  {
+    case CameraModelType::Perspective:
+      return "Perspective";
+    case CameraModelType::Orthographic:
+      return "Orthographic";
+    case CameraModelType::VolumeDistortion:
+      return "Volume Distortion";
+  }
+  return "Unknown";
+}
+
+namespace
+{
+bool Finite(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+}
+
+bool ProxyCamera::Validate(const CameraSpec& s, std::string* why)
+{
+  std::ostringstream msg;
+  if (!Finite(s.Position) || !Finite(s.FocalPoint) || !Finite(s.ViewUp))
+  {
+    msg << "camera position, focal point and view up must be finite";
+  }
+  else if (glm::length(s.FocalPoint - s.Position) <= 0.0)
+  {
+    msg << "camera position and focal point coincide";
+  }
+  else if (glm::length(s.ViewUp) <= 0.0)
+  {
+    msg << "camera view up is the zero vector";
+  }
+  else if (s.Width < 1 || s.Height < 1)
+  {
+    msg << "image size must be at least 1x1, got " << s.Width << "x" << s.Height;
+  }
+  else if (s.Model != CameraModelType::Orthographic &&
+    !(std::isfinite(s.ViewAngle) && s.ViewAngle > 0.0 && s.ViewAngle < 180.0))
+  {
+    msg << "view angle must lie in (0, 180) degrees, got " << s.ViewAngle;
+  }
+  else if (s.Model == CameraModelType::Orthographic &&
+    !(std::isfinite(s.ParallelScale) && s.ParallelScale > 0.0))
+  {
+    msg << "parallel scale must be positive, got " << s.ParallelScale;
+  }
+  else if (s.Model == CameraModelType::VolumeDistortion &&
+    !(std::isfinite(s.DistortionStrength) && s.DistortionStrength >= 0.0))
+  {
+    msg << "distortion strength must be >= 0, got " << s.DistortionStrength;
+  }
+  else if (s.Model == CameraModelType::VolumeDistortion &&
+    !(std::isfinite(s.DistortionNearDepth) && s.DistortionNearDepth > 0.0))
+  {
+    msg << "distortion near depth must be > 0, got " << s.DistortionNearDepth;
+  }
+  if (msg.str().empty())
+  {
+    return true;
+  }
+  if (why)
+  {
+    *why = msg.str();
+  }
+  return false;
+}
+
+ProxyCamera::ProxyCamera(const CameraSpec& spec)
+  : S(spec)
+{
+  this->F = glm::normalize(spec.FocalPoint - spec.Position);
+  glm::dvec3 up = glm::normalize(spec.ViewUp);
+  glm::dvec3 right = glm::cross(this->F, up);
+  if (glm::length(right) < 1e-9)
+  {
+    // View up parallel to the view direction: take the world axis least aligned with it.
+    this->UpReplaced = true;
+    glm::dvec3 a = glm::abs(this->F);
+    up = (a.x <= a.y && a.x <= a.z) ? glm::dvec3(1, 0, 0)
+                                     : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+    right = glm::cross(this->F, up);
+  }
+  this->R = glm::normalize(right);
+  this->U = glm::cross(this->R, this->F);
+  if (spec.Model == CameraModelType::Orthographic)
+  {
+    this->PixelScale = spec.Height / (2.0 * spec.ParallelScale);
+  }
+  else
+  {
+    const double tanHalf = std::tan(0.5 * spec.ViewAngle * 3.14159265358979323846 / 180.0);
+    this->PixelScale = spec.Height / (2.0 * tanHalf);
+  }
+}
+
+glm::dvec2 ProxyCamera::Pole() const
+{
+  return glm::dvec2(0.5 * this->S.Width, 0.5 * this->S.Height);
+}
+
+glm::dvec2 ProxyCamera::PixelToPlane(double px, double py) const
+{
+  return (glm::dvec2(px, py) - this->Pole()) / this->PixelScale;
+}
+
+glm::dvec2 ProxyCamera::PlaneToPixel(const glm::dvec2& plane) const
+{
+  return plane * this->PixelScale + this->Pole();
+}
+
+Ray ProxyCamera::PixelRay(double px, double py) const
+{
+  const glm::dvec2 q = this->PixelToPlane(px, py);
+  Ray ray;
+  switch (this->S.Model)
+  {
+    case CameraModelType::Orthographic:
+      ray.Origin = this->S.Position + q.x * this->R + q.y * this->U;
+      ray.Direction = this->F;
+      break;
+    case CameraModelType::VolumeDistortion:
+    {
+      const glm::dvec2 far = q / (1.0 + this->S.DistortionStrength);
+      const glm::dvec2 offset = (q - far) * this->S.DistortionNearDepth;
+      ray.Origin = this->S.Position + offset.x * this->R + offset.y * this->U;
+      ray.Direction = glm::normalize(this->F + far.x * this->R + far.y * this->U);
+      break;
+    }
+    case CameraModelType::Perspective:
+    default:
+      ray.Origin = this->S.Position;
+      ray.Direction = glm::normalize(this->F + q.x * this->R + q.y * this->U);
+      break;
+  }
+  return ray;
+}
+
+bool ProxyCamera::ProjectPinhole(const glm::dvec3& x, glm::dvec2& pixel, double& z) const
+{
+  const glm::dvec3 v = x - this->S.Position;
+  z = glm::dot(v, this->F);
+  const glm::dvec2 lateral(glm::dot(v, this->R), glm::dot(v, this->U));
+  if (this->S.Model == CameraModelType::Orthographic)
+  {
+    pixel = this->PlaneToPixel(lateral);
+    return true;
+  }
+  if (!(z > 0.0))
+  {
+    return false;
+  }
+  pixel = this->PlaneToPixel(lateral / z);
+  return true;
+}
+
+glm::dvec3 ProxyCamera::UnprojectPinhole(const glm::dvec2& pixel, double z) const
+{
+  const glm::dvec2 p = this->PixelToPlane(pixel.x, pixel.y);
+  if (this->S.Model == CameraModelType::Orthographic)
+  {
+    return this->S.Position + z * this->F + p.x * this->R + p.y * this->U;
+  }
+  return this->S.Position + z * (this->F + p.x * this->R + p.y * this->U);
+}
+
+double ProxyCamera::Distortion(const glm::dvec2& q, const glm::dvec3& x) const
+{
+  glm::dvec2 p;
+  double z;
+  if (!this->ProjectPinhole(x, p, z))
+  {
+    return -1.0;
+  }
+  return glm::length(q - p);
+}
+
+glm::dvec2 ProxyCamera::Undistort(const glm::dvec2& q, double d) const
+{
+  const glm::dvec2 radial = q - this->Pole();
+  const double r = glm::length(radial);
+  // At the pole pixel the distortion is zero by construction; never divide by r there.
+  if (r <= 1e-12 * this->S.Height || !(d > 0.0))
+  {
+    return q;
+  }
+  return q - (d / r) * radial;
+}
+
+double ProxyCamera::CameraDepth(const glm::dvec2& q, double t) const
+{
+  const Ray ray = this->PixelRay(q.x, q.y);
+  return glm::dot(ray.Origin + t * ray.Direction - this->S.Position, this->F);
+}
+
+} // namespace proxyimages

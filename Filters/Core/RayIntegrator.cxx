@@ -1,0 +1,285 @@
+#include "RayIntegrator.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace proxyimages
+{
+
+void VolumeGrid::SetGeometry(
+  const double origin[3], const double spacing[3], const double direction[9])
+{
+  glm::dmat3 m(1.0);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      // glm is column-major: m[c][r] is row r, column c.
+      m[c][r] = direction[3 * r + c] * spacing[c];
+    }
+  }
+  this->IndexToWorld = m;
+  this->WorldToIndex = glm::inverse(m);
+  this->Origin = glm::dvec3(origin[0], origin[1], origin[2]);
+}
+
+bool VolumeGrid::SampleSkippingNonFinite(float v000, float v100, float v010, float v110,
+  float v001, float v101, float v011, float v111, const double f[3], float& value)
+{
+  const float v[8] = { v000, v100, v010, v110, v001, v101, v011, v111 };
+  double sum = 0.0, weight = 0.0;
+  for (int k = 0; k < 8; ++k)
+  {
+    if (!std::isfinite(v[k]))
+    {
+      continue;
+    }
+    const double wx = (k & 1) ? f[0] : 1.0 - f[0];
+    const double wy = (k & 2) ? f[1] : 1.0 - f[1];
+    const double wz = (k & 4) ? f[2] : 1.0 - f[2];
+    const double w = wx * wy * wz;
+    sum += w * v[k];
+    weight += w;
+  }
+  if (weight > 1e-12)
+  {
+    value = static_cast<float>(sum / weight);
+    return true;
+  }
+  // The finite corners have zero weight here: take their plain mean if there are any.
+  int n = 0;
+  sum = 0.0;
+  for (int k = 0; k < 8; ++k)
+  {
+    if (std::isfinite(v[k]))
+    {
+      sum += v[k];
+      ++n;
+    }
+  }
+  if (n == 0)
+  {
+    return false;
+  }
+  value = static_cast<float>(sum / n);
+  return true;
+}
+
+bool RayIntegrator::IntersectGrid(const VolumeGrid& grid, const Ray& ray, double& t0, double& t1)
+{
+  const glm::dvec3 o = grid.WorldToIndex * (ray.Origin - grid.Origin);
+  const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
+  double lo = 0.0;
+  double hi = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    const double bmax = grid.Dims[a] - 1;
+    // Tolerance so that rays lying exactly on a face (grazing) are kept.
+    const double eps = 1e-9 * std::max(1.0, bmax);
+    if (std::fabs(d[a]) < 1e-15)
+    {
+      if (o[a] < -eps || o[a] > bmax + eps)
+      {
+        return false;
+      }
+      continue;
+    }
+    double ta = (0.0 - o[a]) / d[a];
+    double tb = (bmax - o[a]) / d[a];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+  }
+  if (!(hi > lo) || !std::isfinite(hi))
+  {
+    return false;
+  }
+  t0 = lo;
+  t1 = hi;
+  return true;
+}
+
+namespace
+{
+/// Value of the field at ray parameter t; false if it cannot be sampled.
+inline bool ValueAt(const VolumeGrid& grid, const glm::dvec3& o, const glm::dvec3& d, double t,
+  float& value)
+{
+  return grid.Sample(o + t * d, value);
+}
+
+/// Illinois regula falsi for value(t) = iso in [ta, tb], with fa, fb = value - iso of opposite
+/// signs (or one of them zero).
+double RefineCrossing(const VolumeGrid& grid, const glm::dvec3& o, const glm::dvec3& d,
+  double iso, double ta, double fa, double tb, double fb)
+{
+  if (fa == 0.0)
+  {
+    return ta;
+  }
+  int side = 0;
+  double t = ta;
+  for (int it = 0; it < 8; ++it)
+  {
+    const double denom = fb - fa;
+    if (denom == 0.0)
+    {
+      break;
+    }
+    t = (ta * fb - tb * fa) / denom;
+    float v;
+    if (!ValueAt(grid, o, d, t, v))
+    {
+      break;
+    }
+    const double ft = v - iso;
+    if (ft == 0.0 || std::fabs(tb - ta) < 1e-9)
+    {
+      break;
+    }
+    if ((ft < 0.0) == (fb < 0.0))
+    {
+      tb = t;
+      fb = ft;
+      if (side == -1)
+      {
+        fa *= 0.5;
+      }
+      side = -1;
+    }
+    else
+    {
+      ta = t;
+      fa = ft;
+      if (side == 1)
+      {
+        fb *= 0.5;
+      }
+      side = 1;
+    }
+  }
+  return t;
+}
+}
+
+void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0, double t1,
+  double own0, double own1, const IntegrationSettings& s, PixelProxy& out, RayStatistics* stats)
+{
+  const double ds = s.SampleDistance;
+  const glm::dvec3 o = grid.WorldToIndex * (ray.Origin - grid.Origin);
+  const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
+  const TransferTables& tables = *s.Tables;
+  const IntervalBinning& binning = *s.Binning;
+  const int nIso = s.ComputeDepth ? static_cast<int>(s.IsoValues.size()) : 0;
+  const bool needColor = s.ComputeAttenuation || s.ComputeReference;
+
+  double T = 1.0;
+  double* att = out.Attenuation.data();
+  int remainingIso = nIso;
+  bool havePrev = false;
+  double prevT = 0.0, prevV = 0.0;
+  long long samples = 0, skipped = 0;
+
+  const long long nBegin = static_cast<long long>(std::floor(std::max(t0, own0) / ds));
+  const long long nEnd = static_cast<long long>(std::ceil(t1 / ds));
+  for (long long n = nBegin; n < nEnd; ++n)
+  {
+    const double a = std::max(n * ds, t0);
+    const double b = std::min((n + 1) * ds, t1);
+    if (!(b > a))
+    {
+      continue;
+    }
+    const double tm = 0.5 * (a + b);
+    if (tm < own0)
+    {
+      continue;
+    }
+    const bool owned = tm < own1;
+    if (!owned && (remainingIso == 0 || !havePrev))
+    {
+      break;
+    }
+    float v;
+    if (!ValueAt(grid, o, d, tm, v))
+    {
+      ++skipped;
+      if (!owned)
+      {
+        break;
+      }
+      continue;
+    }
+    // Depth layers: crossing between the previous sample and this one.
+    if (remainingIso > 0 && havePrev)
+    {
+      for (int l = 0; l < nIso; ++l)
+      {
+        if (out.Depth[l] >= 0.0)
+        {
+          continue;
+        }
+        const double iso = s.IsoValues[l];
+        const double fa = prevV - iso;
+        const double fb = v - iso;
+        if ((fa < 0.0) != (fb < 0.0))
+        {
+          out.Depth[l] = RefineCrossing(grid, o, d, iso, prevT, fa, tm, fb);
+          --remainingIso;
+        }
+      }
+    }
+    if (!owned)
+    {
+      break; // this sample only closed a crossing of the piece in front
+    }
+    havePrev = true;
+    prevT = tm;
+    prevV = v;
+    ++samples;
+
+    if (needColor && T > 0.0)
+    {
+      const double length = b - a;
+      const double alpha = std::fabs(length - ds) <= 1e-9 * ds ? tables.AlphaFull(v)
+                                                                : tables.Alpha(v, length);
+      if (alpha > 0.0)
+      {
+        const double w = T * alpha;
+        if (s.ComputeAttenuation)
+        {
+          att[binning.Bin(v)] += w;
+        }
+        if (s.ComputeReference)
+        {
+          float rgb[3];
+          tables.Color(v, rgb);
+          out.Reference[0] += w * rgb[0];
+          out.Reference[1] += w * rgb[1];
+          out.Reference[2] += w * rgb[2];
+          out.Reference[3] += w;
+        }
+        T *= (1.0 - alpha);
+        if (T < 1e-300)
+        {
+          T = 0.0; // saturated: no underflow into denormals
+        }
+      }
+    }
+    if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance))
+    {
+      break;
+    }
+  }
+  out.Opacity = needColor ? 1.0 - T : 0.0;
+  if (stats)
+  {
+    stats->Samples += samples;
+    stats->SkippedSamples += skipped;
+  }
+}
+
+} // namespace proxyimages

@@ -1,0 +1,127 @@
+/**
+ * @class   RayIntegrator
+ * @brief   One ray traversal that makes every proxy of a pixel: depth layers, attenuation per
+ *          interval, opacity and the reference colour. Plain C++, no VTK.
+ *
+ * Sampling. Samples sit on a grid fixed to the ray, not to the volume: cell n of the ray is
+ * [n ds, (n+1) ds). The ray's segment [t0, t1] inside the whole volume cuts each cell; the
+ * sample of a cut cell is taken at the middle of the cut and has the cut's length. So the total
+ * length is exact (a slab's attenuation is exact), and the samples of a ray do not depend on how
+ * the volume is split into pieces: a piece owns the samples whose position falls in its own
+ * part [own0, own1) of the ray, and the composition (ProxyCompositing.h) of the pieces' partial
+ * proxies equals the serial result.
+ *
+ * Depth. The first sign change of (value - iso) between consecutive samples is refined with
+ * the Illinois variant of regula falsi on the trilinear field, so depth is sub-sample accurate.
+ * A crossing between the last sample a piece owns and the next one belongs to that piece.
+ *
+ * Non-finite voxels (NaN, Inf) are left out of the trilinear stencil and the remaining weights
+ * renormalised; a sample with no finite corner is skipped.
+ */
+#ifndef RayIntegrator_h
+#define RayIntegrator_h
+
+#include "IntervalBinning.h"
+#include "ProxyCamera.h"
+#include "ProxyCompositing.h"
+#include "TransferTables.h"
+
+#include <cmath>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace proxyimages
+{
+
+/// A scalar volume on a regular grid, values as float, x fastest.
+struct VolumeGrid
+{
+  const float* Values = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  /// world = Origin + IndexToWorld * index, index in [0, Dims - 1] on each axis.
+  glm::dvec3 Origin{ 0.0 };
+  glm::dmat3 IndexToWorld{ 1.0 };
+  glm::dmat3 WorldToIndex{ 1.0 };
+  bool HasNonFinite = false;
+
+  /// Sets the affine map from spacing, a direction matrix (rows as in vtkImageData) and the
+  /// world position of index 0.
+  void SetGeometry(const double origin[3], const double spacing[3], const double direction[9]);
+
+  /// Trilinear value at a continuous index position (clamped to the grid). Returns false when
+  /// no corner is finite.
+  bool Sample(const glm::dvec3& p, float& value) const
+  {
+    double c[3];
+    int i0[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double maxIndex = this->Dims[a] - 1;
+      c[a] = p[a] < 0.0 ? 0.0 : (p[a] > maxIndex ? maxIndex : p[a]);
+      int i = static_cast<int>(c[a]);
+      if (i >= this->Dims[a] - 1)
+      {
+        i = this->Dims[a] - 2;
+      }
+      i0[a] = i;
+      f[a] = c[a] - i;
+    }
+    const long long sx = 1, sy = this->Dims[0], sz = static_cast<long long>(this->Dims[0]) * this->Dims[1];
+    const float* v = this->Values + i0[0] * sx + i0[1] * sy + i0[2] * sz;
+    const float v000 = v[0], v100 = v[sx], v010 = v[sy], v110 = v[sx + sy];
+    const float v001 = v[sz], v101 = v[sx + sz], v011 = v[sy + sz], v111 = v[sx + sy + sz];
+    if (!this->HasNonFinite)
+    {
+      const double x00 = v000 + f[0] * (v100 - v000);
+      const double x10 = v010 + f[0] * (v110 - v010);
+      const double x01 = v001 + f[0] * (v101 - v001);
+      const double x11 = v011 + f[0] * (v111 - v011);
+      const double y0 = x00 + f[1] * (x10 - x00);
+      const double y1 = x01 + f[1] * (x11 - x01);
+      value = static_cast<float>(y0 + f[2] * (y1 - y0));
+      return true;
+    }
+    return SampleSkippingNonFinite(v000, v100, v010, v110, v001, v101, v011, v111, f, value);
+  }
+
+  static bool SampleSkippingNonFinite(float v000, float v100, float v010, float v110, float v001,
+    float v101, float v011, float v111, const double f[3], float& value);
+};
+
+struct IntegrationSettings
+{
+  double SampleDistance = 0.5;
+  const TransferTables* Tables = nullptr;
+  const IntervalBinning* Binning = nullptr;
+  std::vector<double> IsoValues;
+  bool ComputeAttenuation = true;
+  bool ComputeReference = true;
+  bool ComputeDepth = true;
+  /// Stop once transmittance falls below this and every depth layer is found.
+  double TerminationTransmittance = 1e-6;
+};
+
+/// Statistics of one traversal, for profiling and tests.
+struct RayStatistics
+{
+  long long Samples = 0;
+  long long SkippedSamples = 0;
+};
+
+class RayIntegrator
+{
+public:
+  /// Intersects a world ray with the grid's bounding box; returns the parameter range, clipped
+  /// to t >= 0. Rays parallel to a face that lie on it count as inside (grazing rays).
+  static bool IntersectGrid(const VolumeGrid& grid, const Ray& ray, double& t0, double& t1);
+
+  /// Integrates the part of the ray that the caller owns, [own0, own1), of the whole segment
+  /// [t0, t1]. `out` must be Reset() first; its Distortion is left for the caller.
+  static void Integrate(const VolumeGrid& grid, const Ray& ray, double t0, double t1, double own0,
+    double own1, const IntegrationSettings& settings, PixelProxy& out, RayStatistics* stats);
+};
+
+} // namespace proxyimages
+
+#endif

@@ -1,0 +1,70 @@
+#include "TransferTables.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace proxyimages
+{
+
+void TransferTables::Set(double lo, double hi, const std::vector<float>& opacity,
+  const std::vector<float>& rgb, double unitDistance, double sampleDistance)
+{
+  this->Lo_ = lo;
+  this->Hi_ = hi;
+  this->UnitDistance = unitDistance;
+  this->SampleDistance = sampleDistance;
+  const std::size_t n = std::max<std::size_t>(2, opacity.size());
+  this->Opacity_.assign(n, 0.0f);
+  this->Alpha_.assign(n, 0.0f);
+  this->Rgb_.assign(3 * n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float a = i < opacity.size() ? opacity[i] : (opacity.empty() ? 0.0f : opacity.back());
+    const float clamped = std::isfinite(a) ? std::min(1.0f, std::max(0.0f, a)) : 0.0f;
+    this->Opacity_[i] = clamped;
+    this->Alpha_[i] = static_cast<float>(
+      1.0 - std::pow(1.0 - static_cast<double>(clamped), sampleDistance / unitDistance));
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::size_t j = 3 * std::min(i, rgb.size() / 3 - (rgb.size() >= 3 ? 1 : 0)) + c;
+      const float v = j < rgb.size() ? rgb[j] : 1.0f;
+      this->Rgb_[3 * i + c] = std::isfinite(v) ? std::min(1.0f, std::max(0.0f, v)) : 0.0f;
+    }
+  }
+  this->Scale = (hi > lo) ? (n - 1) / (hi - lo) : 0.0;
+}
+
+double TransferTables::Alpha(double s, double length) const
+{
+  const double a = this->Opacity(s);
+  if (a >= 1.0)
+  {
+    return 1.0;
+  }
+  return 1.0 - std::pow(1.0 - a, length / this->UnitDistance);
+}
+
+void TransferTables::Color(double s, float rgb[3]) const
+{
+  double x = (s - this->Lo_) * this->Scale;
+  const int last = static_cast<int>(this->Opacity_.size()) - 1;
+  int i = 0;
+  float f = 0.0f;
+  if (x >= last)
+  {
+    i = last - 1;
+    f = 1.0f;
+  }
+  else if (x > 0.0)
+  {
+    i = static_cast<int>(x);
+    f = static_cast<float>(x - i);
+  }
+  const float* a = &this->Rgb_[3 * i];
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = a[c] + f * (a[c + 3] - a[c]);
+  }
+}
+
+} // namespace proxyimages

@@ -1,0 +1,64 @@
+/**
+ * @class   TransferTables
+ * @brief   Tabulated colour and opacity maps, with ParaView's opacity-unit-distance correction.
+ *
+ * The opacity map gives opacity per `UnitDistance` (ParaView's ScalarOpacityUnitDistance). A
+ * sample of length ds gets alpha = 1 - (1 - a)^(ds / unit). The table for the full sample
+ * length is corrected once, as VTK's GPU ray caster does; samples of another length (the first
+ * and last piece of a ray) are corrected exactly.
+ */
+#ifndef TransferTables_h
+#define TransferTables_h
+
+#include <vector>
+
+namespace proxyimages
+{
+
+class TransferTables
+{
+public:
+  /// `opacity` holds n values over [lo, hi] and `rgb` 3n values, as vtkPiecewiseFunction::GetTable
+  /// and vtkColorTransferFunction::GetTable return them. Opacities are clamped to [0, 1].
+  void Set(double lo, double hi, const std::vector<float>& opacity, const std::vector<float>& rgb,
+    double unitDistance, double sampleDistance);
+
+  double Lo() const { return this->Lo_; }
+  double Hi() const { return this->Hi_; }
+  int Size() const { return static_cast<int>(this->Opacity_.size()); }
+
+  /// Opacity per unit distance at a scalar value (linear interpolation, clamped at the ends).
+  float Opacity(double s) const { return this->Lerp(this->Opacity_.data(), s); }
+  /// Alpha of a sample of the full sample distance.
+  float AlphaFull(double s) const { return this->Lerp(this->Alpha_.data(), s); }
+  /// Alpha of a sample of length `length`.
+  double Alpha(double s, double length) const;
+  /// RGB at a scalar value.
+  void Color(double s, float rgb[3]) const;
+
+private:
+  float Lerp(const float* table, double s) const
+  {
+    double x = (s - this->Lo_) * this->Scale;
+    if (!(x > 0.0))
+    {
+      return table[0];
+    }
+    const int last = static_cast<int>(this->Opacity_.size()) - 1;
+    if (x >= last)
+    {
+      return table[last];
+    }
+    const int i = static_cast<int>(x);
+    const float f = static_cast<float>(x - i);
+    return table[i] + f * (table[i + 1] - table[i]);
+  }
+
+  double Lo_ = 0.0, Hi_ = 1.0, Scale = 1.0;
+  double UnitDistance = 1.0, SampleDistance = 1.0;
+  std::vector<float> Opacity_, Alpha_, Rgb_;
+};
+
+} // namespace proxyimages
+
+#endif

@@ -1,0 +1,819 @@
+#include "vtkProxyImageGenerator.h"
+
+#include "IntervalBinning.h"
+#include "ProxyCamera.h"
+#include "ProxyCompositing.h"
+#include "RayIntegrator.h"
+#include "TransferTables.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTimerLog.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <new>
+#include <sstream>
+
+vtkStandardNewMacro(vtkProxyImageGenerator);
+vtkCxxSetObjectMacro(vtkProxyImageGenerator, ScalarOpacityFunction, vtkPiecewiseFunction);
+vtkCxxSetObjectMacro(vtkProxyImageGenerator, ColorTransferFunction, vtkColorTransferFunction);
+
+namespace
+{
+using namespace proxyimages;
+
+/// Size of the tabulated transfer functions.
+constexpr int TableSize = 4096;
+
+/// Copies any numeric array (one component) into floats and counts non-finite values.
+template <typename T>
+void CopyToFloat(const T* in, vtkIdType n, int stride, int comp, float* out, vtkIdType& bad)
+{
+  vtkIdType nonFinite = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = static_cast<double>(in[i * stride + comp]);
+    const float f = static_cast<float>(v);
+    if (!std::isfinite(f))
+    {
+      ++nonFinite;
+    }
+    out[i] = f;
+  }
+  bad = nonFinite;
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeField(const char* name, const double* v, int n)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(1);
+  a->SetNumberOfTuples(n);
+  for (int i = 0; i < n; ++i)
+  {
+    a->SetValue(i, v[i]);
+  }
+  return a;
+}
+
+vtkSmartPointer<vtkFloatArray> MakeOutputArray(const char* name, int comps, vtkIdType tuples)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(comps);
+  a->SetNumberOfTuples(tuples);
+  return a;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkProxyImageGenerator::vtkProxyImageGenerator()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+  // Default input array: the active point scalars.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+vtkProxyImageGenerator::~vtkProxyImageGenerator()
+{
+  this->SetScalarOpacityFunction(nullptr);
+  this->SetColorTransferFunction(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkProxyImageGenerator::SetNumberOfIsoValues(int n)
+{
+  n = std::max(0, n);
+  if (n != static_cast<int>(this->IsoValues.size()))
+  {
+    this->IsoValues.resize(n, 0.0);
+    this->Modified();
+  }
+}
+
+void vtkProxyImageGenerator::SetIsoValue(int i, double value)
+{
+  if (i < 0)
+  {
+    return;
+  }
+  if (i >= static_cast<int>(this->IsoValues.size()))
+  {
+    this->IsoValues.resize(i + 1, 0.0);
+  }
+  else if (this->IsoValues[i] == value)
+  {
+    return;
+  }
+  this->IsoValues[i] = value;
+  this->Modified();
+}
+
+double vtkProxyImageGenerator::GetIsoValue(int i) const
+{
+  return (i >= 0 && i < static_cast<int>(this->IsoValues.size())) ? this->IsoValues[i] : 0.0;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkProxyImageGenerator::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ScalarOpacityFunction)
+  {
+    t = std::max(t, this->ScalarOpacityFunction->GetMTime());
+  }
+  if (this->ColorTransferFunction)
+  {
+    t = std::max(t, this->ColorTransferFunction->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int w = std::min(std::max(this->ImageSize[0], 1), MaximumImageSize);
+  const int h = std::min(std::max(this->ImageSize[1], 1), MaximumImageSize);
+  int extent[6] = { 0, w - 1, 0, h - 1, 0, 0 };
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Remove(vtkDataObject::DIRECTION());
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 4);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every ray may cross the whole volume: ask for all of it.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::ValidateParameters()
+{
+  std::ostringstream err;
+  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 ||
+    this->ImageSize[0] > MaximumImageSize || this->ImageSize[1] > MaximumImageSize)
+  {
+    err << "ImageSize must be between 1 and " << MaximumImageSize << " on each side, got "
+        << this->ImageSize[0] << " x " << this->ImageSize[1] << ".";
+  }
+  else if (this->NumberOfIntervals < 1 || this->NumberOfIntervals > MaximumNumberOfIntervals)
+  {
+    err << "NumberOfIntervals must be between 1 and " << MaximumNumberOfIntervals << ", got "
+        << this->NumberOfIntervals << ".";
+  }
+  else if (!std::isfinite(this->SampleDistance) || this->SampleDistance < 0.0)
+  {
+    err << "SampleDistance must be positive (or 0 for half the smallest spacing), got "
+        << this->SampleDistance << ".";
+  }
+  else if (!std::isfinite(this->ScalarOpacityUnitDistance) ||
+    this->ScalarOpacityUnitDistance <= 0.0)
+  {
+    err << "ScalarOpacityUnitDistance must be positive, got " << this->ScalarOpacityUnitDistance
+        << ".";
+  }
+  else if (this->CameraModel < PERSPECTIVE || this->CameraModel > VOLUME_DISTORTION)
+  {
+    err << "CameraModel must be 0 (Perspective), 1 (Orthographic) or 2 (Volume Distortion), got "
+        << this->CameraModel << ".";
+  }
+  else if (this->IntervalSpacing != UNIFORM && this->IntervalSpacing != EQUAL_COUNT)
+  {
+    err << "IntervalSpacing must be 0 (Uniform) or 1 (Equal Count), got " << this->IntervalSpacing
+        << ".";
+  }
+  else if (!std::isfinite(this->IntervalRange[0]) || !std::isfinite(this->IntervalRange[1]))
+  {
+    err << "IntervalRange must be finite.";
+  }
+  else
+  {
+    for (double iso : this->IsoValues)
+    {
+      if (!std::isfinite(iso))
+      {
+        err << "IsoValues must be finite, got " << iso << ".";
+        break;
+      }
+    }
+  }
+  if (!err.str().empty())
+  {
+    vtkErrorMacro(<< err.str());
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!output)
+  {
+    vtkErrorMacro("No output image.");
+    return 0;
+  }
+  output->Initialize();
+  this->NumberOfNonFiniteVoxels = 0;
+  this->NumberOfSamples = 0;
+  this->TraversalSeconds = 0.0;
+  if (!input)
+  {
+    vtkErrorMacro("Proxy Images needs a vtkImageData volume as input.");
+    return 0;
+  }
+  if (!this->ValidateParameters())
+  {
+    return 0;
+  }
+
+  // ---- Input volume checks -------------------------------------------------------------
+  int extent[6];
+  input->GetExtent(extent);
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    vtkErrorMacro("The input volume is empty (extent " << extent[0] << " " << extent[1] << " "
+                                                       << extent[2] << " " << extent[3] << " "
+                                                       << extent[4] << " " << extent[5] << ").");
+    return 0;
+  }
+  int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1 };
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    vtkErrorMacro("Proxy Images needs a 3D volume with at least 2 points along each axis; the "
+                  "input is "
+      << dims[0] << " x " << dims[1] << " x " << dims[2]
+      << " (a 2D image has no thickness to render).");
+    return 0;
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  if (scalars && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                << "' is not a point-data array; Proxy Images needs point data "
+                                   "(cell data can be converted with Cell Data to Point Data).");
+    return 0;
+  }
+  if (!scalars)
+  {
+    scalars = input->GetPointData()->GetScalars();
+  }
+  if (!scalars)
+  {
+    vtkErrorMacro("The input volume has no point scalars to render. Proxy Images needs a "
+                  "point-data array (cell data can be converted with Cell Data to Point Data).");
+    return 0;
+  }
+  const vtkIdType nPoints = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (scalars->GetNumberOfTuples() != nPoints)
+  {
+    vtkErrorMacro("The scalar array has " << scalars->GetNumberOfTuples() << " tuples but the "
+                                          << "volume has " << nPoints << " points.");
+    return 0;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The scalar array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                       << "' has " << scalars->GetNumberOfComponents()
+                                       << " components; Proxy Images renders one component.");
+    return 0;
+  }
+
+  // ---- Volume as floats ----------------------------------------------------------------------
+  std::vector<float> values;
+  try
+  {
+    values.resize(nPoints);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Not enough memory for a " << nPoints << "-voxel float copy of the volume.");
+    return 0;
+  }
+  vtkIdType nonFinite = 0;
+  if (scalars->HasStandardMemoryLayout())
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(CopyToFloat(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), nPoints,
+        1, 0, values.data(), nonFinite));
+      default:
+        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+        return 0;
+    }
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < nPoints; ++i)
+    {
+      values[i] = static_cast<float>(scalars->GetComponent(i, 0));
+      nonFinite += std::isfinite(values[i]) ? 0 : 1;
+    }
+  }
+  this->NumberOfNonFiniteVoxels = nonFinite;
+  if (nonFinite == nPoints)
+  {
+    vtkErrorMacro("Every voxel of the input is NaN or infinite; there is nothing to render.");
+    return 0;
+  }
+  if (nonFinite > 0)
+  {
+    vtkWarningMacro(<< nonFinite << " of " << nPoints
+                    << " voxels are NaN or infinite; they are skipped (left out of the "
+                       "interpolation).");
+  }
+  this->UpdateProgress(0.05);
+
+  // Scalar range of the finite values.
+  double srange[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
+  for (float v : values)
+  {
+    if (std::isfinite(v))
+    {
+      srange[0] = std::min(srange[0], static_cast<double>(v));
+      srange[1] = std::max(srange[1], static_cast<double>(v));
+    }
+  }
+  double tableRange[2] = { srange[0], srange[1] };
+  WidenDegenerateRange(tableRange[0], tableRange[1]);
+
+  // ---- Grid geometry ---------------------------------------------------------------------------
+  double spacing[3], origin[3], direction[9];
+  input->GetSpacing(spacing);
+  input->GetOrigin(origin);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!std::isfinite(spacing[a]) || spacing[a] == 0.0 || !std::isfinite(origin[a]))
+    {
+      vtkErrorMacro("The input spacing must be finite and non-zero and its origin finite; got "
+                    "spacing "
+        << spacing[0] << " " << spacing[1] << " " << spacing[2] << ".");
+      return 0;
+    }
+  }
+  vtkMatrix3x3* dirMatrix = input->GetDirectionMatrix();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      direction[3 * r + c] = dirMatrix ? dirMatrix->GetElement(r, c) : (r == c ? 1.0 : 0.0);
+    }
+  }
+  VolumeGrid grid;
+  grid.Values = values.data();
+  grid.Dims[0] = dims[0];
+  grid.Dims[1] = dims[1];
+  grid.Dims[2] = dims[2];
+  grid.HasNonFinite = nonFinite > 0;
+  {
+    // World position of index (extent min).
+    double p0[3];
+    input->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], p0);
+    grid.SetGeometry(p0, spacing, direction);
+  }
+  // World bounds of the volume (all 8 corners).
+  double bounds[6] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
+  std::vector<glm::dvec3> corners;
+  for (int c = 0; c < 8; ++c)
+  {
+    const glm::dvec3 idx((c & 1) ? dims[0] - 1 : 0, (c & 2) ? dims[1] - 1 : 0, (c & 4) ? dims[2] - 1 : 0);
+    const glm::dvec3 p = grid.Origin + grid.IndexToWorld * idx;
+    corners.push_back(p);
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = std::min(bounds[2 * a], p[a]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], p[a]);
+    }
+  }
+  const glm::dvec3 center(
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+
+  double minSpacing = std::min(std::fabs(spacing[0]), std::min(std::fabs(spacing[1]), std::fabs(spacing[2])));
+  const double ds = this->SampleDistance > 0.0 ? this->SampleDistance : 0.5 * minSpacing;
+  if (diagonal / ds > 1e6)
+  {
+    vtkErrorMacro("SampleDistance " << ds << " would take more than a million samples across the "
+                                    << "volume (diagonal " << diagonal << "); use a larger one.");
+    return 0;
+  }
+
+  // ---- Camera --------------------------------------------------------------------------------
+  CameraSpec cam;
+  cam.Model = static_cast<CameraModelType>(this->CameraModel);
+  cam.Width = this->ImageSize[0];
+  cam.Height = this->ImageSize[1];
+  cam.ViewAngle = this->CameraViewAngle;
+  cam.ParallelScale = this->CameraParallelScale;
+  cam.ViewUp = glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
+  cam.Position =
+    glm::dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
+  cam.FocalPoint =
+    glm::dvec3(this->CameraFocalPoint[0], this->CameraFocalPoint[1], this->CameraFocalPoint[2]);
+  cam.DistortionStrength = this->DistortionStrength;
+  if (cam.Position == cam.FocalPoint)
+  {
+    // Frame the volume as vtkRenderer::ResetCamera does, looking down -Z.
+    const double radius = std::max(0.5 * diagonal, 1e-12);
+    const double angle = std::isfinite(cam.ViewAngle) && cam.ViewAngle > 0 && cam.ViewAngle < 180
+      ? cam.ViewAngle
+      : 30.0;
+    const double distance = radius / std::sin(0.5 * angle * 3.14159265358979323846 / 180.0);
+    cam.FocalPoint = center;
+    cam.Position = center + glm::dvec3(0.0, 0.0, distance);
+    cam.ParallelScale = radius;
+    if (glm::length(glm::cross(cam.ViewUp, glm::dvec3(0, 0, 1))) < 1e-9)
+    {
+      cam.ViewUp = glm::dvec3(0, 1, 0);
+    }
+  }
+  {
+    // Distortion is zero at the nearest depth of the volume, so every hit has d >= 0.
+    const glm::dvec3 fwd = glm::normalize(cam.FocalPoint - cam.Position);
+    double nearest = std::numeric_limits<double>::max();
+    for (const auto& p : corners)
+    {
+      nearest = std::min(nearest, glm::dot(p - cam.Position, fwd));
+    }
+    cam.DistortionNearDepth = std::max(nearest, 1e-3 * std::max(diagonal, 1e-12));
+  }
+  std::string why;
+  if (!ProxyCamera::Validate(cam, &why))
+  {
+    vtkErrorMacro("Invalid camera: " << why << ".");
+    return 0;
+  }
+  const ProxyCamera camera(cam);
+  if (camera.ViewUpReplaced())
+  {
+    vtkWarningMacro("CameraViewUp is parallel to the view direction; another up vector was used.");
+  }
+
+  // ---- Intervals and transfer functions ---------------------------------------------------
+  double irange[2] = { this->IntervalRange[0], this->IntervalRange[1] };
+  if (!(irange[1] > irange[0]))
+  {
+    irange[0] = srange[0];
+    irange[1] = srange[1];
+  }
+  WidenDegenerateRange(irange[0], irange[1]);
+  const int L = this->NumberOfIntervals;
+  const IntervalBinning binning = this->IntervalSpacing == EQUAL_COUNT
+    ? IntervalBinning::EqualCount(values.data(), values.size(), irange[0], irange[1], L)
+    : IntervalBinning::Uniform(irange[0], irange[1], L);
+
+  std::vector<float> opacityTable(TableSize), rgbTable(3 * TableSize);
+  if (this->ScalarOpacityFunction && this->ScalarOpacityFunction->GetSize() > 0)
+  {
+    this->ScalarOpacityFunction->GetTable(
+      tableRange[0], tableRange[1], TableSize, opacityTable.data());
+  }
+  else
+  {
+    for (int i = 0; i < TableSize; ++i)
+    {
+      opacityTable[i] = static_cast<float>(i) / (TableSize - 1);
+    }
+  }
+  if (this->ColorTransferFunction && this->ColorTransferFunction->GetSize() > 0)
+  {
+    this->ColorTransferFunction->GetTable(tableRange[0], tableRange[1], TableSize, rgbTable.data());
+  }
+  else
+  {
+    vtkNew<vtkColorTransferFunction> coolWarm;
+    coolWarm->SetColorSpaceToDiverging();
+    coolWarm->AddRGBPoint(tableRange[0], 0.231373, 0.298039, 0.752941);
+    coolWarm->AddRGBPoint(tableRange[1], 0.705882, 0.0156863, 0.14902);
+    coolWarm->GetTable(tableRange[0], tableRange[1], TableSize, rgbTable.data());
+  }
+  TransferTables tables;
+  tables.Set(tableRange[0], tableRange[1], opacityTable, rgbTable, this->ScalarOpacityUnitDistance, ds);
+
+  // ---- Outputs ---------------------------------------------------------------------------------
+  const int W = this->ImageSize[0];
+  const int H = this->ImageSize[1];
+  const vtkIdType nPixels = static_cast<vtkIdType>(W) * H;
+  const int nIso = this->GenerateDepth ? static_cast<int>(this->IsoValues.size()) : 0;
+  const bool wantDistortion = nIso > 0 && cam.Model == CameraModelType::VolumeDistortion;
+  const bool wantAtt = this->GenerateAttenuation;
+  const bool wantRef = this->GenerateReference;
+  const bool wantOpacity = wantAtt || wantRef;
+  const double bytes = 4.0 * nPixels *
+    (nIso * (wantDistortion ? 2 : 1) + (wantAtt ? L : 0) + (wantOpacity ? 1 : 0) + (wantRef ? 4 : 0));
+  if (bytes > 16.0 * 1024 * 1024 * 1024)
+  {
+    vtkErrorMacro("The requested proxies need " << bytes / (1024.0 * 1024 * 1024)
+                                                << " GiB; reduce ImageSize or NumberOfIntervals.");
+    return 0;
+  }
+  if (nIso == 0 && !wantOpacity)
+  {
+    vtkWarningMacro("No proxy requested (no isovalues for depth, and attenuation and reference "
+                    "are off); the output has no arrays.");
+  }
+
+  output->SetExtent(0, W - 1, 0, H - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  vtkSmartPointer<vtkFloatArray> depthArr, distArr, attArr, opArr, refArr;
+  try
+  {
+    if (nIso > 0)
+    {
+      depthArr = MakeOutputArray("Depth", nIso, nPixels);
+    }
+    if (wantDistortion)
+    {
+      distArr = MakeOutputArray("Distortion", nIso, nPixels);
+    }
+    if (wantAtt)
+    {
+      attArr = MakeOutputArray("Attenuation", L, nPixels);
+    }
+    if (wantOpacity)
+    {
+      opArr = MakeOutputArray("Opacity", 1, nPixels);
+    }
+    if (wantRef)
+    {
+      refArr = MakeOutputArray("Reference", 4, nPixels);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Not enough memory for the proxy images.");
+    output->Initialize();
+    return 0;
+  }
+
+  IntegrationSettings settings;
+  settings.SampleDistance = ds;
+  settings.Tables = &tables;
+  settings.Binning = &binning;
+  settings.IsoValues = this->IsoValues;
+  settings.ComputeAttenuation = wantAtt;
+  settings.ComputeReference = wantRef;
+  settings.ComputeDepth = nIso > 0;
+
+  float* depthPtr = depthArr ? depthArr->GetPointer(0) : nullptr;
+  float* distPtr = distArr ? distArr->GetPointer(0) : nullptr;
+  float* attPtr = attArr ? attArr->GetPointer(0) : nullptr;
+  float* opPtr = opArr ? opArr->GetPointer(0) : nullptr;
+  float* refPtr = refArr ? refArr->GetPointer(0) : nullptr;
+
+  auto traceRows = [&](vtkIdType rowBegin, vtkIdType rowEnd, long long& samples) {
+    PixelProxy px;
+    RayStatistics stats;
+    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+    {
+      for (int i = 0; i < W; ++i)
+      {
+        const vtkIdType id = j * W + i;
+        px.Reset(wantAtt ? L : 0, nIso);
+        const glm::dvec2 q(i + 0.5, j + 0.5);
+        const Ray ray = camera.PixelRay(q.x, q.y);
+        double t0, t1;
+        if (RayIntegrator::IntersectGrid(grid, ray, t0, t1))
+        {
+          RayIntegrator::Integrate(grid, ray, t0, t1, t0, std::numeric_limits<double>::infinity(),
+            settings, px, &stats);
+        }
+        for (int l = 0; l < nIso; ++l)
+        {
+          const double t = px.Depth[l];
+          depthPtr[id * nIso + l] = static_cast<float>(t);
+          if (distPtr)
+          {
+            float d = -1.0f;
+            if (t >= 0.0)
+            {
+              const double dist = camera.Distortion(q, ray.Origin + t * ray.Direction);
+              d = dist >= 0.0 ? static_cast<float>(dist) : -1.0f;
+            }
+            distPtr[id * nIso + l] = d;
+          }
+        }
+        if (attPtr)
+        {
+          for (int k = 0; k < L; ++k)
+          {
+            attPtr[id * L + k] = static_cast<float>(px.Attenuation[k]);
+          }
+        }
+        if (opPtr)
+        {
+          opPtr[id] = static_cast<float>(px.Opacity);
+        }
+        if (refPtr)
+        {
+          for (int c = 0; c < 4; ++c)
+          {
+            refPtr[id * 4 + c] = static_cast<float>(std::min(1.0, std::max(0.0, px.Reference[c])));
+          }
+        }
+      }
+    }
+    samples += stats.Samples;
+  };
+
+  // Rows in chunks: threads inside a chunk, progress and abort between chunks (UpdateProgress
+  // must be called from this thread).
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const int chunks = std::min(H, 40);
+  long long totalSamples = 0;
+  for (int c = 0; c < chunks; ++c)
+  {
+    const vtkIdType r0 = static_cast<vtkIdType>(H) * c / chunks;
+    const vtkIdType r1 = static_cast<vtkIdType>(H) * (c + 1) / chunks;
+    std::vector<long long> perRow(r1 - r0, 0);
+    vtkSMPTools::For(r0, r1, [&](vtkIdType b, vtkIdType e) {
+      long long s = 0;
+      traceRows(b, e, s);
+      perRow[b - r0] = s;
+    });
+    for (long long s : perRow)
+    {
+      totalSamples += s;
+    }
+    this->UpdateProgress(0.1 + 0.9 * (c + 1) / chunks);
+    if (this->GetAbortExecute())
+    {
+      vtkWarningMacro("Proxy generation aborted; the output is empty.");
+      output->Initialize();
+      return 1;
+    }
+  }
+  timer->StopTimer();
+  this->TraversalSeconds = timer->GetElapsedTime();
+  this->NumberOfSamples = totalSamples;
+
+  vtkPointData* pd = output->GetPointData();
+  if (depthArr)
+  {
+    pd->AddArray(depthArr);
+  }
+  if (distArr)
+  {
+    pd->AddArray(distArr);
+  }
+  if (attArr)
+  {
+    pd->AddArray(attArr);
+  }
+  if (opArr)
+  {
+    pd->AddArray(opArr);
+  }
+  if (refArr)
+  {
+    pd->SetScalars(refArr);
+  }
+  else if (opArr)
+  {
+    pd->SetActiveScalars("Opacity");
+  }
+  else if (depthArr)
+  {
+    pd->SetActiveScalars("Depth");
+  }
+
+  // ---- Field data: everything a reader of the proxies needs ------------------------------
+  vtkNew<vtkFieldData> fd;
+  vtkNew<vtkStringArray> model;
+  model->SetName("CameraModel");
+  model->InsertNextValue(CameraModelName(cam.Model));
+  fd->AddArray(model);
+  const double pos[3] = { cam.Position.x, cam.Position.y, cam.Position.z };
+  const double foc[3] = { cam.FocalPoint.x, cam.FocalPoint.y, cam.FocalPoint.z };
+  const double up[3] = { camera.Up().x, camera.Up().y, camera.Up().z };
+  fd->AddArray(MakeField("CameraPosition", pos, 3));
+  fd->AddArray(MakeField("CameraFocalPoint", foc, 3));
+  fd->AddArray(MakeField("CameraViewUp", up, 3));
+  fd->AddArray(MakeField("CameraViewAngle", &cam.ViewAngle, 1));
+  fd->AddArray(MakeField("CameraParallelScale", &cam.ParallelScale, 1));
+  fd->AddArray(MakeField("DistortionStrength", &cam.DistortionStrength, 1));
+  fd->AddArray(MakeField("DistortionNearDepth", &cam.DistortionNearDepth, 1));
+  fd->AddArray(MakeField("IntervalEdges", binning.Edges().data(), L + 1));
+  fd->AddArray(MakeField("IsoValues", this->IsoValues.data(), static_cast<int>(this->IsoValues.size())));
+  fd->AddArray(MakeField("ScalarRange", srange, 2));
+  fd->AddArray(MakeField("ScalarOpacityUnitDistance", &this->ScalarOpacityUnitDistance, 1));
+  fd->AddArray(MakeField("SampleDistance", &ds, 1));
+  fd->AddArray(MakeField("VolumeBounds", bounds, 6));
+  const double nonFiniteCount = static_cast<double>(nonFinite);
+  fd->AddArray(MakeField("NonFiniteVoxels", &nonFiniteCount, 1));
+  {
+    // The maps used, tabulated, so that predictions and comparisons need no proxy objects.
+    vtkNew<vtkFloatArray> opTab;
+    opTab->SetName("GenerationOpacityTable");
+    opTab->SetNumberOfComponents(1);
+    vtkNew<vtkFloatArray> rgbTab;
+    rgbTab->SetName("GenerationColorTable");
+    rgbTab->SetNumberOfComponents(3);
+    const int n = 256;
+    opTab->SetNumberOfTuples(n);
+    rgbTab->SetNumberOfTuples(n);
+    for (int i = 0; i < n; ++i)
+    {
+      const double s = tableRange[0] + (tableRange[1] - tableRange[0]) * i / (n - 1);
+      opTab->SetValue(i, tables.Opacity(s));
+      float rgb[3];
+      tables.Color(s, rgb);
+      rgbTab->SetTypedTuple(i, rgb);
+    }
+    fd->AddArray(opTab);
+    fd->AddArray(rgbTab);
+    fd->AddArray(MakeField("GenerationTableRange", tableRange, 2));
+  }
+  output->SetFieldData(fd);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkProxyImageGenerator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CameraModel: " << this->CameraModel << "\n";
+  os << indent << "CameraPosition: " << this->CameraPosition[0] << " " << this->CameraPosition[1]
+     << " " << this->CameraPosition[2] << "\n";
+  os << indent << "CameraFocalPoint: " << this->CameraFocalPoint[0] << " "
+     << this->CameraFocalPoint[1] << " " << this->CameraFocalPoint[2] << "\n";
+  os << indent << "CameraViewUp: " << this->CameraViewUp[0] << " " << this->CameraViewUp[1] << " "
+     << this->CameraViewUp[2] << "\n";
+  os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
+  os << indent << "CameraParallelScale: " << this->CameraParallelScale << "\n";
+  os << indent << "DistortionStrength: " << this->DistortionStrength << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " " << this->ImageSize[1] << "\n";
+  os << indent << "IsoValues:";
+  for (double v : this->IsoValues)
+  {
+    os << " " << v;
+  }
+  os << "\n";
+  os << indent << "NumberOfIntervals: " << this->NumberOfIntervals << "\n";
+  os << indent << "IntervalRange: " << this->IntervalRange[0] << " " << this->IntervalRange[1]
+     << "\n";
+  os << indent << "IntervalSpacing: " << this->IntervalSpacing << "\n";
+  os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
+  os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
+  os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "GenerateDepth: " << this->GenerateDepth << "\n";
+  os << indent << "GenerateAttenuation: " << this->GenerateAttenuation << "\n";
+  os << indent << "GenerateReference: " << this->GenerateReference << "\n";
+  os << indent << "NumberOfNonFiniteVoxels: " << this->NumberOfNonFiniteVoxels << "\n";
+  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "TraversalSeconds: " << this->TraversalSeconds << "\n";
+}

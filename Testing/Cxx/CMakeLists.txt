@@ -1,0 +1,17 @@
+# Every Test*.cxx here is one ctest test. Tests named TestCore* link only the VTK-free maths;
+# the others also link the ProxyImages::Filters VTK module.
+file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.cxx")
+foreach (src IN LISTS test_sources)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ProxyImagesCore)
+  if (NOT name MATCHES "^TestCore")
+    target_link_libraries(${name} PRIVATE ProxyImages::Filters VTK::CommonCore VTK::CommonDataModel
+      VTK::CommonExecutionModel VTK::RenderingCore)
+  endif ()
+  add_test(NAME cxx.${name} COMMAND ${name})
+  set_tests_properties(cxx.${name} PROPERTIES
+    ENVIRONMENT "PROXYIMAGES_DATA=${PROXYIMAGES_DATA_DIR};PROXYIMAGES_TEST_OUTPUT=${PROXYIMAGES_TEST_OUTPUT}"
+    TIMEOUT 600)
+endforeach ()

@@ -1,0 +1,22 @@
+# Every Test*.py here runs under pvpython in Xvfb (ParaView 5.11 is built for X). Files named
+# TestBatch*.py run under pvbatch, and TestMPI*.py under mpiexec -np 2 pvbatch.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+find_program(PVPYTHON pvpython REQUIRED)
+find_program(PVBATCH pvbatch REQUIRED)
+find_program(MPIEXEC_PROG mpiexec)
+set(xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+file(GLOB py_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.py")
+foreach (src IN LISTS py_tests)
+  get_filename_component(name "${src}" NAME_WE)
+  if (name MATCHES "^TestMPI")
+    set(cmd ${xvfb} ${MPIEXEC_PROG} --allow-run-as-root --oversubscribe -np 2 ${PVBATCH} --force-offscreen-rendering "${src}")
+  elseif (name MATCHES "^TestBatch")
+    set(cmd ${xvfb} ${PVBATCH} "${src}")
+  else ()
+    set(cmd ${xvfb} ${PVPYTHON} --force-offscreen-rendering "${src}")
+  endif ()
+  add_test(NAME py.${name} COMMAND ${cmd})
+  set_tests_properties(py.${name} PROPERTIES
+    ENVIRONMENT "PROXYIMAGES_PLUGIN=${PROXYIMAGES_PLUGIN_FILE};PROXYIMAGES_DATA=${PROXYIMAGES_DATA_DIR};PROXYIMAGES_TEST_OUTPUT=${PROXYIMAGES_TEST_OUTPUT};PROXYIMAGES_SOURCE=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    TIMEOUT 900)
+endforeach ()
