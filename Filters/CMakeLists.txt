@@ -1,4 +1,5 @@
 set(classes
+  vtkProxyAnalyticVolume
   vtkProxyImageGenerator)
 
 vtk_module_add_module(ProxyImages::Filters
