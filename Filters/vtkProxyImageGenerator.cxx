@@ -3,6 +3,7 @@
 #include "IntervalBinning.h"
 #include "ProxyCamera.h"
 #include "ProxyCompositing.h"
+#include "MacroCellGrid.h"
 #include "RayIntegrator.h"
 #include "TransferTables.h"
 
@@ -20,6 +21,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSMP.h" // for VTK_SMP_ENABLE_STDTHREAD
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -27,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <new>
 #include <sstream>
@@ -41,6 +44,24 @@ using namespace proxyimages;
 
 /// Size of the tabulated transfer functions.
 constexpr int TableSize = 4096;
+
+/// The vtkSMPTools backend of the traversal. Debian's ParaView 5.11 builds VTK with Sequential
+/// as the default backend (STDThread is built too), so vtkSMPTools::For would use one core.
+/// Unless the user chose a backend with VTK_SMP_BACKEND_IN_USE, or the default is already
+/// parallel, the traversal runs on STDThread.
+std::string TraversalBackend()
+{
+  const std::string current = vtkSMPTools::GetBackend();
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+#if VTK_SMP_ENABLE_STDTHREAD
+  if (current == "Sequential" && !(chosen && *chosen))
+  {
+    return "STDThread";
+  }
+#endif
+  (void)chosen;
+  return current;
+}
 
 /// Copies any numeric array (one component) into floats and counts non-finite values.
 template <typename T>
@@ -606,6 +627,13 @@ int vtkProxyImageGenerator::RequestData(
   settings.ComputeAttenuation = wantAtt;
   settings.ComputeReference = wantRef;
   settings.ComputeDepth = nIso > 0;
+  // Min/max blocks for exact empty-space skipping (none when there are non-finite voxels).
+  MacroCellGrid emptySpace;
+  if (emptySpace.Build(grid))
+  {
+    emptySpace.ClassifyOpacity(tables);
+    settings.EmptySpace = &emptySpace;
+  }
 
   float* depthPtr = depthArr ? depthArr->GetPointer(0) : nullptr;
   float* distPtr = distArr ? distArr->GetPointer(0) : nullptr;
@@ -673,16 +701,19 @@ int vtkProxyImageGenerator::RequestData(
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   const int chunks = std::min(H, 40);
+  const std::string backend = TraversalBackend();
   long long totalSamples = 0;
   for (int c = 0; c < chunks; ++c)
   {
     const vtkIdType r0 = static_cast<vtkIdType>(H) * c / chunks;
     const vtkIdType r1 = static_cast<vtkIdType>(H) * (c + 1) / chunks;
     std::vector<long long> perRow(r1 - r0, 0);
-    vtkSMPTools::For(r0, r1, [&](vtkIdType b, vtkIdType e) {
-      long long s = 0;
-      traceRows(b, e, s);
-      perRow[b - r0] = s;
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(backend), [&]() {
+      vtkSMPTools::For(r0, r1, [&](vtkIdType b, vtkIdType e) {
+        long long s = 0;
+        traceRows(b, e, s);
+        perRow[b - r0] = s;
+      });
     });
     for (long long s : perRow)
     {

@@ -4,7 +4,8 @@ add_library(ProxyImagesCore STATIC
   IntervalBinning.cxx
   ProxyCompositing.cxx
   TransferTables.cxx
-  RayIntegrator.cxx)
+  RayIntegrator.cxx
+  MacroCellGrid.cxx)
 target_include_directories(ProxyImagesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 if (TARGET glm::glm)
   target_link_libraries(ProxyImagesCore PUBLIC glm::glm)

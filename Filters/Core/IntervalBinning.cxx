@@ -59,6 +59,7 @@ IntervalBinning IntervalBinning::EqualCount(
   std::vector<double> hist(bins, 0.0);
   const double scale = bins / (hi - lo);
   double total = 0.0;
+  double vmin = hi, vmax = lo;
   for (std::size_t i = 0; i < n; ++i)
   {
     const double v = values[i];
@@ -66,13 +67,16 @@ IntervalBinning IntervalBinning::EqualCount(
     {
       continue;
     }
+    vmin = std::min(vmin, v);
+    vmax = std::max(vmax, v);
     int k = static_cast<int>((v - lo) * scale);
     k = std::min(std::max(k, 0), bins - 1);
     hist[k] += 1.0;
     total += 1.0;
   }
-  if (total <= 0.0)
+  if (total <= 0.0 || !(vmax > vmin))
   {
+    // No values, or all equal (a constant volume): nothing to separate.
     return Uniform(lo, hi, count);
   }
   std::vector<double> edges(count + 1);

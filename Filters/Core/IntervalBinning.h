@@ -45,8 +45,21 @@ public:
       {
         return 0;
       }
-      const int k = static_cast<int>(x);
-      return k >= L ? L - 1 : k;
+      if (x >= L)
+      {
+        return L - 1; // also keeps huge values from overflowing the int conversion
+      }
+      int k = static_cast<int>(x);
+      // The product can round across an edge: agree with the stored edges exactly.
+      if (k < L - 1 && value >= this->Edges_[k + 1])
+      {
+        ++k;
+      }
+      else if (k > 0 && value < this->Edges_[k])
+      {
+        --k;
+      }
+      return k;
     }
     return this->BinSearch(value);
   }

@@ -1,5 +1,7 @@
 #include "RayIntegrator.h"
 
+#include "MacroCellGrid.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -181,7 +183,39 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
   int remainingIso = nIso;
   bool havePrev = false;
   double prevT = 0.0, prevV = 0.0;
-  long long samples = 0, skipped = 0;
+  long long samples = 0, skipped = 0, emptySkipped = 0;
+  double noRunBefore = -std::numeric_limits<double>::infinity();
+  bool leftToNext = false; // the samples behind belong to the piece behind
+
+  // Depth also looks at the field on the volume's entry and exit faces (when this call owns
+  // them), so that a crossing within half a sample of a face is not missed (thin volumes).
+  auto findCrossings = [&](double tb, double vb) {
+    for (int l = 0; l < nIso; ++l)
+    {
+      if (out.Depth[l] >= 0.0)
+      {
+        continue;
+      }
+      const double iso = s.IsoValues[l];
+      const double fa = prevV - iso;
+      const double fb = vb - iso;
+      if ((fa < 0.0) != (fb < 0.0))
+      {
+        out.Depth[l] = RefineCrossing(grid, o, d, iso, prevT, fa, tb, fb);
+        --remainingIso;
+      }
+    }
+  };
+  if (remainingIso > 0 && own0 <= t0)
+  {
+    float v0;
+    if (ValueAt(grid, o, d, t0, v0))
+    {
+      havePrev = true;
+      prevT = t0;
+      prevV = v0;
+    }
+  }
 
   const long long nBegin = static_cast<long long>(std::floor(std::max(t0, own0) / ds));
   const long long nEnd = static_cast<long long>(std::ceil(t1 / ds));
@@ -201,6 +235,7 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
     const bool owned = tm < own1;
     if (!owned && (remainingIso == 0 || !havePrev))
     {
+      leftToNext = true;
       break;
     }
     float v;
@@ -209,6 +244,7 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
       ++skipped;
       if (!owned)
       {
+        leftToNext = true;
         break;
       }
       continue;
@@ -216,24 +252,11 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
     // Depth layers: crossing between the previous sample and this one.
     if (remainingIso > 0 && havePrev)
     {
-      for (int l = 0; l < nIso; ++l)
-      {
-        if (out.Depth[l] >= 0.0)
-        {
-          continue;
-        }
-        const double iso = s.IsoValues[l];
-        const double fa = prevV - iso;
-        const double fb = v - iso;
-        if ((fa < 0.0) != (fb < 0.0))
-        {
-          out.Depth[l] = RefineCrossing(grid, o, d, iso, prevT, fa, tm, fb);
-          --remainingIso;
-        }
-      }
+      findCrossings(tm, v);
     }
     if (!owned)
     {
+      leftToNext = true;
       break; // this sample only closed a crossing of the piece in front
     }
     havePrev = true;
@@ -273,12 +296,46 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
     {
       break;
     }
+    // Empty space (MacroCellGrid.h): jump over samples that would add nothing and cross no
+    // isovalue still to find. The last sample of the run is taken as usual, so the proxies are
+    // identical; the jumped samples still count in Samples.
+    if (s.EmptySpace && n + 2 < nEnd && tm >= noRunBefore)
+    {
+      double tExit;
+      if (!s.EmptySpace->EmptyRunExit(
+            o, d, tm, s.IsoValues.data(), out.Depth.data(), nIso, needColor && T > 0.0, tExit))
+      {
+        noRunBefore = tExit; // the rest of this sample's cell is not empty
+      }
+      else
+      {
+        const double last = std::min(
+          std::floor(std::min(tExit, own1) / ds - 0.5 - 1e-3), static_cast<double>(nEnd - 2));
+        const long long m = static_cast<long long>(last);
+        if (m > n + 1)
+        {
+          samples += m - n - 1;
+          emptySkipped += m - n - 1;
+          n = m - 1;
+        }
+      }
+    }
+  }
+  if (remainingIso > 0 && havePrev && !leftToNext && prevT < t1)
+  {
+    // Between the last sample and the exit face, for the piece that owns the last sample.
+    float v1;
+    if (ValueAt(grid, o, d, t1, v1))
+    {
+      findCrossings(t1, v1);
+    }
   }
   out.Opacity = needColor ? 1.0 - T : 0.0;
   if (stats)
   {
     stats->Samples += samples;
     stats->SkippedSamples += skipped;
+    stats->EmptySpaceSamples += emptySkipped;
   }
 }
 

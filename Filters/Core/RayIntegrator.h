@@ -14,6 +14,9 @@
  * Depth. The first sign change of (value - iso) between consecutive samples is refined with
  * the Illinois variant of regula falsi on the trilinear field, so depth is sub-sample accurate.
  * A crossing between the last sample a piece owns and the next one belongs to that piece.
+ * The field on the volume's entry and exit faces also counts (for the pieces that own the
+ * entry and the last sample), so a crossing within half a sample of a face is found too
+ * (one-cell-thick volumes).
  *
  * Non-finite voxels (NaN, Inf) are left out of the trilinear stencil and the remaining weights
  * renormalised; a sample with no finite corner is skipped.
@@ -32,6 +35,8 @@
 
 namespace proxyimages
 {
+
+class MacroCellGrid;
 
 /// A scalar volume on a regular grid, values as float, x fastest.
 struct VolumeGrid
@@ -100,6 +105,8 @@ struct IntegrationSettings
   bool ComputeDepth = true;
   /// Stop once transmittance falls below this and every depth layer is found.
   double TerminationTransmittance = 1e-6;
+  /// Optional min/max blocks of the volume for exact empty-space skipping (null: none).
+  const MacroCellGrid* EmptySpace = nullptr;
 };
 
 /// Statistics of one traversal, for profiling and tests.
@@ -107,6 +114,8 @@ struct RayStatistics
 {
   long long Samples = 0;
   long long SkippedSamples = 0;
+  /// Of Samples, those jumped over as empty space without being evaluated.
+  long long EmptySpaceSamples = 0;
 };
 
 class RayIntegrator

@@ -32,6 +32,33 @@ void TransferTables::Set(double lo, double hi, const std::vector<float>& opacity
     }
   }
   this->Scale = (hi > lo) ? (n - 1) / (hi - lo) : 0.0;
+  this->NonZero_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const bool visible = this->Opacity_[i] != 0.0f || this->Alpha_[i] != 0.0f;
+    this->NonZero_[i + 1] = this->NonZero_[i] + (visible ? 1 : 0);
+  }
+}
+
+bool TransferTables::IsTransparent(double lo, double hi) const
+{
+  if (!(lo <= hi))
+  {
+    return false;
+  }
+  // Lerp touches entries floor(x) and floor(x) + 1 (clamped); one more on each side for rounding.
+  const int last = static_cast<int>(this->Opacity_.size()) - 1;
+  auto index = [&](double s) {
+    const double x = (s - this->Lo_) * this->Scale;
+    if (!(x > 0.0))
+    {
+      return 0;
+    }
+    return x >= last ? last : static_cast<int>(x);
+  };
+  const int i0 = std::max(0, index(lo) - 1);
+  const int i1 = std::min(last, index(hi) + 2);
+  return this->NonZero_[i1 + 1] - this->NonZero_[i0] == 0;
 }
 
 double TransferTables::Alpha(double s, double length) const

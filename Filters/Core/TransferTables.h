@@ -36,6 +36,11 @@ public:
   /// RGB at a scalar value.
   void Color(double s, float rgb[3]) const;
 
+  /// True when every scalar in [lo, hi] gets exactly zero opacity (and alpha): no table entry
+  /// that the interpolation of such a value could touch is non-zero. Conservative (it may say
+  /// false for a transparent range, never true for a visible one). Used to skip empty space.
+  bool IsTransparent(double lo, double hi) const;
+
 private:
   float Lerp(const float* table, double s) const
   {
@@ -57,6 +62,8 @@ private:
   double Lo_ = 0.0, Hi_ = 1.0, Scale = 1.0;
   double UnitDistance = 1.0, SampleDistance = 1.0;
   std::vector<float> Opacity_, Alpha_, Rgb_;
+  /// NonZero_[i] = number of entries before i whose opacity or alpha is non-zero.
+  std::vector<int> NonZero_;
 };
 
 } // namespace proxyimages

@@ -47,21 +47,21 @@ import paraview.simple as pvs
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.abspath(os.path.join(HERE, "..", ".."))
 
-# Semi-transparent map that shows the inner structure of the T1 template (values 0..255): air and
-# noise transparent, skin and CSF faint, grey matter light, white matter denser. Opacity per unit
-# distance (1 mm).
+# Semi-transparent map that shows the inner structure of the (skull-stripped) T1 template, values
+# 0..255: background and CSF transparent, grey matter (about 130..170) faint, white matter (about
+# 200..255) denser, so the white-matter core shows through the cortex. Opacity per unit distance (1 mm).
 OPACITY_POINTS = [0.0, 0.0, 0.5, 0.0,
-                  35.0, 0.0, 0.5, 0.0,
-                  60.0, 0.02, 0.5, 0.0,
-                  100.0, 0.03, 0.5, 0.0,
-                  140.0, 0.12, 0.5, 0.0,
-                  255.0, 0.35, 0.5, 0.0]
+                  90.0, 0.0, 0.5, 0.0,
+                  130.0, 0.004, 0.5, 0.0,
+                  170.0, 0.008, 0.5, 0.0,
+                  200.0, 0.04, 0.5, 0.0,
+                  255.0, 0.12, 0.5, 0.0]
 COLOR_POINTS = [0.0, 0.0, 0.0, 0.0,
-                60.0, 0.75, 0.35, 0.25,
-                100.0, 0.9, 0.6, 0.45,
-                150.0, 1.0, 0.9, 0.8,
-                255.0, 1.0, 1.0, 1.0]
-ISOVALUE = 45.0  # the skin / skull boundary
+                90.0, 0.55, 0.15, 0.10,
+                150.0, 0.95, 0.55, 0.30,
+                200.0, 0.85, 0.85, 0.75,
+                255.0, 0.70, 0.85, 1.00]
+ISOVALUE = 100.0  # the brain's outer surface (the template is skull-stripped)
 UNIT_DISTANCE = 1.0
 NUMBER_OF_INTERVALS = 16
 
@@ -149,13 +149,29 @@ def set_maps(name):
     return lut, pwf
 
 
+def head_bounds(reader, threshold=35.0):
+    """World bounds of the voxels above `threshold` (the head inside the 197 x 233 x 189 grid)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    img = reader.GetClientSideObject().GetOutputDataObject(0)
+    nx, ny, nz = img.GetDimensions()
+    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    idx = np.argwhere(a > threshold)
+    lo, hi = idx.min(axis=0)[::-1], idx.max(axis=0)[::-1]
+    o, sp = img.GetOrigin(), img.GetSpacing()
+    b = []
+    for ax in range(3):
+        b += sorted([o[ax] + sp[ax] * lo[ax], o[ax] + sp[ax] * hi[ax]])
+    return b
+
+
 def frame_camera(bounds):
     """A perspective three-quarter view from the front-left, slightly above, that frames the head."""
     import math
     c = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])]
     radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
     angle = 30.0
-    dist = radius / math.sin(math.radians(angle / 2)) * 0.92
+    dist = radius / math.sin(math.radians(angle / 2)) * 0.8
     # MNI: +x right, +y anterior, +z superior. Look from anterior-left-above.
     d = [-0.55, 0.75, 0.35]
     n = math.sqrt(sum(v * v for v in d))
@@ -169,10 +185,14 @@ def time_generation(gen, runs):
     times = []
     gen.UpdatePipeline()  # warm-up (also checks it runs)
     for _ in range(runs):
-        obj.Modified()
+        stamp = obj.GetOutputDataObject(0).GetMTime()
+        obj.Modified()  # the VTK filter must re-execute ...
+        gen.MarkModified(gen)  # ... and the proxy must not skip the update
         t = time.perf_counter()
         gen.UpdatePipeline()
         times.append(time.perf_counter() - t)
+        if obj.GetOutputDataObject(0).GetMTime() == stamp:
+            raise RuntimeError("the generator did not re-execute; timing would be meaningless")
     return statistics.median(times), times
 
 
@@ -245,7 +265,7 @@ def main():
     reader = OpenDataFile(args.data)
     reader.UpdatePipeline()
     array = reader.PointData.keys()[0]
-    bounds = reader.GetDataInformation().GetBounds()
+    bounds = head_bounds(reader)
     lut, pwf = set_maps(array)
     cam = frame_camera(bounds)
     print("# Proxy Images generator benchmark")

@@ -1,0 +1,46 @@
+"""The README's main job (scripts/demo.py) runs and writes what it promises: the proxy data set
+and PNG views of depth, attenuation, opacity and reference, each a real non-blank image."""
+import os
+import runpy
+import sys
+
+out = os.path.join(os.environ["PROXYIMAGES_TEST_OUTPUT"], "demo")
+os.environ["PROXYIMAGES_DEMO_OUT"] = out
+source = os.environ["PROXYIMAGES_SOURCE"]
+runpy.run_path(os.path.join(source, "scripts", "demo.py"), run_name="__main__")
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+failures = []
+for name in ["depth_0.png", "depth_1.png", "attenuation.png", "opacity.png", "reference.png"]:
+    path = os.path.join(out, name)
+    if not os.path.isfile(path):
+        failures.append("missing " + path)
+        continue
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    px = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())
+    lit = (px.reshape(px.shape[0], -1).max(axis=1) > 10).mean()
+    print("%s: %s, %.1f%% of pixels lit" % (name, r.GetOutput().GetDimensions(), 100 * lit))
+    if not (0.05 < lit < 0.95):
+        failures.append("%s looks blank or full (%.3f lit)" % (name, lit))
+
+reader = vtkXMLImageDataReader()
+reader.SetFileName(os.path.join(out, "nested_shells_proxies.vti"))
+reader.Update()
+img = reader.GetOutput()
+names = [img.GetPointData().GetArrayName(i) for i in range(img.GetPointData().GetNumberOfArrays())]
+print("written proxy arrays:", names, "field data:", img.GetFieldData().GetNumberOfArrays())
+for required in ["Depth", "Attenuation", "Opacity", "Reference"]:
+    if required not in names:
+        failures.append("written data set lacks " + required)
+if img.GetFieldData().GetArray("IntervalEdges") is None:
+    failures.append("written data set lacks its field data")
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("TestDemoMainJob: passed")
