@@ -118,8 +118,16 @@ def machine_info():
         info["commit"] = "unknown"
     try:
         from vtkmodules.vtkCommonCore import vtkSMPTools
-        info["smp"] = "%s (%d threads)" % (vtkSMPTools.GetBackend(),
-                                           vtkSMPTools.GetEstimatedNumberOfThreads())
+        default = vtkSMPTools.GetBackend()
+        # The generator's traversal switches VTK's Sequential default to STDThread unless
+        # VTK_SMP_BACKEND_IN_USE is set (vtkProxyImageGenerator.cxx, TraversalBackend).
+        used = default
+        if default == "Sequential" and not os.environ.get("VTK_SMP_BACKEND_IN_USE"):
+            if vtkSMPTools.SetBackend("STDThread"):
+                used = "STDThread"
+        threads = vtkSMPTools.GetEstimatedNumberOfThreads()
+        vtkSMPTools.SetBackend(default)
+        info["smp"] = "%s, %d threads (VTK default %s)" % (used, threads, default)
     except Exception:  # pragma: no cover
         info["smp"] = "unknown"
     info["smp_env"] = os.environ.get("VTK_SMP_BACKEND_IN_USE", "(unset)")
@@ -316,7 +324,7 @@ def main():
         r = target[0]
         verdict = "\nTarget (all proxies at 512 x 512 <= 3 x one VR frame): %s, ratio %.2f.\n" % (
             "met" if r["ratio"] <= 3.0 else "missed", r["ratio"])
-    meta = ("Machine: %d cores, %s; SMP backend %s (VTK_SMP_BACKEND_IN_USE=%s). Date: %s. Commit: %s.\n"
+    meta = ("Machine: %d cores, %s; generator SMP backend %s, VTK_SMP_BACKEND_IN_USE=%s. Date: %s. Commit: %s.\n"
             "MNI152 2009a T1 (197 x 233 x 189, uint8), perspective view framing the head, one isovalue "
             "(%g), %d uniform intervals, default sample distance (0.5 voxel). Generation: median wall "
             "time of UpdatePipeline; VR: median of %d StillRender frames (shading off, llvmpipe).\n" % (

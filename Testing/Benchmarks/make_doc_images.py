@@ -6,7 +6,8 @@ kind of the MNI152 T1 template, 256 x 256 PNGs in Documentation/images/.
         --data build/data/mni_icbm152_t1_tal_nlin_sym_09a_converted.nii [--out Documentation/images]
 
 Same volume, maps, isovalue and perspective camera as bench_generator.py. Writes
-  generator-depth.png        Depth of isovalue 100 (the brain surface): near white, far dark grey,
+  generator-depth.png        Depth of isovalue 100 (the brain surface): near white, far dark grey
+                             (1st to 99th percentile of the hits),
                              misses black
   generator-distortion.png   Distortion (pixels) of the same isovalue, volume distortion camera
                              with DistortionStrength 0.5; misses black
@@ -61,8 +62,8 @@ def depth_ramp(depth):
     hit = depth >= 0
     out = np.zeros(depth.shape + (3,))
     if hit.any():
-        lo, hi = depth[hit].min(), depth[hit].max()
-        g = 1.0 - 0.8 * (depth - lo) / max(hi - lo, 1e-12)
+        lo, hi = np.percentile(depth[hit], [1, 99])  # stretch over the bulk of the hits
+        g = 1.0 - 0.8 * np.clip((depth - lo) / max(hi - lo, 1e-12), 0.0, 1.0)
         out[hit] = g[hit][:, None]
     return out
 
@@ -90,15 +91,14 @@ def main():
     os.makedirs(args.out, exist_ok=True)
 
     bench.load_nifti_plugin()
-    ns = {}
-    LoadPlugin(args.plugin, remote=False, ns=ns)
+    LoadPlugin(args.plugin, remote=False, ns=globals())
     reader = OpenDataFile(os.path.abspath(args.data))
     reader.UpdatePipeline()
     name = reader.PointData.keys()[0]
     lut, pwf = bench.set_maps(name)
     cam = bench.frame_camera(bench.head_bounds(reader))
 
-    gen = ns["ProxyImages"](Input=reader)
+    gen = globals()["ProxyImages"](Input=reader)
     gen.Scalars = ["POINTS", name]
     for k, v in cam.items():
         setattr(gen, k, v)
