@@ -40,3 +40,9 @@ if (BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
 endif ()
+
+# libFuzzer target of the bundle reader (clang only; scripts/fuzz-reader.sh), never in ctest.
+option(PROXYIMAGES_FUZZ "Build the bundle reader's libFuzzer target" OFF)
+if (PROXYIMAGES_FUZZ)
+  add_subdirectory(Testing/Fuzz)
+endif ()

@@ -1,5 +1,8 @@
 paraview_add_plugin(ProxyImages
   VERSION "${PROJECT_VERSION}"
-  MODULES ProxyImages::Filters
+  MODULES ProxyImages::Filters ProxyImages::IO ProxyImages::Representations
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
-  SERVER_MANAGER_XML ProxyImagesFilters.xml ProxyImagesSources.xml)
+    "${CMAKE_CURRENT_SOURCE_DIR}/../IO/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Representations/vtk.module"
+  SERVER_MANAGER_XML ProxyImagesFilters.xml ProxyImagesSources.xml ProxyImagesIO.xml
+    ProxyImagesRepresentations.xml)

@@ -1,4 +1,4 @@
-"""PNG views of proxy image data sets (numpy + VTK's PNG writer), for the demo and the docs.
+"""PNG views of proxy image data sets (numpy + OpenImageIO), for the demo and the docs.
 
 Every function takes numpy arrays laid out as the proxy contract says: pixel (i, j) is column i
 from the left and row j from the bottom, so arrays are reshaped to (H, W, C) with row 0 at the
@@ -76,19 +76,41 @@ def attenuation_panel(attenuation, columns=4, gap=2):
 
 
 def write_png(path, rgb):
-    """Writes an (H, W, 3) float image in [0, 1] (row 0 at the bottom) as PNG."""
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    data = to_uint8(rgb)
-    h, w, _ = data.shape
-    img = vtkImageData()
-    img.SetDimensions(w, h, 1)
-    arr = numpy_to_vtk(data.reshape(-1, 3), deep=True)
-    arr.SetName("PNG")
-    img.GetPointData().SetScalars(arr)
-    writer = vtkPNGWriter()
-    writer.SetFileName(str(path))
-    writer.SetInputData(img)
-    writer.Write()
+    """Writes an (H, W, 3) float image in [0, 1] (row 0 at the bottom) as an 8-bit PNG, through
+    OpenImageIO (any extension OpenImageIO knows works: .png, .tif, .exr ...)."""
+    import OpenImageIO as oiio
+    data = np.ascontiguousarray(to_uint8(rgb)[::-1])  # image files store the top row first
+    h, w, c = data.shape
+    buf = oiio.ImageBuf(oiio.ImageSpec(w, h, c, "uint8"))
+    buf.set_pixels(oiio.ROI(), data)
+    if not buf.write(str(path)):
+        raise RuntimeError("OpenImageIO could not write %s: %s" % (path, buf.geterror()))
     return path
+
+
+def read_image(path):
+    """Reads an ordinary image file through OpenImageIO as float (H, W, C) in [0, 1] for 8-bit
+    files, row 0 at the bottom (the proxy layout)."""
+    import OpenImageIO as oiio
+    buf = oiio.ImageBuf(str(path))
+    pixels = buf.get_pixels(oiio.FLOAT)
+    if pixels is None or buf.has_error:
+        raise RuntimeError("OpenImageIO could not read %s: %s" % (path, buf.geterror()))
+    return np.asarray(pixels, dtype=np.float64)[::-1].copy()
+
+
+def compare_images(a, b):
+    """OpenImageIO's ImageBufAlgo.compare of two (H, W, C) float arrays on a [0, 1] scale.
+    Returns a dict with psnr (dB), rms, mean and max error."""
+    import OpenImageIO as oiio
+    bufs = []
+    for x in (a, b):
+        x = np.ascontiguousarray(np.asarray(x, dtype=np.float32))
+        if x.ndim == 2:
+            x = x[..., None]
+        buf = oiio.ImageBuf(oiio.ImageSpec(x.shape[1], x.shape[0], x.shape[2], "float"))
+        buf.set_pixels(oiio.ROI(), x)
+        bufs.append(buf)
+    r = oiio.ImageBufAlgo.compare(bufs[0], bufs[1], 1.0, 1.0)
+    return {"psnr": float(r.PSNR), "rms": float(r.rms_error), "mean": float(r.meanerror),
+            "max": float(r.maxerror)}

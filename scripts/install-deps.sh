@@ -15,10 +15,14 @@ PACKAGES=(
   libutfcpp-dev python3-mpi4py python3-numpy libboost-dev libxt-dev libgl-dev
   # maths, images, headless GL
   libglm-dev libopenexr-dev libopenimageio-dev libegl-dev
+  # EXR bundle tools (exrheader, oiiotool) and OpenImageIO for pvpython (PNG views, metrics)
+  openexr openimageio-tools python3-openimageio
   # running GL tests without a display
   xvfb xauth libgl1-mesa-dri
   # data download (pip) and unpacking
   python3-pip unzip ca-certificates
+  # plots and colour maps in benchmarks and documentation pictures
+  python3-matplotlib
 )
 
 missing=()

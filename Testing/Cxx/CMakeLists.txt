@@ -10,12 +10,10 @@ foreach (src IN LISTS test_sources)
     target_link_libraries(${name} PRIVATE ProxyImages::Filters VTK::CommonCore VTK::CommonDataModel
       VTK::CommonExecutionModel VTK::RenderingCore)
   endif ()
-  # TestBundle*: the EXR bundle reader/writer; OpenEXR and OpenImageIO to craft and check files.
+  # TestBundle*: the EXR bundle reader/writer, with OpenEXR to craft damaged files.
   if (name MATCHES "^TestBundle" AND TARGET ProxyImages::IO)
     find_package(OpenEXR 3.1 REQUIRED CONFIG)
-    find_package(OpenImageIO REQUIRED CONFIG)
-    target_link_libraries(${name} PRIVATE ProxyImages::IO VTK::IOCore OpenEXR::OpenEXR
-      OpenImageIO::OpenImageIO)
+    target_link_libraries(${name} PRIVATE ProxyImages::IO VTK::IOCore OpenEXR::OpenEXR)
   endif ()
   add_test(NAME cxx.${name} COMMAND ${name})
   set_tests_properties(cxx.${name} PROPERTIES

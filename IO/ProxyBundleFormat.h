@@ -1,0 +1,125 @@
+/**
+ * @brief   The proxy image bundle format (*.pxi.exr), shared by the writer and the reader.
+ *
+ * A bundle is one multi-part OpenEXR file. Each point-data array of the proxy image data set is
+ * one scanline part, in the data set's array order:
+ *
+ * | array         | part name     | channels                                   |
+ * |---------------|---------------|--------------------------------------------|
+ * | `Depth`       | `depth`       | `depth.00` .. (one per isovalue)           |
+ * | `Distortion`  | `distortion`  | `distortion.00` ..                         |
+ * | `Attenuation` | `attenuation` | `attenuation.00` .. `attenuation.<L-1>`    |
+ * | `Opacity`     | `opacity`     | `opacity.A`                                |
+ * | `Reference`   | `reference`   | `reference.R`, `.G`, `.B`, `.A`            |
+ * | any other `X` | `X`           | `X.00` ..                                  |
+ *
+ * Every part carries `pxi.version` (int), `pxi.array` (the VTK array name), `pxi.components`
+ * (int) and `pxi.scale` (double, a power of two: stored value = value * scale; 1 unless Half
+ * would overflow 65504). The first part also carries the data set: `pxi.arrays` (the point
+ * arrays in order), `pxi.activeScalars`, `pxi.origin`, `pxi.spacing`, `pxi.precision`,
+ * `pxi.fields` (the field-data arrays in order) and one typed attribute `pxi.field.<Name>` per
+ * field-data array, with `pxi.fieldComponents.<Name>` when it has more than one component and
+ * `pxi.fieldType.<Name>` (the VTK type id) for numeric types other than double, float and int.
+ *
+ * Internal to ProxyImages::IO: this header includes OpenEXR and is not installed.
+ */
+#ifndef ProxyBundleFormat_h
+#define ProxyBundleFormat_h
+
+#include <ImfAttribute.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkAbstractArray;
+class vtkFieldData;
+
+namespace proxyimages
+{
+namespace bundle
+{
+/// The format version this code writes, and the newest it reads.
+constexpr int FormatVersion = 1;
+/// Largest finite half value: Half channels are scaled so that no value exceeds it.
+constexpr double HalfMax = 65504.0;
+/// Limits that the reader enforces before it allocates anything.
+constexpr int MaxImageSize = 16384;
+constexpr int MaxComponents = 4096;
+constexpr int MaxParts = 256;
+
+/// A vector of doubles as an EXR attribute of type `pxiDoubleVector` (little-endian IEEE doubles).
+struct DoubleList
+{
+  std::vector<double> Values;
+};
+/// A vector of 32-bit ints as an EXR attribute of type `pxiIntVector`.
+struct IntList
+{
+  std::vector<int> Values;
+};
+
+/// Registers the two attribute types with OpenEXR (once per process; thread safe).
+void RegisterAttributeTypes();
+
+/// The part name of a point array ("Depth" -> "depth", ...; other arrays keep their name).
+std::string PartName(const std::string& arrayName);
+/// The channel names of a part, in component order.
+std::vector<std::string> ChannelNames(
+  const std::string& partName, const std::string& arrayName, int components);
+
+/// The power of two s such that max|v| * s <= HalfMax (1 when max|v| <= HalfMax already).
+double HalfScale(double maxAbs);
+
+/**
+ * Adds one field-data array to an EXR header as typed attributes. Returns false (with a message
+ * in `error`) for arrays that cannot be stored; `warning` is set when the array is stored but
+ * will read back with another type.
+ */
+bool WriteFieldArray(
+  vtkAbstractArray* array, Imf::Header& header, std::string& warning, std::string& error);
+
+/**
+ * Rebuilds the field data listed in `pxi.fields` from the header. Returns false with a message
+ * when an entry is missing or malformed; `fd` is then left unchanged.
+ */
+bool ReadFieldData(const Imf::Header& header, vtkFieldData* fd, std::string& error);
+
+/// An OpenEXR input stream over a memory buffer that it does not own.
+class MemoryIStream : public Imf::IStream
+{
+public:
+  MemoryIStream(const char* data, std::size_t size);
+  bool read(char c[], int n) override;
+  uint64_t tellg() override;
+  void seekg(uint64_t pos) override;
+
+private:
+  const char* Data;
+  std::size_t Size;
+  std::size_t Pos = 0;
+};
+}
+}
+
+// Explicit specializations of the two attribute types (defined in ProxyBundleFormat.cxx).
+OPENEXR_IMF_INTERNAL_NAMESPACE_HEADER_ENTER
+template <>
+const char* TypedAttribute<proxyimages::bundle::DoubleList>::staticTypeName();
+template <>
+void TypedAttribute<proxyimages::bundle::DoubleList>::writeValueTo(OStream& os, int version) const;
+template <>
+void TypedAttribute<proxyimages::bundle::DoubleList>::readValueFrom(
+  IStream& is, int size, int version);
+template <>
+const char* TypedAttribute<proxyimages::bundle::IntList>::staticTypeName();
+template <>
+void TypedAttribute<proxyimages::bundle::IntList>::writeValueTo(OStream& os, int version) const;
+template <>
+void TypedAttribute<proxyimages::bundle::IntList>::readValueFrom(
+  IStream& is, int size, int version);
+OPENEXR_IMF_INTERNAL_NAMESPACE_HEADER_EXIT
+
+#endif

@@ -1,0 +1,495 @@
+#include "vtkProxyImageBundleWriter.h"
+
+#include "ProxyBundleFormat.h"
+
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#ifdef _WIN32
+#include <windows.h>
+#endif
+
+#include <ImfChannelList.h>
+#include <ImfCompression.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIntAttribute.h>
+#include <ImfMultiPartInputFile.h>
+#include <ImfMultiPartOutputFile.h>
+#include <ImfOutputPart.h>
+#include <ImfPartType.h>
+#include <ImfStringAttribute.h>
+#include <ImfStringVectorAttribute.h>
+#include <ImfVecAttribute.h>
+
+#include <Iex.h>
+#include <half.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace bundle = proxyimages::bundle;
+
+namespace
+{
+/// An OpenEXR output stream over a C FILE that never throws: OpenEXR writes its chunk tables
+/// from destructors, where an exception would terminate the program. The first failure is
+/// recorded, later writes are dropped, and the writer checks Ok() before renaming anything.
+class CheckedOStream : public Imf::OStream
+{
+public:
+  explicit CheckedOStream(const std::string& path)
+    : Imf::OStream(path.c_str())
+  {
+    this->File = std::fopen(path.c_str(), "wb");
+    if (!this->File)
+    {
+      this->Fail("cannot create " + path);
+    }
+  }
+  ~CheckedOStream() override { this->Close(); }
+
+  void write(const char c[], int n) override
+  {
+    if (n > 0 && !this->Failed &&
+      std::fwrite(c, 1, static_cast<std::size_t>(n), this->File) != static_cast<std::size_t>(n))
+    {
+      this->Fail("write failed");
+    }
+    this->Pos += n > 0 ? static_cast<uint64_t>(n) : 0;
+  }
+  uint64_t tellp() override { return this->Pos; }
+  void seekp(uint64_t pos) override
+  {
+    if (!this->Failed && fseeko(this->File, static_cast<off_t>(pos), SEEK_SET) != 0)
+    {
+      this->Fail("seek failed");
+    }
+    this->Pos = pos;
+  }
+  /// Flushes and closes; returns false when anything failed since the stream was opened.
+  bool Close()
+  {
+    if (this->File)
+    {
+      if (std::fflush(this->File) != 0)
+      {
+        this->Fail("flush failed");
+      }
+      if (std::fclose(this->File) != 0)
+      {
+        this->Fail("close failed");
+      }
+      this->File = nullptr;
+    }
+    return !this->Failed;
+  }
+  bool Ok() const { return !this->Failed; }
+  const std::string& Error() const { return this->Message; }
+
+private:
+  void Fail(const std::string& what)
+  {
+    if (!this->Failed)
+    {
+      this->Message = what + ": " + std::strerror(errno);
+    }
+    this->Failed = true;
+  }
+  std::FILE* File = nullptr;
+  uint64_t Pos = 0;
+  bool Failed = false;
+  std::string Message;
+};
+
+Imf::Compression ToExr(int c)
+{
+  switch (c)
+  {
+    case vtkProxyImageBundleWriter::COMPRESSION_NONE:
+      return Imf::NO_COMPRESSION;
+    case vtkProxyImageBundleWriter::COMPRESSION_PIZ:
+      return Imf::PIZ_COMPRESSION;
+    case vtkProxyImageBundleWriter::COMPRESSION_DWAA:
+      return Imf::DWAA_COMPRESSION;
+    default:
+      return Imf::ZIP_COMPRESSION;
+  }
+}
+
+const char* CompressionName(int c)
+{
+  static const char* names[] = { "None", "ZIP", "PIZ", "DWAA" };
+  return (c >= 0 && c <= 3) ? names[c] : "?";
+}
+
+/// One part ready to write: its header and planar channel buffers (top row first).
+struct PartData
+{
+  std::string Array;
+  std::vector<std::string> Channels;
+  std::vector<std::vector<float>> Float;
+  std::vector<std::vector<Imath::half>> Half;
+  double Scale = 1.0;
+};
+
+/// Renames `from` over `to` in one step (POSIX rename is atomic within a file system).
+bool ReplaceFile(const std::string& from, const std::string& to)
+{
+#ifdef _WIN32
+  return MoveFileExA(from.c_str(), to.c_str(), MOVEFILE_REPLACE_EXISTING | MOVEFILE_WRITE_THROUGH) != 0;
+#else
+  return std::rename(from.c_str(), to.c_str()) == 0;
+#endif
+}
+
+void RemoveQuietly(const std::string& path)
+{
+  std::remove(path.c_str());
+}
+}
+
+vtkStandardNewMacro(vtkProxyImageBundleWriter);
+
+//------------------------------------------------------------------------------
+vtkProxyImageBundleWriter::vtkProxyImageBundleWriter()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkProxyImageBundleWriter::~vtkProxyImageBundleWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkProxyImageBundleWriter::GetInput()
+{
+  return vtkImageData::SafeDownCast(this->Superclass::GetInput());
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageBundleWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkProxyImageBundleWriter::WriteData()
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName: set the bundle to write (*.pxi.exr).");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+  const std::string target = this->FileName;
+  vtkImageData* image = this->GetInput();
+  if (!image)
+  {
+    vtkErrorMacro("The input is not a vtkImageData; nothing written to " << target);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] != 1 || dims[0] > bundle::MaxImageSize ||
+    dims[1] > bundle::MaxImageSize)
+  {
+    vtkErrorMacro("A proxy image data set is W x H x 1 with 1 <= W, H <= "
+      << bundle::MaxImageSize << "; the input is " << dims[0] << " x " << dims[1] << " x "
+      << dims[2] << ". Nothing written to " << target);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  const int W = dims[0], H = dims[1];
+  const vtkIdType npix = static_cast<vtkIdType>(W) * H;
+  vtkPointData* pd = image->GetPointData();
+  if (pd->GetNumberOfArrays() == 0)
+  {
+    vtkErrorMacro("The input has no point arrays: it is not a proxy image data set. Nothing "
+                  "written to "
+      << target);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  if (pd->GetNumberOfArrays() > bundle::MaxParts)
+  {
+    vtkErrorMacro("The input has " << pd->GetNumberOfArrays() << " point arrays; a bundle holds at most "
+                                   << bundle::MaxParts << ". Nothing written.");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  bundle::RegisterAttributeTypes();
+  const bool half = this->Precision == PRECISION_HALF;
+
+  // ---- Gather and check every array before anything touches the disk -------------------
+  std::vector<PartData> parts;
+  std::set<std::string> partNames;
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* abstract = pd->GetAbstractArray(a);
+    vtkDataArray* arr = vtkDataArray::SafeDownCast(abstract);
+    const char* name = abstract ? abstract->GetName() : nullptr;
+    if (!arr || !name || !*name)
+    {
+      vtkErrorMacro("Point array " << a << (name ? std::string(" '") + name + "'" : std::string())
+                                   << " is not a named numeric array; nothing written to "
+                                   << target);
+      this->SetErrorCode(vtkErrorCode::UnknownError);
+      return;
+    }
+    const int nc = arr->GetNumberOfComponents();
+    if (nc < 1 || nc > bundle::MaxComponents || arr->GetNumberOfTuples() != npix)
+    {
+      vtkErrorMacro("Point array '" << name << "' has " << arr->GetNumberOfTuples() << " tuples of "
+                                    << nc << " components; expected " << npix << " tuples of 1 to "
+                                    << bundle::MaxComponents << ". Nothing written.");
+      this->SetErrorCode(vtkErrorCode::UnknownError);
+      return;
+    }
+    PartData part;
+    part.Array = name;
+    const std::string partName = bundle::PartName(name);
+    if (!partNames.insert(partName).second)
+    {
+      vtkErrorMacro("Two point arrays map to the same part name '" << partName
+                                                                    << "'. Nothing written.");
+      this->SetErrorCode(vtkErrorCode::UnknownError);
+      return;
+    }
+    part.Channels = bundle::ChannelNames(partName, name, nc);
+    double maxAbs = 0.0;
+    for (vtkIdType p = 0; p < npix; ++p)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double v = arr->GetComponent(p, c);
+        if (!std::isfinite(v))
+        {
+          vtkErrorMacro("Point array '" << name << "' has a non-finite value (" << v
+                                        << ") at pixel (" << p % W << ", " << p / W
+                                        << "), component " << c
+                                        << "; a proxy bundle holds finite values only. Nothing "
+                                           "written to "
+                                        << target);
+          this->SetErrorCode(vtkErrorCode::UnknownError);
+          return;
+        }
+        maxAbs = std::max(maxAbs, std::fabs(v));
+      }
+    }
+    if (std::fabs(maxAbs) > 3.4e38)
+    {
+      vtkErrorMacro("Point array '" << name << "' has values beyond float range. Nothing written.");
+      this->SetErrorCode(vtkErrorCode::UnknownError);
+      return;
+    }
+    part.Scale = half ? bundle::HalfScale(maxAbs) : 1.0;
+    // Planar buffers, top row first (EXR scanline 0 is the top of the picture).
+    for (int c = 0; c < nc; ++c)
+    {
+      if (half)
+      {
+        part.Half.emplace_back(static_cast<std::size_t>(npix));
+      }
+      else
+      {
+        part.Float.emplace_back(static_cast<std::size_t>(npix));
+      }
+    }
+    for (int j = 0; j < H; ++j)
+    {
+      const vtkIdType src = static_cast<vtkIdType>(j) * W;
+      const std::size_t dst = static_cast<std::size_t>(H - 1 - j) * W;
+      for (int i = 0; i < W; ++i)
+      {
+        for (int c = 0; c < nc; ++c)
+        {
+          const double v = arr->GetComponent(src + i, c);
+          if (half)
+          {
+            part.Half[c][dst + i] = Imath::half(static_cast<float>(v * part.Scale));
+          }
+          else
+          {
+            part.Float[c][dst + i] = static_cast<float>(v);
+          }
+        }
+      }
+    }
+    parts.push_back(std::move(part));
+  }
+  this->UpdateProgress(0.2);
+
+  // ---- Headers ---------------------------------------------------------------------------
+  std::vector<Imf::Header> headers;
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    Imf::Header h(W, H);
+    h.setName(bundle::PartName(parts[p].Array));
+    h.setType(Imf::SCANLINEIMAGE);
+    h.compression() = ToExr(this->Compression);
+    for (const std::string& ch : parts[p].Channels)
+    {
+      h.channels().insert(ch, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
+    }
+    h.insert("pxi.version", Imf::IntAttribute(bundle::FormatVersion));
+    h.insert("pxi.array", Imf::StringAttribute(parts[p].Array));
+    h.insert("pxi.components", Imf::IntAttribute(static_cast<int>(parts[p].Channels.size())));
+    h.insert("pxi.scale", Imf::DoubleAttribute(parts[p].Scale));
+    headers.push_back(h);
+  }
+  {
+    Imf::Header& h0 = headers[0];
+    Imf::StringVector arrays;
+    for (const PartData& p : parts)
+    {
+      arrays.push_back(p.Array);
+    }
+    h0.insert("pxi.arrays", Imf::StringVectorAttribute(arrays));
+    vtkDataArray* active = pd->GetScalars();
+    h0.insert("pxi.activeScalars",
+      Imf::StringAttribute(active && active->GetName() ? active->GetName() : ""));
+    double origin[3], spacing[3];
+    image->GetOrigin(origin);
+    image->GetSpacing(spacing);
+    int extent[6];
+    image->GetExtent(extent);
+    for (int a = 0; a < 3; ++a)
+    {
+      origin[a] += extent[2 * a] * spacing[a]; // the bundle's extent starts at 0
+    }
+    h0.insert("pxi.origin", Imf::V3dAttribute(Imath::V3d(origin[0], origin[1], origin[2])));
+    h0.insert("pxi.spacing", Imf::V3dAttribute(Imath::V3d(spacing[0], spacing[1], spacing[2])));
+    h0.insert("pxi.precision", Imf::StringAttribute(half ? "Half" : "Float"));
+    h0.insert("pxi.compression", Imf::StringAttribute(CompressionName(this->Compression)));
+    Imf::StringVector fields;
+    vtkFieldData* fd = image->GetFieldData();
+    for (int f = 0; fd && f < fd->GetNumberOfArrays(); ++f)
+    {
+      std::string warning, error;
+      vtkAbstractArray* fa = fd->GetAbstractArray(f);
+      if (!bundle::WriteFieldArray(fa, h0, warning, error))
+      {
+        vtkWarningMacro("Field data not stored: " << error);
+        continue;
+      }
+      if (!warning.empty())
+      {
+        vtkWarningMacro(<< warning);
+      }
+      fields.push_back(fa->GetName());
+    }
+    h0.insert("pxi.fields", Imf::StringVectorAttribute(fields));
+  }
+
+  // ---- Write a temporary file next to the target, check it, then rename ------------------
+  std::random_device rd;
+  const std::string tmp = target + ".tmp" + std::to_string(rd() % 1000000000u);
+  std::string failure;
+  {
+    CheckedOStream os(tmp);
+    if (!os.Ok())
+    {
+      failure = os.Error();
+    }
+    else
+    {
+      try
+      {
+        Imf::MultiPartOutputFile file(os, headers.data(), static_cast<int>(headers.size()));
+        for (std::size_t p = 0; p < parts.size(); ++p)
+        {
+          Imf::OutputPart out(file, static_cast<int>(p));
+          Imf::FrameBuffer fb;
+          for (std::size_t c = 0; c < parts[p].Channels.size(); ++c)
+          {
+            char* base = half ? reinterpret_cast<char*>(parts[p].Half[c].data())
+                              : reinterpret_cast<char*>(parts[p].Float[c].data());
+            const std::size_t bytes = half ? sizeof(Imath::half) : sizeof(float);
+            fb.insert(parts[p].Channels[c],
+              Imf::Slice(half ? Imf::HALF : Imf::FLOAT, base, bytes, bytes * W));
+          }
+          out.setFrameBuffer(fb);
+          out.writePixels(H);
+          if (!os.Ok())
+          {
+            break; // the rest would be dropped anyway
+          }
+          this->UpdateProgress(0.2 + 0.7 * (p + 1) / parts.size());
+        }
+      }
+      catch (const std::exception& e)
+      {
+        failure = e.what();
+      }
+      if (!os.Close())
+      {
+        failure = os.Error(); // the stream's own error is the first cause
+      }
+    }
+  }
+  if (failure.empty())
+  {
+    // The file must reopen with every part complete (chunk tables are written last).
+    try
+    {
+      Imf::MultiPartInputFile check(tmp.c_str(), 0, false);
+      if (check.parts() != static_cast<int>(parts.size()))
+      {
+        failure = "the written file does not reopen with all its parts";
+      }
+      for (int p = 0; failure.empty() && p < check.parts(); ++p)
+      {
+        if (!check.partComplete(p))
+        {
+          failure = "part " + std::to_string(p) + " of the written file is incomplete";
+        }
+      }
+    }
+    catch (const std::exception& e)
+    {
+      failure = std::string("the written file does not reopen: ") + e.what();
+    }
+  }
+  if (failure.empty() && !ReplaceFile(tmp, target))
+  {
+    failure = "cannot rename " + tmp + " to " + target + ": " + std::strerror(errno);
+  }
+  if (!failure.empty())
+  {
+    RemoveQuietly(tmp);
+    vtkErrorMacro("Writing the proxy bundle " << target << " failed (" << failure
+                                              << "); any existing file there is unchanged.");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return;
+  }
+  this->UpdateProgress(1.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkProxyImageBundleWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Precision: " << (this->Precision == PRECISION_HALF ? "Half" : "Float") << "\n";
+  os << indent << "Compression: " << CompressionName(this->Compression) << "\n";
+}

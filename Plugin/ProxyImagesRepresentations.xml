@@ -1,0 +1,196 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="ProxyImageRepresentation" class="vtkProxyImageRepresentation"
+      processes="client|dataserver|renderserver" si_class="vtkSIProxy">
+      <Documentation short_help="Shows a proxy image data set and synthesizes new views from it.">
+        The Proxy Image representation shows a proxy image data set (the output of the Proxy
+        Images filter) in a render view. At the generating camera it shows the proxies as they
+        are; when the view is rotated, zoomed or panned it synthesizes the new view from the depth
+        layers alone (undistortion, eq. 3, and reprojection, eq. 4, in a vertex shader), with the
+        volume nowhere in memory. Relighting, ambient occlusion and depth-aware enhancement are
+        GLSL passes that run only when they are on and only when their inputs change.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>The proxy image data set.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Visibility of the representation.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ProxyColoring" command="SetColoring" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Layers" value="0" />
+          <Entry text="Reference" value="1" />
+        </EnumerationDomain>
+        <Documentation>What colours the proxies. Layers: the depth layers (one per isovalue), each with its LayerColors and LayerOpacities, composited front to back. Reference: the stored volume rendering (Reference array), carried to new views by the front-most depth layer.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LayerColors" command="SetLayerColor" repeat_command="1" use_index="1"
+        number_of_elements_per_command="3" set_number_command="SetNumberOfLayerColors"
+        number_of_elements="0">
+        <Documentation>RGB colour of each depth layer (three values per layer, in isovalue order). Layers without an entry take the generating colour map at their isovalue (field data GenerationColorTable).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LayerOpacities" command="SetLayerOpacity" repeat_command="1" use_index="1"
+        number_of_elements_per_command="1" set_number_command="SetNumberOfLayerOpacities"
+        number_of_elements="0">
+        <Documentation>Opacity of each depth layer. Layers without an entry are opaque when there is a single layer and 0.5 when there are several.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Relighting" command="SetRelighting" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Relight the proxies from depth: normals from the depth gradient of the view (after synthesis), Blinn-Phong with the headlight. Uses the display's Ambient, Diffuse, Specular and SpecularPower.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Ambient coefficient of the relighting (shared with the surface display properties).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Diffuse" command="SetDiffuse" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Diffuse coefficient of the relighting (shared with the surface display properties).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Specular" command="SetSpecular" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Specular coefficient of the relighting (shared with the surface display properties).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SpecularPower" command="SetSpecularPower" number_of_elements="1" default_values="100">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>SpecularPower coefficient of the relighting (shared with the surface display properties).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AmbientOcclusion" command="SetAmbientOcclusion" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Proxy ambient occlusion from the depth layers.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AOMethod" command="SetAOMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Anisotropic" value="0" />
+          <Entry text="Unsharp Mask" value="1" />
+        </EnumerationDomain>
+        <Documentation>Anisotropic: the paper's eq. 5, a kernel that is the tangent disk of the surface seen in the image (shaped by the normal). Unsharp Mask: Luft et al.'s isotropic depth unsharp mask, for comparison.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AORadius" command="SetAORadius" number_of_elements="1" default_values="4">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Radius of the ambient occlusion kernel in world units.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AOStrength" command="SetAOStrength" number_of_elements="1" default_values="0.8">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Strength of the ambient occlusion (0: none, 1: full).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Enhancement" command="SetEnhancement" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Depth-aware enhancement (paper eq. 11): brighten surfaces in front of their surroundings and darken those behind, from the unsharp-masked depth.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EnhancementStrength" command="SetEnhancementStrength" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Lambda of eq. 11: how much the depth difference changes the colour.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EnhancementContrast" command="SetEnhancementContrast" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.01" />
+        <Documentation>Gamma of eq. 11: the exponent applied to the normalised depth difference.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EnhancementRadius" command="SetEnhancementRadius" number_of_elements="1" default_values="4">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Radius in world units of the depth blur used by the enhancement.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SilhouetteThreshold" command="SetSilhouetteThreshold" number_of_elements="1" default_values="8">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Largest depth step between neighbouring proxy pixels, in pixel footprints, that view synthesis bridges; steeper steps are silhouettes and stay open.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ProxyOutput" command="SetOutput" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Color" value="0" />
+          <Entry text="Encoded Depth" value="1" />
+        </EnumerationDomain>
+        <Documentation>Color: the normal display. Encoded Depth: the front-most synthesized depth, 24-bit encoded in RGB over DepthEncodingRange (0 = no hit), for tests and measurements.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DepthEncodingRange" command="SetDepthEncodingRange" number_of_elements="2" default_values="0 1">
+        
+        <Documentation>Depth range mapped by the Encoded Depth output.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SynthesisPassRuns" command="GetSynthesisPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the view synthesis pass ran since the counters were reset.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalsPassRuns" command="GetNormalsPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the normals-from-depth pass ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AmbientOcclusionPassRuns" command="GetAmbientOcclusionPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the ambient occlusion pass ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LightingPassRuns" command="GetLightingPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the lighting pass ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EnhancementPassRuns" command="GetEnhancementPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the enhancement pass ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CompositePassRuns" command="GetCompositePassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the final composite ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PassesRun" command="GetPassesRun" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Passes run in all since the counters were reset.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShadersCompiled" command="GetShadersCompiled" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Shader programs compiled since the counters were reset.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastFramePasses" command="GetLastFramePasses" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Passes run in the last frame, bit i for pass i (0 synthesis, 1 normals, 2 ambient occlusion, 3 lighting, 4 enhancement, 5 composite).</Documentation>
+      </IntVectorProperty>
+      <Property name="ResetPassCounters" command="ResetPassCounters" panel_widget="command_button">
+        <Documentation>Reset the pass counters.</Documentation>
+      </Property>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="ProxyImageRepresentation" text="Proxy Image" />
+      <SubProxy>
+        <Proxy name="ProxyImageRepresentation" proxygroup="representations"
+          proxyname="ProxyImageRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Proxy Image">
+            <Property name="ProxyColoring" />
+            <Property name="LayerColors" />
+            <Property name="LayerOpacities" />
+            <Property name="Relighting" />
+            <Property name="AmbientOcclusion" />
+            <Property name="AOMethod" />
+            <Property name="AORadius" />
+            <Property name="AOStrength" />
+            <Property name="Enhancement" />
+            <Property name="EnhancementStrength" />
+            <Property name="EnhancementContrast" />
+            <Property name="EnhancementRadius" />
+            <Property name="SilhouetteThreshold" />
+            <Property name="ProxyOutput" />
+            <Property name="DepthEncodingRange" />
+            <Property name="SynthesisPassRuns" />
+            <Property name="NormalsPassRuns" />
+            <Property name="AmbientOcclusionPassRuns" />
+            <Property name="LightingPassRuns" />
+            <Property name="EnhancementPassRuns" />
+            <Property name="CompositePassRuns" />
+            <Property name="PassesRun" />
+            <Property name="ShadersCompiled" />
+            <Property name="LastFramePasses" />
+            <Property name="ResetPassCounters" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="Representation" value="Proxy Image" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

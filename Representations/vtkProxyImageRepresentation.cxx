@@ -1,0 +1,155 @@
+#include "vtkProxyImageRepresentation.h"
+
+#include "vtkActor.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVRenderView.h"
+#include "vtkProxyImageMapper.h"
+#include "vtkRenderer.h"
+
+vtkStandardNewMacro(vtkProxyImageRepresentation);
+
+vtkProxyImageRepresentation::vtkProxyImageRepresentation()
+{
+  this->Mapper = vtkProxyImageMapper::New();
+  this->Actor = vtkActor::New();
+  this->Actor->SetMapper(this->Mapper);
+  vtkMath::UninitializeBounds(this->DataBounds);
+}
+
+vtkProxyImageRepresentation::~vtkProxyImageRepresentation()
+{
+  this->Mapper->Delete();
+  this->Actor->Delete();
+}
+
+int vtkProxyImageRepresentation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkProxyImageRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMath::UninitializeBounds(this->DataBounds);
+  this->Cache = nullptr;
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  {
+    vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+    if (input)
+    {
+      this->Cache = vtkSmartPointer<vtkImageData>::New();
+      this->Cache->ShallowCopy(input);
+      vtkDataArray* b = vtkArrayDownCast<vtkDataArray>(
+        input->GetFieldData() ? input->GetFieldData()->GetAbstractArray("VolumeBounds") : nullptr);
+      if (b && b->GetNumberOfValues() >= 6)
+      {
+        for (int i = 0; i < 6; ++i)
+        {
+          this->DataBounds[i] =
+            b->GetComponent(i / b->GetNumberOfComponents(), i % b->GetNumberOfComponents());
+        }
+      }
+      else
+      {
+        vtkWarningMacro("the input has no VolumeBounds field data: is it a proxy image data set?");
+        input->GetBounds(this->DataBounds);
+      }
+    }
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+int vtkProxyImageRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request == vtkPVView::REQUEST_UPDATE())
+  {
+    vtkPVRenderView::SetPiece(inInfo, this, this->Cache);
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
+  }
+  else if (request == vtkPVView::REQUEST_RENDER())
+  {
+    this->Mapper->SetInputDataObject(vtkPVView::GetDeliveredPiece(inInfo, this));
+  }
+  return 1;
+}
+
+bool vtkProxyImageRepresentation::AddToView(vtkView* view)
+{
+  vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
+  if (rview)
+  {
+    rview->GetRenderer()->AddActor(this->Actor);
+    return this->Superclass::AddToView(view);
+  }
+  return false;
+}
+
+bool vtkProxyImageRepresentation::RemoveFromView(vtkView* view)
+{
+  vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
+  if (rview)
+  {
+    rview->GetRenderer()->RemoveActor(this->Actor);
+    return this->Superclass::RemoveFromView(view);
+  }
+  return false;
+}
+
+void vtkProxyImageRepresentation::SetVisibility(bool val)
+{
+  this->Superclass::SetVisibility(val);
+  this->Actor->SetVisibility(val ? 1 : 0);
+}
+
+// clang-format off
+void vtkProxyImageRepresentation::SetColoring(int v) { this->Mapper->SetColoring(v); }
+void vtkProxyImageRepresentation::SetNumberOfLayerColors(int n) { this->Mapper->SetNumberOfLayerColors(n); }
+void vtkProxyImageRepresentation::SetLayerColor(int i, double r, double g, double b) { this->Mapper->SetLayerColor(i, r, g, b); }
+void vtkProxyImageRepresentation::SetNumberOfLayerOpacities(int n) { this->Mapper->SetNumberOfLayerOpacities(n); }
+void vtkProxyImageRepresentation::SetLayerOpacity(int i, double a) { this->Mapper->SetLayerOpacity(i, a); }
+void vtkProxyImageRepresentation::SetRelighting(int v) { this->Mapper->SetRelighting(v != 0); }
+void vtkProxyImageRepresentation::SetAmbient(double v) { this->Mapper->SetAmbient(v); }
+void vtkProxyImageRepresentation::SetDiffuse(double v) { this->Mapper->SetDiffuse(v); }
+void vtkProxyImageRepresentation::SetSpecular(double v) { this->Mapper->SetSpecular(v); }
+void vtkProxyImageRepresentation::SetSpecularPower(double v) { this->Mapper->SetSpecularPower(v); }
+void vtkProxyImageRepresentation::SetAmbientOcclusion(int v) { this->Mapper->SetAmbientOcclusion(v != 0); }
+void vtkProxyImageRepresentation::SetAOMethod(int v) { this->Mapper->SetAOMethod(v); }
+void vtkProxyImageRepresentation::SetAORadius(double v) { this->Mapper->SetAORadius(v); }
+void vtkProxyImageRepresentation::SetAOStrength(double v) { this->Mapper->SetAOStrength(v); }
+void vtkProxyImageRepresentation::SetEnhancement(int v) { this->Mapper->SetEnhancement(v != 0); }
+void vtkProxyImageRepresentation::SetEnhancementStrength(double v) { this->Mapper->SetEnhancementStrength(v); }
+void vtkProxyImageRepresentation::SetEnhancementContrast(double v) { this->Mapper->SetEnhancementContrast(v); }
+void vtkProxyImageRepresentation::SetEnhancementRadius(double v) { this->Mapper->SetEnhancementRadius(v); }
+void vtkProxyImageRepresentation::SetSilhouetteThreshold(double v) { this->Mapper->SetSilhouetteThreshold(v); }
+void vtkProxyImageRepresentation::SetOutput(int v) { this->Mapper->SetOutput(v); }
+void vtkProxyImageRepresentation::SetDepthEncodingRange(double lo, double hi) { this->Mapper->SetDepthEncodingRange(lo, hi); }
+int vtkProxyImageRepresentation::GetSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SynthesisPass); }
+int vtkProxyImageRepresentation::GetNormalsPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::NormalsPass); }
+int vtkProxyImageRepresentation::GetAmbientOcclusionPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::AmbientOcclusionPass); }
+int vtkProxyImageRepresentation::GetLightingPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::LightingPass); }
+int vtkProxyImageRepresentation::GetEnhancementPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::EnhancementPass); }
+int vtkProxyImageRepresentation::GetCompositePassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::CompositePass); }
+int vtkProxyImageRepresentation::GetPassesRun() { return this->Mapper->GetPassesRun(); }
+int vtkProxyImageRepresentation::GetShadersCompiled() { return this->Mapper->GetShadersCompiled(); }
+int vtkProxyImageRepresentation::GetLastFramePasses() { return this->Mapper->GetLastFramePasses(); }
+void vtkProxyImageRepresentation::ResetPassCounters() { this->Mapper->ResetCounters(); }
+// clang-format on
+
+void vtkProxyImageRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  this->Mapper->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,97 @@
+/**
+ * @class   vtkProxyImageRepresentation
+ * @brief   ParaView representation "Proxy Image" of a proxy image data set.
+ *
+ * Shows the proxies in a render view through vtkProxyImageMapper: at the generating camera it
+ * looks like the proxies; when the view moves, the mapper synthesizes the new view from the
+ * depth layers alone. Its geometry bounds are the bounds of the volume the proxies were made
+ * from (field data VolumeBounds), so Reset Camera, the centre of rotation and the clipping range
+ * behave as if the volume were in the view. It follows ParaView 5.11's
+ * StreamLinesRepresentation: RequestData caches a shallow copy of the input, ProcessViewRequest
+ * delivers it (vtkPVRenderView::SetPiece / GetDeliveredPiece).
+ */
+#ifndef vtkProxyImageRepresentation_h
+#define vtkProxyImageRepresentation_h
+
+#include "vtkPVDataRepresentation.h"
+#include "vtkProxyImagesRepresentationsModule.h" // for export macro
+#include "vtkSmartPointer.h"                     // for vtkSmartPointer
+
+class vtkActor;
+class vtkImageData;
+class vtkProxyImageMapper;
+
+class VTKPROXYIMAGESREPRESENTATIONS_EXPORT vtkProxyImageRepresentation
+  : public vtkPVDataRepresentation
+{
+public:
+  static vtkProxyImageRepresentation* New();
+  vtkTypeMacro(vtkProxyImageRepresentation, vtkPVDataRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+  void SetVisibility(bool val) override;
+
+  ///@{
+  /// Forwarded to vtkProxyImageMapper (see there).
+  void SetColoring(int v);
+  void SetNumberOfLayerColors(int n);
+  void SetLayerColor(int i, double r, double g, double b);
+  void SetNumberOfLayerOpacities(int n);
+  void SetLayerOpacity(int i, double a);
+  void SetRelighting(int v);
+  void SetAmbient(double v);
+  void SetDiffuse(double v);
+  void SetSpecular(double v);
+  void SetSpecularPower(double v);
+  void SetAmbientOcclusion(int v);
+  void SetAOMethod(int v);
+  void SetAORadius(double v);
+  void SetAOStrength(double v);
+  void SetEnhancement(int v);
+  void SetEnhancementStrength(double v);
+  void SetEnhancementContrast(double v);
+  void SetEnhancementRadius(double v);
+  void SetSilhouetteThreshold(double v);
+  void SetOutput(int v);
+  void SetDepthEncodingRange(double lo, double hi);
+  ///@}
+
+  ///@{
+  /// Counters of the pass graph since the last ResetPassCounters() (information only).
+  int GetSynthesisPassRuns();
+  int GetNormalsPassRuns();
+  int GetAmbientOcclusionPassRuns();
+  int GetLightingPassRuns();
+  int GetEnhancementPassRuns();
+  int GetCompositePassRuns();
+  int GetPassesRun();
+  int GetShadersCompiled();
+  int GetLastFramePasses();
+  void ResetPassCounters();
+  ///@}
+
+  /// The mapper (C++ tests).
+  vtkProxyImageMapper* GetMapper() { return this->Mapper; }
+
+protected:
+  vtkProxyImageRepresentation();
+  ~vtkProxyImageRepresentation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  vtkSmartPointer<vtkImageData> Cache;
+  vtkProxyImageMapper* Mapper;
+  vtkActor* Actor;
+  double DataBounds[6];
+
+private:
+  vtkProxyImageRepresentation(const vtkProxyImageRepresentation&) = delete;
+  void operator=(const vtkProxyImageRepresentation&) = delete;
+};
+
+#endif

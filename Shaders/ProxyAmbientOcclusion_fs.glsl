@@ -1,0 +1,148 @@
+//VTK::System::Dec
+//=========================================================================
+// Proxy ambient occlusion, one channel per layer.
+// uMethod 0, anisotropic (paper eq. 5): the kernel is the disk of radius R (world units) in the
+//   tangent plane of the surface point, seen in the image: an ellipse whose short axis follows
+//   the projected normal. Each sample of the disk looks up the layer's depth under it; the
+//   surface there occludes when it rises above the tangent plane, weighted by its height over
+//   the plane and a fall-off with distance. AO = 1 - strength * mean occlusion.
+// uMethod 1, Unsharp Mask (Luft et al. 2006, isotropic): dD = G * D - D with a Gaussian of
+//   radius R projected to pixels; a pixel behind its surroundings (dD < 0) is darkened by
+//   strength * min(1, -dD / R).
+// Output: AO factor in [0, 1] per layer (1 = open, no occlusion), 1 where there is no hit.
+//=========================================================================
+//PROXY::Common::Dec
+//VTK::Output::Dec
+
+in vec2 texCoord; // full-screen quad, 0..1 over the target
+
+uniform sampler2D uDepth;
+uniform sampler2D uNormals0;
+uniform sampler2D uNormals1;
+uniform sampler2D uNormals2;
+uniform sampler2D uNormals3;
+uniform int uNumLayers;
+uniform int uMethod;
+uniform float uRadius;   // world units
+uniform float uStrength; // 0..1
+
+const int NDIR = 8;
+const int NRING = 3;
+
+float depthAt(ivec2 p, int layer)
+{
+  ivec2 size = textureSize(uDepth, 0);
+  if (p.x < 0 || p.y < 0 || p.x >= size.x || p.y >= size.y)
+  {
+    return -1.0;
+  }
+  return texelFetch(uDepth, p, 0)[layer];
+}
+
+vec3 normalAt(ivec2 p, int layer)
+{
+  if (layer == 0) return texelFetch(uNormals0, p, 0).xyz;
+  if (layer == 1) return texelFetch(uNormals1, p, 0).xyz;
+  if (layer == 2) return texelFetch(uNormals2, p, 0).xyz;
+  return texelFetch(uNormals3, p, 0).xyz;
+}
+
+// Camera-frame point to view pixel.
+vec2 cameraToPixel(vec3 c)
+{
+  if (uVModel == 1)
+  {
+    return c.xy * uVScale + uVPole;
+  }
+  return c.xy / max(c.z, 1e-20) * uVScale + uVPole;
+}
+
+float anisotropicAO(ivec2 p, int layer, float t)
+{
+  vec3 x = viewCameraPoint(vec2(p) + vec2(0.5), t);
+  vec3 n = normalAt(p, layer);
+  vec3 a = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+  vec3 t1 = normalize(cross(n, a));
+  vec3 t2 = cross(n, t1);
+  float occ = 0.0;
+  float total = 0.0;
+  for (int r = 1; r <= NRING; ++r)
+  {
+    float rr = uRadius * float(r) / float(NRING);
+    for (int k = 0; k < NDIR; ++k)
+    {
+      float phi = 6.2831853 * (float(k) + 0.5 * float(r & 1)) / float(NDIR);
+      vec3 s = x + rr * (cos(phi) * t1 + sin(phi) * t2);
+      ivec2 sp = ivec2(floor(cameraToPixel(s)));
+      float ts = depthAt(sp, layer);
+      total += 1.0;
+      if (ts < 0.0)
+      {
+        continue;
+      }
+      vec3 y = viewCameraPoint(vec2(sp) + vec2(0.5), ts);
+      vec3 v = y - x;
+      float h = dot(v, n);
+      float dist = length(v);
+      if (h > 0.02 * uRadius && dist < 2.0 * uRadius)
+      {
+        occ += clamp(h / uRadius, 0.0, 1.0) * (1.0 - 0.5 * dist / uRadius);
+      }
+    }
+  }
+  return 1.0 - uStrength * clamp(occ / total * 2.0, 0.0, 1.0);
+}
+
+float unsharpMaskAO(ivec2 p, int layer, float t)
+{
+  vec3 x = viewCameraPoint(vec2(p) + vec2(0.5), t);
+  float rpx = uVModel == 1 ? uRadius * uVScale : uRadius * uVScale / max(x.z, 1e-6);
+  rpx = clamp(rpx, 1.0, 64.0);
+  float sigma = 0.5 * rpx;
+  float sum = 0.0;
+  float wsum = 0.0;
+  for (int r = 1; r <= NRING; ++r)
+  {
+    float rr = rpx * float(r) / float(NRING);
+    for (int k = 0; k < NDIR; ++k)
+    {
+      float phi = 6.2831853 * (float(k) + 0.5 * float(r & 1)) / float(NDIR);
+      ivec2 sp = p + ivec2(floor(rr * vec2(cos(phi), sin(phi)) + 0.5));
+      float ts = depthAt(sp, layer);
+      if (ts < 0.0)
+      {
+        continue;
+      }
+      float zs = viewCameraPoint(vec2(sp) + vec2(0.5), ts).z;
+      float w = exp(-0.5 * rr * rr / (sigma * sigma));
+      sum += w * zs;
+      wsum += w;
+    }
+  }
+  if (wsum <= 0.0)
+  {
+    return 1.0;
+  }
+  float dD = sum / wsum - x.z;
+  return 1.0 - uStrength * clamp(-dD / uRadius, 0.0, 1.0);
+}
+
+void main()
+{
+  ivec2 p = ivec2(texCoord * vec2(textureSize(uDepth, 0)));
+  vec4 result = vec4(1.0);
+  for (int l = 0; l < 4; ++l)
+  {
+    if (l >= uNumLayers)
+    {
+      break;
+    }
+    float t = depthAt(p, l);
+    if (t < 0.0)
+    {
+      continue;
+    }
+    result[l] = uMethod == 1 ? unsharpMaskAO(p, l, t) : anisotropicAO(p, l, t);
+  }
+  gl_FragData[0] = result;
+}

@@ -1,0 +1,146 @@
+//VTK::System::Dec
+//=========================================================================
+// Final composite, drawn into the view over what is already there (premultiplied colour,
+// blending ONE, ONE_MINUS_SRC_ALPHA).
+// uColoring 0, Layers: the layers hit at the pixel are sorted by depth and composited front to
+//   back with their colour and opacity; relighting, ambient occlusion and enhancement shade them.
+// uColoring 1, Reference: the stored volume rendering, carried to the view by the front-most
+//   depth layer (or shown as it is at the generating camera); relighting and ambient occlusion
+//   of the front surface modulate it.
+// uOutput 1 writes the front depth instead, encoded in 24 bits over uDepthRange
+//   (0 = no hit; else 1 + round((t - lo) / (hi - lo) * (2^24 - 2))), blending off: a readable
+//   channel for tests of the synthesized geometry.
+//=========================================================================
+//VTK::Output::Dec
+
+in vec2 texCoord; // full-screen quad, 0..1 over the target
+
+uniform sampler2D uDepth;     // ray distance of layers 0..3 at each pixel (view or proxy)
+uniform sampler2D uSource;    // synthesized: proxy pixel (xy) of the front surface, valid in w
+uniform sampler2D uReference; // proxy Reference (premultiplied RGBA)
+uniform sampler2D uDiffuse;
+uniform sampler2D uSpecular;
+uniform sampler2D uAO;
+uniform sampler2D uEnhance;
+uniform vec2 uProxySize;
+uniform int uIdentity;   // 1: the view is the generating camera, pixels map one to one
+uniform int uNumLayers;
+uniform int uColoring;
+uniform int uOutput;
+uniform vec2 uDepthRange;
+uniform int uLighting;
+uniform int uAOOn;
+uniform int uEnhanceOn;
+uniform float uAmbient;
+uniform float uDiffuseK;
+uniform float uSpecularK;
+uniform float uEnhanceStrength;
+uniform vec3 uLayerColor[4];
+uniform float uLayerOpacity[4];
+
+float shade(int l, ivec2 p, out float spec)
+{
+  float ao = uAOOn != 0 ? texelFetch(uAO, p, 0)[l] : 1.0;
+  spec = 0.0;
+  if (uLighting == 0)
+  {
+    return ao;
+  }
+  spec = uSpecularK * texelFetch(uSpecular, p, 0)[l];
+  return ao * (uAmbient + uDiffuseK * texelFetch(uDiffuse, p, 0)[l]);
+}
+
+void main()
+{
+  ivec2 p = ivec2(texCoord * vec2(textureSize(uDepth, 0)));
+  vec4 d = texelFetch(uDepth, p, 0);
+  // Sort the layers hit here by depth (at most 4).
+  int order[4];
+  int n = 0;
+  for (int l = 0; l < 4; ++l)
+  {
+    if (l < uNumLayers && d[l] >= 0.0)
+    {
+      order[n] = l;
+      ++n;
+    }
+  }
+  for (int i = 1; i < 4; ++i)
+  {
+    for (int j = i; j > 0; --j)
+    {
+      if (j < n && d[order[j]] < d[order[j - 1]])
+      {
+        int tmp = order[j];
+        order[j] = order[j - 1];
+        order[j - 1] = tmp;
+      }
+    }
+  }
+
+  if (uOutput == 1)
+  {
+    if (n == 0)
+    {
+      gl_FragData[0] = vec4(0.0, 0.0, 0.0, 1.0);
+      return;
+    }
+    float u = clamp((d[order[0]] - uDepthRange.x) / (uDepthRange.y - uDepthRange.x), 0.0, 1.0);
+    float code = 1.0 + floor(u * 16777214.0 + 0.5);
+    float r = floor(code / 65536.0);
+    float g = floor((code - r * 65536.0) / 256.0);
+    float b = code - r * 65536.0 - g * 256.0;
+    gl_FragData[0] = vec4(r / 255.0, g / 255.0, b / 255.0, 1.0);
+    return;
+  }
+
+  vec4 result = vec4(0.0);
+  if (uColoring == 1)
+  {
+    vec4 ref;
+    if (uIdentity != 0)
+    {
+      ref = texelFetch(uReference, p, 0);
+    }
+    else
+    {
+      vec4 src = texelFetch(uSource, p, 0);
+      ref = src.w > 0.0 ? texture(uReference, src.xy / uProxySize) : vec4(0.0);
+    }
+    if (n > 0 && (uLighting != 0 || uAOOn != 0))
+    {
+      float spec;
+      float k = shade(order[0], p, spec);
+      ref.rgb = ref.rgb * k + spec * ref.a;
+    }
+    result = ref;
+  }
+  else
+  {
+    float transmit = 1.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i >= n)
+      {
+        break;
+      }
+      int l = order[i];
+      float spec;
+      float k = shade(l, p, spec);
+      vec3 c = uLayerColor[l] * k + vec3(spec);
+      float a = uLayerOpacity[l];
+      result.rgb += transmit * a * c;
+      transmit *= 1.0 - a;
+    }
+    result.a = 1.0 - transmit;
+  }
+  if (uEnhanceOn != 0 && result.a > 0.0)
+  {
+    vec4 e = texelFetch(uEnhance, p, 0);
+    if (e.w > 0.0)
+    {
+      result.rgb = clamp(result.rgb + uEnhanceStrength * e.x * result.a, vec3(0.0), vec3(result.a));
+    }
+  }
+  gl_FragData[0] = result;
+}

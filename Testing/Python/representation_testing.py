@@ -1,0 +1,121 @@
+"""Helpers of the Proxy Image representation tests (Testing/Python/TestRepresentation*.py)."""
+import math
+
+import numpy as np
+
+import proxyimages_testing as T
+
+# Counter properties of the representation, in pass order (see vtkProxyImageMapper::Pass).
+PASS_COUNTERS = ["SynthesisPassRuns", "NormalsPassRuns", "AmbientOcclusionPassRuns",
+                 "LightingPassRuns", "EnhancementPassRuns", "CompositePassRuns"]
+
+
+def setup(ns):
+    """Loads the plugin into `ns` and keeps paraview.simple from resetting exact cameras."""
+    import paraview.simple
+
+    paraview.simple._DisableFirstRenderCameraReset()
+    T.load_plugin(ns)
+
+
+def make_view(w, h):
+    """A render view of exactly w x h pixels, black background, no FXAA (FXAA smears edges and
+    would make every pixel comparison meaningless), no orientation axes."""
+    from paraview.simple import CreateRenderView
+
+    view = CreateRenderView()
+    view.ViewSize = [w, h]
+    view.OrientationAxesVisibility = 0
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    view.UseFXAA = 0
+    return view
+
+
+def set_camera(view, pos, fp, up, angle=30.0, parallel=False, scale=1.0):
+    view.CameraPosition = list(pos)
+    view.CameraFocalPoint = list(fp)
+    view.CameraViewUp = list(up)
+    view.CameraViewAngle = angle
+    view.CameraParallelProjection = 1 if parallel else 0
+    view.CameraParallelScale = scale
+
+
+def generator_camera(gen, pos, fp, up, angle=30.0):
+    gen.CameraPosition = list(pos)
+    gen.CameraFocalPoint = list(fp)
+    gen.CameraViewUp = list(up)
+    gen.CameraViewAngle = angle
+
+
+def rotate_about(pos, fp, up, degrees):
+    """Camera position rotated by `degrees` about the axis `up` through the focal point."""
+    pos, fp, up = (np.asarray(v, np.float64) for v in (pos, fp, up))
+    k = up / np.linalg.norm(up)
+    v = pos - fp
+    a = math.radians(degrees)
+    rot = v * math.cos(a) + np.cross(k, v) * math.sin(a) + k * np.dot(k, v) * (1 - math.cos(a))
+    return list(fp + rot)
+
+
+def show_proxy(proxies, view):
+    from paraview.simple import Show
+
+    d = Show(proxies, view)
+    d.SetRepresentationType("Proxy Image")
+    return d
+
+
+def counters(display):
+    """The pass counters as a dict (after UpdatePropertyInformation)."""
+    display.UpdatePropertyInformation()
+    names = PASS_COUNTERS + ["PassesRun", "ShadersCompiled", "LastFramePasses"]
+    return {n: int(display.GetPropertyValue(n)) for n in names}
+
+
+def capture_depth(view, display, lo, hi):
+    """Front-most synthesized depth of the view, decoded from the Encoded Depth output:
+    (H, W) float array, NaN where nothing was hit."""
+    display.ProxyOutput = "Encoded Depth"
+    display.DepthEncodingRange = [lo, hi]
+    rgb = T.capture_view(view)
+    display.ProxyOutput = "Color"
+    code = rgb[..., 0] * 65536.0 + rgb[..., 1] * 256.0 + rgb[..., 2]
+    depth = lo + (code - 1.0) / 16777214.0 * (hi - lo)
+    depth[code == 0] = np.nan
+    return depth
+
+
+def front_depth(depth_array):
+    """Front-most hit over the layers of a proxy Depth array (H, W, L); NaN where none."""
+    d = np.where(depth_array >= 0, depth_array, np.inf).min(axis=2)
+    d[~np.isfinite(d)] = np.nan
+    return d
+
+
+def correlation(a, b):
+    """Pearson correlation over the pixels where both have a value, and that pixel count."""
+    m = np.isfinite(a) & np.isfinite(b)
+    if m.sum() < 3:
+        return float("nan"), int(m.sum())
+    return float(np.corrcoef(a[m], b[m])[0, 1]), int(m.sum())
+
+
+def layer_composite(depth, colors, opacities):
+    """numpy reference of the Layers colouring without shading: layers sorted per pixel by
+    depth, composited front to back; returns premultiplied RGB (H, W, 3) in [0, 1]."""
+    h, w, n = depth.shape
+    out = np.zeros((h, w, 3))
+    transmit = np.ones((h, w))
+    d = np.where(depth >= 0, depth, np.inf)
+    order = np.argsort(d, axis=2)
+    for rank in range(n):
+        idx = order[..., rank]
+        dv = np.take_along_axis(d, idx[..., None], axis=2)[..., 0]
+        hit = np.isfinite(dv)
+        a = np.asarray(opacities)[idx] * hit
+        c = np.asarray(colors)[idx]
+        out += (transmit * a)[..., None] * c
+        transmit *= 1.0 - a
+    return out
