@@ -57,8 +57,9 @@ seconds = time.time() - start
 image = servermanager.Fetch(proxies)
 arrays = views.proxy_arrays(image)
 
-bundle = os.path.join(out_dir, "nested_shells_proxies.vti")
-SaveData(bundle, proxy=proxies)
+# The proxy image bundle: one multi-part OpenEXR file that opens without the volume.
+bundle = os.path.join(out_dir, "nested_shells.pxi.exr")
+SaveData(bundle, proxy=proxies, Precision="Float", Compression="ZIP")
 
 written = [bundle]
 depth = arrays["Depth"]

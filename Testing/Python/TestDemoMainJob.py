@@ -10,7 +10,6 @@ source = os.environ["PROXYIMAGES_SOURCE"]
 runpy.run_path(os.path.join(source, "scripts", "demo.py"), run_name="__main__")
 
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 failures = []
@@ -28,17 +27,20 @@ for name in ["depth_0.png", "depth_1.png", "attenuation.png", "opacity.png", "re
     if not (0.05 < lit < 0.95):
         failures.append("%s looks blank or full (%.3f lit)" % (name, lit))
 
-reader = vtkXMLImageDataReader()
-reader.SetFileName(os.path.join(out, "nested_shells_proxies.vti"))
-reader.Update()
-img = reader.GetOutput()
+# The bundle opens with the plugin's reader (the demo loaded the plugin in this process) and
+# holds the same arrays and field data as the proxies the demo made.
+from paraview import simple, servermanager
+bundle = simple.OpenDataFile(os.path.join(out, "nested_shells.pxi.exr"))
+img = servermanager.Fetch(bundle)
 names = [img.GetPointData().GetArrayName(i) for i in range(img.GetPointData().GetNumberOfArrays())]
-print("written proxy arrays:", names, "field data:", img.GetFieldData().GetNumberOfArrays())
+print("bundle arrays:", names, "field data:", img.GetFieldData().GetNumberOfArrays())
 for required in ["Depth", "Attenuation", "Opacity", "Reference"]:
     if required not in names:
-        failures.append("written data set lacks " + required)
+        failures.append("written bundle lacks " + required)
 if img.GetFieldData().GetArray("IntervalEdges") is None:
-    failures.append("written data set lacks its field data")
+    failures.append("written bundle lacks its field data")
+if img.GetDimensions() != (512, 512, 1):
+    failures.append("bundle has dimensions %s" % (img.GetDimensions(),))
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
