@@ -13,7 +13,7 @@ bash "$ROOT/scripts/build.sh"
 bash "$ROOT/scripts/fetch-data.sh" "$BUILD"
 OUT="${PROXYIMAGES_BENCH_OUT:-$BUILD/benchmarks}"
 mkdir -p "$OUT"
-xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --force-offscreen-rendering \
+"$ROOT/scripts/xvfb-exec.sh" pvpython --force-offscreen-rendering \
   "$ROOT/Testing/Benchmarks/bench_generator.py" \
   --plugin "$BUILD/lib/ProxyImages/ProxyImages.so" \
   --data "$BUILD/data/mni_icbm152_t1_tal_nlin_sym_09a_converted.nii" \

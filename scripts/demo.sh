@@ -5,4 +5,4 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PROXYIMAGES_BUILD="${PROXYIMAGES_BUILD:-$ROOT/build}"
 bash "$ROOT/scripts/build.sh"
-exec xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --force-offscreen-rendering "$ROOT/scripts/demo.py"
+exec "$ROOT/scripts/xvfb-exec.sh" pvpython --force-offscreen-rendering "$ROOT/scripts/demo.py"

@@ -1,17 +1,15 @@
 # Every Test*.py here runs under pvpython in Xvfb (ParaView 5.11 is built for X). Files named
 # TestBatch*.py run under pvbatch, and TestMPI*.py under mpiexec -np 2 pvbatch.
-find_program(XVFB_RUN xvfb-run REQUIRED)
+find_program(XVFB Xvfb REQUIRED)
 find_program(PVPYTHON pvpython REQUIRED)
 find_program(PVBATCH pvbatch REQUIRED)
 find_program(MPIEXEC_PROG mpiexec)
 file(GLOB py_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.py")
-# `xvfb-run -a` alone races when ctest starts several tests at once (two servers pick the same
-# free display). Each test starts its search for a free display at a number of its own.
-set(display 150)
+# Each test gets its own Xvfb through scripts/xvfb-exec.sh (Xvfb -displayfd picks a free display
+# atomically; `xvfb-run -a` raced when ctest started several tests at once).
+set(xvfb "${PROJECT_SOURCE_DIR}/scripts/xvfb-exec.sh")
 foreach (src IN LISTS py_tests)
   get_filename_component(name "${src}" NAME_WE)
-  math(EXPR display "${display} + 7")
-  set(xvfb ${XVFB_RUN} -a -n ${display} -s "-screen 0 1280x1024x24")
   if (name MATCHES "^TestMPI")
     set(cmd ${xvfb} ${MPIEXEC_PROG} --allow-run-as-root --oversubscribe -np 2 ${PVBATCH} --force-offscreen-rendering "${src}")
   elseif (name MATCHES "^TestBatch")

@@ -116,30 +116,29 @@ def quantize(rgb01):
     return np.clip(np.floor(np.asarray(rgb01, dtype=np.float64) * 255.0 + 0.5), 0.0, 255.0)
 
 
+def _views():
+    """The project's image helpers (Python/proxyimages_views.py): OpenImageIO file I/O and metrics."""
+    source = os.environ.get("PROXYIMAGES_SOURCE",
+                            os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+    path = os.path.join(source, "Python")
+    if path not in sys.path:
+        sys.path.insert(0, path)
+    import proxyimages_views
+    return proxyimages_views
+
+
 def psnr(a, b, peak=255.0):
-    mse = np.mean((np.asarray(a, np.float64) - np.asarray(b, np.float64)) ** 2)
-    if mse == 0:
+    """PSNR in dB of two images on a 0..peak scale, by OpenImageIO's ImageBufAlgo.compare."""
+    a = np.asarray(a, np.float64) / peak
+    b = np.asarray(b, np.float64) / peak
+    if np.array_equal(a, b):
         return float("inf")
-    return 10.0 * np.log10(peak * peak / mse)
+    return _views().compare_images(a, b)["psnr"]
 
 
 def save_png(path, rgb255):
-    """Saves an (H, W, 3) array of 8-bit levels, row 0 at the bottom, as a PNG."""
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-
-    a = np.ascontiguousarray(np.clip(rgb255, 0, 255).astype(np.uint8))
-    h, w = a.shape[:2]
-    img = vtkImageData()
-    img.SetDimensions(w, h, 1)
-    arr = numpy_to_vtk(a.reshape(h * w, -1), deep=1)
-    arr.SetName("rgb")
-    img.GetPointData().SetScalars(arr)
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(img)
-    writer.Write()
+    """Saves an (H, W, 3) array of 8-bit levels, row 0 at the bottom, as a PNG (OpenImageIO)."""
+    _views().write_png(path, np.clip(np.asarray(rgb255, np.float64), 0, 255) / 255.0)
 
 
 def check(condition, message):
