@@ -47,12 +47,34 @@ OFF = {"Relighting": 0, "AmbientOcclusion": 0, "AOMethod": "Anisotropic", "Enhan
 
 
 def timed(view, frames, step):
+    """Median wall time of a frame (s): the median, not the mean, because two llvmpipe threads
+    share the machine with everything else and single frames can be stalled."""
     Render(view)
-    t0 = time.perf_counter()
+    times = []
     for i in range(frames):
         step(i)
+        t0 = time.perf_counter()
         Render(view)
-    return (time.perf_counter() - t0) / frames
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times))
+
+
+PASS_NAMES = ["synthesis", "normals", "ambient occlusion", "lighting", "enhancement", "composite",
+              "volume synthesis"]
+
+
+def pass_profile(d, view, frames=5):
+    """Median milliseconds of each pass with all effects on and the camera moving (TimePasses:
+    glFinish around every pass, so the sum is a little above an unprofiled frame)."""
+    d.TimePasses = 1
+    rows = []
+    for i in range(frames):
+        R.set_camera(view, R.rotate_about(pos, centre, up, 2 * i + 1), centre, up)
+        Render(view)
+        d.UpdatePropertyInformation()
+        rows.append([float(x) for x in d.GetPropertyValue("PassTimes")])
+    d.TimePasses = 0
+    return np.median(np.array(rows), axis=0)
 
 
 def volume_frame(source, n):
@@ -86,6 +108,7 @@ def proxy_frames(source, n):
             setattr(d, k, v)
         times[name] = timed(view, FRAMES,
                             lambda i: R.set_camera(view, R.rotate_about(pos, centre, up, i + 1), centre, up))
+    times["profile"] = pass_profile(d, view)
     for k, v in OFF.items():
         setattr(d, k, v)
     R.set_camera(view, pos, centre, up)
@@ -112,4 +135,8 @@ for n in SIZES:
           % (n, n, 1e3 * vr, 1e3 * vr8))
     print("%-34s %12s %14s %10s" % ("proxy display", "ms/frame", "8x volume ms", "VR ratio"))
     for k in px:
-        print("%-34s %12.2f %14.2f %9.1fx" % (k, 1e3 * px[k], 1e3 * px8[k], vr / px[k]))
+        if k != "profile":
+            print("%-34s %12.2f %14.2f %9.1fx" % (k, 1e3 * px[k], 1e3 * px8[k], vr / px[k]))
+    print("\npasses of one 'all' frame (camera moving), ms (TimePasses, median of 5):")
+    print("".join("%-18s" % p for p in PASS_NAMES))
+    print("".join("%-18.2f" % t for t in px["profile"]))
