@@ -107,6 +107,18 @@
         
         <Documentation>Depth range mapped by the Encoded Depth output.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="VolumeSynthesis" command="SetVolumeSynthesis" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Volumetric view synthesis of the Reference colouring (paper section 4.3.1): a rotated view is ray marched against the proxies' front surface (undistorted by the stored Distortion), so disocclusions take the colour of the surface behind instead of leaving holes. Off: the Reference colour rides on the front depth layer mesh alone.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeSteps" command="SetVolumeSteps" number_of_elements="1" default_values="96">
+        <IntRangeDomain name="range" min="8" max="1024" />
+        <Documentation>Ray-marching steps across the volume bounds for volume synthesis (each hit is refined by 6 bisection steps).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeSynthesisPassRuns" command="GetVolumeSynthesisPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the volume synthesis pass ran.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SynthesisPassRuns" command="GetSynthesisPassRuns" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
         <Documentation>Times the view synthesis pass ran since the counters were reset.</Documentation>
@@ -141,11 +153,46 @@
       </IntVectorProperty>
       <IntVectorProperty name="LastFramePasses" command="GetLastFramePasses" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
-        <Documentation>Passes run in the last frame, bit i for pass i (0 synthesis, 1 normals, 2 ambient occlusion, 3 lighting, 4 enhancement, 5 composite).</Documentation>
+        <Documentation>Passes run in the last frame, bit i for pass i (0 synthesis, 1 normals, 2 ambient occlusion, 3 lighting, 4 enhancement, 5 composite, 6 volume synthesis).</Documentation>
       </IntVectorProperty>
       <Property name="ResetPassCounters" command="ResetPassCounters" panel_widget="command_button">
         <Documentation>Reset the pass counters.</Documentation>
       </Property>
+      <DoubleVectorProperty name="RotationErrorThreshold" command="SetRotationErrorThreshold" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Radiality histogram (paper Fig. 6 b-d): the predicted error (fraction of pixels whose surface turns past grazing) above which a rotated view shows a warning. WarningAngle is the smallest rotation that predicts more.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadialityHistogram" command="GetRadialityHistogram" information_only="1" number_of_elements="18" default_values="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Fractions of the front-layer pixels by the angle between surface normal and proxy ray, 18 bins of 5 degrees (90 = grazing or silhouette).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="WarningAngle" command="GetWarningAngle" information_only="1" default_values="180">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The rotation (degrees) past which these proxies predict a large error (180: never).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ViewRotation" command="GetViewRotation" information_only="1" default_values="0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Angle (degrees) between the view direction and the generating camera's, last frame.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RotationWarningShown" command="GetRotationWarningShown" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>1 when the last frame showed the rotation warning.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CheckRenderTargets" command="SetCheckRenderTargets" number_of_elements="1" default_values="0" panel_visibility="never">
+        <Documentation>Tests: the next frame reads back its float render targets and counts NaN/Inf values (NonFiniteTargetValues).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NonFiniteTargetValues" command="GetNonFiniteTargetValues" information_only="1" default_values="-1">
+        <SimpleIntInformationHelper />
+        <Documentation>NaN or infinite values found in the float render targets by the last check (-1: none done).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TimePasses" command="SetTimePasses" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Profiling: time each pass between two glFinish calls (serialises the frame; leave off except to profile). The times are in PassTimes.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="7" default_values="0 0 0 0 0 0 0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis: the stable pass indices; 0 where a pass did not run).</Documentation>
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -172,6 +219,8 @@
             <Property name="EnhancementContrast" />
             <Property name="EnhancementRadius" />
             <Property name="SilhouetteThreshold" />
+            <Property name="VolumeSynthesis" />
+            <Property name="VolumeSteps" />
             <Property name="ProxyOutput" />
             <Property name="DepthEncodingRange" />
             <Property name="SynthesisPassRuns" />
@@ -180,10 +229,20 @@
             <Property name="LightingPassRuns" />
             <Property name="EnhancementPassRuns" />
             <Property name="CompositePassRuns" />
+            <Property name="VolumeSynthesisPassRuns" />
             <Property name="PassesRun" />
             <Property name="ShadersCompiled" />
             <Property name="LastFramePasses" />
             <Property name="ResetPassCounters" />
+            <Property name="TimePasses" />
+            <Property name="RotationErrorThreshold" />
+            <Property name="RadialityHistogram" />
+            <Property name="WarningAngle" />
+            <Property name="ViewRotation" />
+            <Property name="RotationWarningShown" />
+            <Property name="CheckRenderTargets" />
+            <Property name="NonFiniteTargetValues" />
+            <Property name="PassTimes" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                 property="Representation" value="Proxy Image" />

@@ -8,6 +8,7 @@ set(shaders
   ProxyCommon.glsl
   ProxySynthesisLayers_vs.glsl
   ProxySynthesisLayers_fs.glsl
+  ProxySynthesisVolume_fs.glsl
   ProxyNormals_fs.glsl
   ProxyAmbientOcclusion_fs.glsl
   ProxyLighting_fs.glsl

@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
@@ -22,6 +23,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -35,9 +38,11 @@
 #include "ProxyNormals_fs.h"
 #include "ProxySynthesisLayers_fs.h"
 #include "ProxySynthesisLayers_vs.h"
+#include "ProxySynthesisVolume_fs.h"
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -126,6 +131,80 @@ vtkSmartPointer<vtkTextureObject> MakeRaw(
   return tex;
 }
 
+// Radiality of the front depth layer: per pixel with a hit, the angle (degrees) between the
+// surface normal and the proxy ray, 90 at silhouettes (a depth jump steeper than `threshold`
+// pixel footprints, or no neighbour with a hit on an axis). Sorted.
+std::vector<double> Radiality(
+  vtkDataArray* depth, int layers, int w, int h, const ProxyCamera& cam, double threshold)
+{
+  std::vector<double> angles;
+  if (!depth || layers < 1)
+  {
+    return angles;
+  }
+  std::vector<double> t(static_cast<size_t>(w) * h, -1.0);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(t.size()); ++i)
+  {
+    for (int l = 0; l < layers; ++l)
+    {
+      const double v = depth->GetComponent(i, l);
+      if (v >= 0.0 && (t[i] < 0.0 || v < t[i]))
+      {
+        t[i] = v;
+      }
+    }
+  }
+  auto at = [&](int i, int j) { return (i < 0 || j < 0 || i >= w || j >= h) ? -1.0 : t[j * w + i]; };
+  auto point = [&](int i, int j) {
+    const proxyimages::Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+    return r.Origin + at(i, j) * r.Direction;
+  };
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double ti = at(i, j);
+      if (ti < 0.0)
+      {
+        continue;
+      }
+      const double footprint = (ortho ? 1.0 : ti) / cam.PixelsPerPlaneUnit();
+      const glm::dvec3 x = point(i, j);
+      glm::dvec3 tan[2];
+      bool ok = true;
+      for (int axis = 0; axis < 2 && ok; ++axis)
+      {
+        const int di = axis == 0 ? 1 : 0, dj = axis == 0 ? 0 : 1;
+        const double tp = at(i + di, j + dj), tm = at(i - di, j - dj);
+        const bool usePlus = tp >= 0.0 && (tm < 0.0 || std::abs(tp - ti) <= std::abs(tm - ti));
+        const double tn = usePlus ? tp : tm;
+        if (tn < 0.0 || std::abs(tn - ti) > threshold * footprint)
+        {
+          ok = false;
+          break;
+        }
+        tan[axis] = usePlus ? point(i + di, j + dj) - x : x - point(i - di, j - dj);
+      }
+      double angle = 90.0;
+      if (ok)
+      {
+        const glm::dvec3 n = glm::cross(tan[0], tan[1]);
+        const double len = glm::length(n);
+        const glm::dvec3 d = cam.PixelRay(i + 0.5, j + 0.5).Direction;
+        if (len > 0.0)
+        {
+          angle = vtkMath::DegreesFromRadians(
+            std::acos(std::min(1.0, std::abs(glm::dot(n, d)) / len)));
+        }
+      }
+      angles.push_back(angle);
+    }
+  }
+  std::sort(angles.begin(), angles.end());
+  return angles;
+}
+
 bool SameCamera(const ProxyCamera& a, const ProxyCamera& b)
 {
   const CameraSpec& s = a.Spec();
@@ -173,12 +252,22 @@ public:
   std::vector<double> LayerOpacities;
 
   vtkSmartPointer<vtkTextureObject> ProxyDepth, ProxyDistortion, ProxyReference;
+  // Front surface in the proxy's pinhole image (volume synthesis): xy proxy pixel, z distance,
+  // w 1 hit / -1 none. Made on upload for pinhole proxies, by the mesh pass for distortion ones.
+  vtkSmartPointer<vtkTextureObject> PinholeMap;
+  double PinholeVersion = -1.0;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> PinholeFBO;
+  vtkSmartPointer<vtkTextureObject> VolumeColor, VolumeDepth;
+  std::unique_ptr<vtkOpenGLQuadHelper> VolumeQuad;
   int ViewW = 0, ViewH = 0;
   vtkSmartPointer<vtkTextureObject> SynthDepth, SynthSource, Normals[MaxLayers], AO, Diffuse,
     Specular, Enhance;
   vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
   vtkShaderProgram* SynthProgram = nullptr;
   vtkNew<vtkOpenGLVertexArrayObject> SynthVAO;
+  // Two triangles per 2x2 block of proxy pixels, indices of pixels (one vertex per pixel).
+  vtkSmartPointer<vtkOpenGLBufferObject> SynthIndices;
+  int SynthIndicesW = 0, SynthIndicesH = 0;
   std::unique_ptr<vtkOpenGLQuadHelper> NormalsQuad, AOQuad, LightingQuad, EnhanceQuad,
     CompositeQuad;
   bool WarnedNoSynthesis = false;
@@ -192,6 +281,7 @@ public:
       n = nullptr;
     }
     this->AO = this->Diffuse = this->Specular = this->Enhance = nullptr;
+    this->VolumeColor = this->VolumeDepth = nullptr;
     for (auto& p : this->Passes)
     {
       p.Valid = false;
@@ -320,15 +410,30 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
   release(in.Diffuse);
   release(in.Specular);
   release(in.Enhance);
+  release(in.PinholeMap);
+  release(in.VolumeColor);
+  release(in.VolumeDepth);
+  in.PinholeVersion = -1.0;
+  if (in.PinholeFBO)
+  {
+    in.PinholeFBO->ReleaseGraphicsResources(win);
+    in.PinholeFBO = nullptr;
+  }
   if (in.FBO)
   {
     in.FBO->ReleaseGraphicsResources(win);
     in.FBO = nullptr;
   }
   in.SynthVAO->ReleaseGraphicsResources();
+  if (in.SynthIndices)
+  {
+    in.SynthIndices->ReleaseGraphicsResources();
+    in.SynthIndices = nullptr;
+  }
+  in.SynthIndicesW = in.SynthIndicesH = 0;
   in.SynthProgram = nullptr; // owned by the shader cache
   for (auto* q : { &in.NormalsQuad, &in.AOQuad, &in.LightingQuad, &in.EnhanceQuad,
-         &in.CompositeQuad })
+         &in.CompositeQuad, &in.VolumeQuad })
   {
     if (*q)
     {
@@ -419,10 +524,43 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     };
     fill(depth, in.NumLayers, -1.0f);
     in.ProxyDepth = MakeRaw(renWin, dims[0], dims[1], buf, false);
+    this->RadialityAngles = Radiality(
+      depth, in.NumLayers, dims[0], dims[1], ProxyCamera(s), this->SilhouetteThreshold);
+    std::fill(this->RadialityHistogram, this->RadialityHistogram + 18, 0.0);
+    for (double a : this->RadialityAngles)
+    {
+      this->RadialityHistogram[std::min(17, static_cast<int>(a / 5.0))] +=
+        1.0 / static_cast<double>(this->RadialityAngles.size());
+    }
     fill(in.HasDistortion ? dist : nullptr, in.NumLayers, 0.0f);
     in.ProxyDistortion = MakeRaw(renWin, dims[0], dims[1], buf, false);
     fill(in.HasReference ? ref : nullptr, 4, 0.0f);
     in.ProxyReference = MakeRaw(renWin, dims[0], dims[1], buf, true);
+    in.PinholeMap = nullptr;
+    in.PinholeVersion = -1.0;
+    if (!in.HasDistortion && in.NumLayers > 0)
+    {
+      // Pinhole proxies: the front depth is already a pinhole image.
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        float best = -1.0f;
+        for (int l = 0; l < in.NumLayers; ++l)
+        {
+          const float t = static_cast<float>(depth->GetComponent(i, l));
+          if (t >= 0.0f && (best < 0.0f || t < best))
+          {
+            best = t;
+          }
+        }
+        const bool hit = best >= 0.0f;
+        buf[4 * i] = hit ? static_cast<float>(i % dims[0]) + 0.5f : -1.0f;
+        buf[4 * i + 1] = hit ? static_cast<float>(i / dims[0]) + 0.5f : -1.0f;
+        buf[4 * i + 2] = best;
+        buf[4 * i + 3] = hit ? 1.0f : -1.0f;
+      }
+      in.PinholeMap = MakeRaw(renWin, dims[0], dims[1], buf, false);
+      in.PinholeVersion = in.ProxyVersion;
+    }
 
     in.IsoValues.clear();
     if (vtkDataArray* iso = vtkArrayDownCast<vtkDataArray>(fd->GetAbstractArray("IsoValues")))
@@ -482,15 +620,44 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   const bool identity = in.ProxySpec.Model != CameraModelType::VolumeDistortion &&
     SameCamera(proxyCam, viewCam);
   const bool layers = in.NumLayers > 0;
-  if (getenv("PROXYIMAGES_DEBUG"))
-  {
-    cerr << "proxy " << in.Width << "x" << in.Height << " view " << vw << "x" << vh << " at " << vx
-         << "," << vy << " identity " << identity << " pos " << p[0] << " " << p[1] << " " << p[2]
-         << " angle " << vs.ViewAngle << " proxy angle " << in.ProxySpec.ViewAngle << " pos "
-         << in.ProxySpec.Position.x << " " << in.ProxySpec.Position.y << " "
-         << in.ProxySpec.Position.z << "\n";
-  }
+  vtkDebugMacro(<< "proxy " << in.Width << "x" << in.Height << " view " << vw << "x" << vh
+                << " at " << vx << "," << vy << " identity " << identity << " view position "
+                << p[0] << " " << p[1] << " " << p[2] << " angle " << vs.ViewAngle);
   const bool reference = this->Coloring == ColorByReference && in.HasReference;
+
+  // ---- rotation warning from the radiality histogram ----
+  this->WarningAngle = 180.0;
+  for (int a = 1; a <= 180; ++a)
+  {
+    if (this->GetPredictedRotationError(a) > this->RotationErrorThreshold)
+    {
+      this->WarningAngle = a;
+      break;
+    }
+  }
+  this->ViewRotation = vtkMath::DegreesFromRadians(
+    std::acos(std::max(-1.0, std::min(1.0, glm::dot(viewCam.Forward(), proxyCam.Forward())))));
+  const int warn = this->ViewRotation > this->WarningAngle ? 1 : 0;
+  if (warn && !this->RotationWarningShown)
+  {
+    vtkWarningMacro(<< "the view is rotated " << static_cast<int>(this->ViewRotation)
+                    << " degrees from the generating camera; the radiality of these proxies "
+                       "predicts a large error past "
+                    << this->WarningAngle << " degrees");
+  }
+  this->RotationWarningShown = warn;
+  if (this->WarningActor)
+  {
+    char text[256];
+    snprintf(text, sizeof(text),
+      "Proxy Image: rotated %.0f deg, past %.0f deg where these proxies predict a large error "
+      "(%.0f%% of pixels)",
+      this->ViewRotation, this->WarningAngle,
+      100.0 * this->GetPredictedRotationError(this->ViewRotation));
+    // The actor stays visible (the renderer picks its visible props before this mapper runs,
+    // and the text actor lays out after it): no warning is an empty text.
+    this->WarningActor->SetInput(warn ? text : "");
+  }
 
   if (vw != in.ViewW || vh != in.ViewH)
   {
@@ -506,6 +673,8 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   ostate->Push();
   ostate->PushFramebufferBindings();
 
+  std::chrono::steady_clock::time_point passStart[NumberOfPasses];
+  std::fill(this->PassTimes, this->PassTimes + NumberOfPasses, 0.0);
   auto runPass = [&](int pass, const std::vector<double>& key) {
     PassState& ps = in.Passes[pass];
     if (ps.Valid && ps.Key == key)
@@ -517,7 +686,22 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     ps.Version += 1.0;
     ps.Runs += 1;
     this->LastFramePasses |= 1 << pass;
+    if (this->TimePasses)
+    {
+      glFinish();
+      passStart[pass] = std::chrono::steady_clock::now();
+    }
     return true;
+  };
+  // With TimePasses on, the GPU time of a pass (glFinish before and after, so only for
+  // profiling: it serialises the frame).
+  auto endPass = [&](int pass) {
+    if (this->TimePasses && (this->LastFramePasses & (1 << pass)))
+    {
+      glFinish();
+      this->PassTimes[pass] = 1e3 *
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - passStart[pass]).count();
+    }
   };
   auto makeQuad = [&](std::unique_ptr<vtkOpenGLQuadHelper>& quad, const std::string& fs) {
     if (!quad)
@@ -567,6 +751,59 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     return t.Get();
   };
 
+  auto readySynthProgram = [&]() {
+    if (!in.SynthProgram)
+    {
+      in.SynthProgram = renWin->GetShaderCache()->ReadyShaderProgram(
+        WithCommon(ProxySynthesisLayers_vs).c_str(), WithCommon(ProxySynthesisLayers_fs).c_str(),
+        "");
+      if (!in.SynthProgram || !in.SynthProgram->GetCompiled())
+      {
+        vtkErrorMacro("the view synthesis shader failed to compile");
+        in.SynthProgram = nullptr;
+      }
+      else
+      {
+        ++this->ShadersCompiled;
+      }
+    }
+    else
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(in.SynthProgram);
+    }
+    return in.SynthProgram != nullptr;
+  };
+  // The layer mesh, drawn with the synthesis program bound and its uniforms set.
+  auto drawMesh = [&](vtkShaderProgram* prog) {
+    in.SynthVAO->Bind();
+    if (!in.SynthIndices || in.SynthIndicesW != in.Width || in.SynthIndicesH != in.Height)
+    {
+      std::vector<unsigned int> idx;
+      idx.reserve(6 * static_cast<size_t>(in.Width - 1) * (in.Height - 1));
+      for (int j = 0; j + 1 < in.Height; ++j)
+      {
+        for (int i = 0; i + 1 < in.Width; ++i)
+        {
+          const unsigned int a = static_cast<unsigned int>(j * in.Width + i);
+          const unsigned int w = static_cast<unsigned int>(in.Width);
+          idx.insert(idx.end(), { a, a + 1, a + w + 1, a, a + w + 1, a + w });
+        }
+      }
+      in.SynthIndices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      in.SynthIndices->SetType(vtkOpenGLBufferObject::ElementArrayBuffer);
+      in.SynthIndices->Upload(idx, vtkOpenGLBufferObject::ElementArrayBuffer);
+      in.SynthIndicesW = in.Width;
+      in.SynthIndicesH = in.Height;
+    }
+    in.SynthIndices->Bind();
+    glEnable(GL_CLIP_DISTANCE0);
+    (void)prog;
+    glDrawElements(GL_TRIANGLES, 6 * (in.Width - 1) * (in.Height - 1), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_CLIP_DISTANCE0);
+    in.SynthIndices->Release();
+    in.SynthVAO->Release();
+  };
+
   // ---- view synthesis (layers) ----
   const bool synthesize = !identity && layers;
   if (!identity && !layers && !in.WarnedNoSynthesis)
@@ -583,25 +820,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     if (runPass(SynthesisPass, key))
     {
       this->LastFrameSynthesized = 1;
-      if (!in.SynthProgram)
-      {
-        in.SynthProgram = renWin->GetShaderCache()->ReadyShaderProgram(
-          WithCommon(ProxySynthesisLayers_vs).c_str(), WithCommon(ProxySynthesisLayers_fs).c_str(),
-          "");
-        if (!in.SynthProgram || !in.SynthProgram->GetCompiled())
-        {
-          vtkErrorMacro("the view synthesis shader failed to compile");
-          in.SynthProgram = nullptr;
-        }
-        else
-        {
-          ++this->ShadersCompiled;
-        }
-      }
-      else
-      {
-        renWin->GetShaderCache()->ReadyShaderProgram(in.SynthProgram);
-      }
+      readySynthProgram();
       vtkTextureObject* depthTarget = ensure(in.SynthDepth);
       vtkTextureObject* sourceTarget = ensure(in.SynthSource);
       bindTarget({ depthTarget, sourceTarget }, true);
@@ -622,25 +841,35 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         prog->SetUniformi("uHasDistortion", in.HasDistortion ? 1 : 0);
         prog->SetUniformi("uNumLayers", in.NumLayers);
         prog->SetUniformf("uSilhouette", static_cast<float>(this->SilhouetteThreshold));
+        prog->SetUniformf("uFallbackDepth",
+          static_cast<float>(glm::length(in.ProxySpec.FocalPoint - in.ProxySpec.Position)));
         prog->SetUniformf("uNear", static_cast<float>(range[0]));
         prog->SetUniformf("uFar", static_cast<float>(range[1]));
         const float size[2] = { float(vw), float(vh) };
         prog->SetUniform2f("uViewSize", size);
         SetCameraUniforms(prog, 'P', proxyCam);
         SetCameraUniforms(prog, 'V', viewCam);
-        in.SynthVAO->Bind();
-        const GLsizei count = 6 * (in.Width - 1) * (in.Height - 1);
-        // One draw per layer into its own channel of target 0, each with its own depth test.
-        for (int l = 0; l < in.NumLayers; ++l)
+        auto draw = [&]() { drawMesh(prog); };
+        if (in.NumLayers == 1)
+        {
+          // One layer is also the front-most surface: one draw writes both targets.
+          unsigned int bufs[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+          ostate->vtkglDrawBuffers(reference ? 2 : 1, bufs);
+          prog->SetUniformi("uLayer", 0);
+          draw();
+        }
+        // Otherwise one draw per layer into its own channel of target 0, each with its own
+        // depth test, and one for the front-most surface.
+        for (int l = 0; in.NumLayers > 1 && l < in.NumLayers; ++l)
         {
           unsigned int bufs[2] = { GL_COLOR_ATTACHMENT0, GL_NONE };
           ostate->vtkglDrawBuffers(2, bufs);
           ostate->vtkglColorMask(l == 0, l == 1, l == 2, l == 3);
           ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
           prog->SetUniformi("uLayer", l);
-          glDrawArrays(GL_TRIANGLES, 0, count);
+          draw();
         }
-        if (reference)
+        if (reference && in.NumLayers > 1)
         {
           // The front-most surface carries the proxy pixel it came from (target 1).
           unsigned int bufs[2] = { GL_NONE, GL_COLOR_ATTACHMENT1 };
@@ -648,20 +877,127 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
           ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
           ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
           prog->SetUniformi("uLayer", MaxLayers);
-          glDrawArrays(GL_TRIANGLES, 0, count);
+          draw();
         }
-        in.SynthVAO->Release();
         in.ProxyDepth->Deactivate();
         in.ProxyDistortion->Deactivate();
         ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         ostate->vtkglDisable(GL_DEPTH_TEST);
       }
       unbindTarget(2);
+      endPass(SynthesisPass);
     }
   }
   else
   {
     in.Passes[SynthesisPass].Valid = false;
+  }
+
+  // ---- volume synthesis of the Reference colouring (ray marching, paper 4.3.1) ----
+  const bool wantVolume = synthesize && reference && this->VolumeSynthesis && in.HasBounds;
+  if (wantVolume)
+  {
+    std::vector<double> key = { in.ProxyVersion, double(vs.Model), p[0], p[1], p[2], f[0], f[1],
+      f[2], u[0], u[1], u[2], vs.ViewAngle, vs.ParallelScale, double(vw), double(vh),
+      double(this->VolumeSteps), this->SilhouetteThreshold };
+    if (runPass(VolumeSynthesisPass, key))
+    {
+      const double* b = in.VolumeBounds;
+      if (in.HasDistortion && in.PinholeVersion != in.ProxyVersion && readySynthProgram())
+      {
+        // The stored depth undistorted (eq. 3) into the proxy's pinhole image, once per proxy
+        // set: the layer mesh drawn with the proxy pinhole camera as the view.
+        if (!in.PinholeFBO)
+        {
+          in.PinholeFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+          in.PinholeFBO->SetContext(renWin);
+        }
+        in.PinholeMap = MakeTarget(renWin, in.Width, in.Height);
+        in.PinholeFBO->Bind(GL_FRAMEBUFFER);
+        in.PinholeFBO->AddColorAttachment(1, in.PinholeMap);
+        in.PinholeFBO->AddDepthAttachment();
+        unsigned int bufs[2] = { GL_NONE, GL_COLOR_ATTACHMENT1 };
+        ostate->vtkglDrawBuffers(2, bufs);
+        ostate->vtkglViewport(0, 0, in.Width, in.Height);
+        ostate->vtkglDisable(GL_BLEND);
+        ostate->vtkglDisable(GL_SCISSOR_TEST);
+        ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        ostate->vtkglClearColor(-1.0f, -1.0f, -1.0f, -1.0f);
+        ostate->vtkglDepthMask(GL_TRUE);
+        ostate->vtkglClearDepth(1.0);
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        ostate->vtkglEnable(GL_DEPTH_TEST);
+        ostate->vtkglDepthFunc(GL_LESS);
+        ostate->vtkglDisable(GL_CULL_FACE);
+        vtkShaderProgram* prog = in.SynthProgram;
+        in.ProxyDepth->Activate();
+        in.ProxyDistortion->Activate();
+        prog->SetUniformi("uDepth", in.ProxyDepth->GetTextureUnit());
+        prog->SetUniformi("uDistortion", in.ProxyDistortion->GetTextureUnit());
+        prog->SetUniformi("uHasDistortion", 1);
+        prog->SetUniformi("uNumLayers", in.NumLayers);
+        prog->SetUniformi("uLayer", MaxLayers);
+        prog->SetUniformf("uSilhouette", static_cast<float>(this->SilhouetteThreshold));
+        const glm::dvec3 c(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+        const double radius =
+          0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                  (b[5] - b[4]) * (b[5] - b[4]));
+        const double dc = glm::length(c - in.ProxySpec.Position);
+        prog->SetUniformf("uNear", static_cast<float>(std::max(dc - radius, 1e-3 * radius)));
+        prog->SetUniformf("uFar", static_cast<float>(dc + 1.01 * radius));
+        prog->SetUniformf("uFallbackDepth", static_cast<float>(dc));
+        const float psize[2] = { float(in.Width), float(in.Height) };
+        prog->SetUniform2f("uViewSize", psize);
+        SetCameraUniforms(prog, 'P', proxyCam);
+        SetCameraUniforms(prog, 'V', proxyCam);
+        prog->SetUniformi("uVModel", 0); // the pinhole of the distortion camera
+        drawMesh(prog);
+        in.ProxyDepth->Deactivate();
+        in.ProxyDistortion->Deactivate();
+        ostate->vtkglDisable(GL_DEPTH_TEST);
+        in.PinholeFBO->RemoveColorAttachments(2);
+        in.PinholeFBO->RemoveDepthAttachment();
+        in.PinholeVersion = in.ProxyVersion;
+      }
+      if (in.PinholeMap && makeQuad(in.VolumeQuad, WithCommon(ProxySynthesisVolume_fs)))
+      {
+        bindTarget({ ensure(in.VolumeColor), ensure(in.VolumeDepth) }, false);
+        vtkShaderProgram* prog = in.VolumeQuad->Program;
+        SetCameraUniforms(prog, 'P', proxyCam);
+        if (in.HasDistortion)
+        {
+          prog->SetUniformi("uPModel", 0); // march against the pinhole map
+        }
+        SetCameraUniforms(prog, 'V', viewCam);
+        in.PinholeMap->Activate();
+        in.ProxyReference->Activate();
+        prog->SetUniformi("uPinhole", in.PinholeMap->GetTextureUnit());
+        prog->SetUniformi("uReference", in.ProxyReference->GetTextureUnit());
+        const float psize[2] = { float(in.Width), float(in.Height) };
+        prog->SetUniform2f("uProxySize", psize);
+        const float vsize[2] = { float(vw), float(vh) };
+        prog->SetUniform2f("uViewSize", vsize);
+        const float bmin[3] = { float(b[0]), float(b[2]), float(b[4]) };
+        const float bmax[3] = { float(b[1]), float(b[3]), float(b[5]) };
+        prog->SetUniform3f("uBoundsMin", bmin);
+        prog->SetUniform3f("uBoundsMax", bmax);
+        prog->SetUniformi("uSteps", this->VolumeSteps);
+        // A sample still meets the stored surface up to three steps behind it (a crossing
+        // cannot be stepped over); deeper it is behind a silhouette and the march goes on.
+        const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
+          (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+        prog->SetUniformf("uThickness", static_cast<float>(3.0 * diag / this->VolumeSteps));
+        in.VolumeQuad->Render();
+        in.PinholeMap->Deactivate();
+        in.ProxyReference->Deactivate();
+        unbindTarget(2);
+      }
+      endPass(VolumeSynthesisPass);
+    }
+  }
+  else
+  {
+    in.Passes[VolumeSynthesisPass].Valid = false;
   }
   vtkTextureObject* geometry = identity ? in.ProxyDepth.Get() : in.SynthDepth.Get();
   const bool haveGeometry = layers && geometry;
@@ -716,6 +1052,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         unbindTarget(1);
       }
       geometry->Deactivate();
+      endPass(NormalsPass);
     }
   }
   const double normalsVersion = in.Passes[NormalsPass].Version;
@@ -738,6 +1075,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
       unbindNormals();
       geometry->Deactivate();
       unbindTarget(1);
+      endPass(AmbientOcclusionPass);
     }
   }
   else
@@ -759,6 +1097,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
       unbindNormals();
       geometry->Deactivate();
       unbindTarget(2);
+      endPass(LightingPass);
     }
   }
   else
@@ -785,6 +1124,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
       in.EnhanceQuad->Render();
       geometry->Deactivate();
       unbindTarget(1);
+      endPass(EnhancementPass);
     }
   }
   else
@@ -829,6 +1169,9 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     bind("uSpecular", wantLighting ? in.Specular.Get() : nullptr);
     bind("uAO", wantAO ? in.AO.Get() : nullptr);
     bind("uEnhance", wantEnhance ? in.Enhance.Get() : nullptr);
+    const bool volume = wantVolume && in.VolumeColor;
+    bind("uVolume", volume ? in.VolumeColor.Get() : nullptr);
+    prog->SetUniformi("uVolumeOn", volume ? 1 : 0);
     const float psize[2] = { float(in.Width), float(in.Height) };
     prog->SetUniform2f("uProxySize", psize);
     prog->SetUniformi("uIdentity", identity ? 1 : 0);
@@ -880,8 +1223,59 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     {
       t->Deactivate();
     }
+    endPass(CompositePass);
+  }
+  if (this->CheckTargets)
+  {
+    this->CheckTargets = false;
+    int bad = 0;
+    std::vector<float> pixels;
+    auto scan = [&](vtkTextureObject* t) {
+      if (!t)
+      {
+        return;
+      }
+      pixels.assign(4 * static_cast<size_t>(t->GetWidth()) * t->GetHeight(), 0.0f);
+      t->Activate();
+      glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, pixels.data());
+      t->Deactivate();
+      for (float v : pixels)
+      {
+        bad += std::isfinite(v) ? 0 : 1;
+      }
+    };
+    if (synthesize)
+    {
+      scan(in.SynthDepth);
+      scan(reference ? in.SynthSource.Get() : nullptr);
+    }
+    for (int l = 0; wantNormals && l < in.NumLayers; ++l)
+    {
+      scan(in.Normals[l]);
+    }
+    scan(wantAO ? in.AO.Get() : nullptr);
+    scan(wantLighting ? in.Diffuse.Get() : nullptr);
+    scan(wantLighting ? in.Specular.Get() : nullptr);
+    scan(wantEnhance ? in.Enhance.Get() : nullptr);
+    scan(wantVolume ? in.VolumeColor.Get() : nullptr);
+    scan(wantVolume ? in.VolumeDepth.Get() : nullptr);
+    this->NonFiniteTargetValues = bad;
   }
   ostate->Pop();
+}
+
+double vtkProxyImageMapper::GetPredictedRotationError(double degrees) const
+{
+  const auto& a = this->RadialityAngles;
+  if (a.empty())
+  {
+    return 0.0;
+  }
+  // Pixels with an angle above 90 - degrees (at least one, so 0 degrees predicts 0).
+  const auto it = std::upper_bound(a.begin(), a.end(), 90.0 - degrees);
+  const double over = static_cast<double>(a.end() - it);
+  // Silhouette pixels (90) do not count before any rotation.
+  return degrees <= 0.0 ? 0.0 : over / static_cast<double>(a.size());
 }
 
 void vtkProxyImageMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -25,6 +25,9 @@
 #include "vtkProxyImagesRepresentationsModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkTextActor;
 
 class VTKPROXYIMAGESREPRESENTATIONS_EXPORT vtkProxyImageMapper : public vtkMapper
 {
@@ -33,7 +36,9 @@ public:
   vtkTypeMacro(vtkProxyImageMapper, vtkMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The passes of the graph, in the order they run.
+  /// The passes of the graph. The value is the pass's stable index (counters, PassTimes, the
+  /// bits of LastFramePasses); new passes are added at the end. They run in the order
+  /// synthesis, volume synthesis, normals, ambient occlusion, lighting, enhancement, composite.
   enum Pass
   {
     SynthesisPass = 0,
@@ -42,6 +47,7 @@ public:
     LightingPass,
     EnhancementPass,
     CompositePass,
+    VolumeSynthesisPass,
     NumberOfPasses
   };
 
@@ -115,6 +121,45 @@ public:
   ///@}
 
   ///@{
+  /// Volumetric synthesis of the Reference colouring (paper 4.3.1): on (default), a rotated view
+  /// coloured by Reference is ray marched against the proxies' front surface; off, the Reference
+  /// colour is carried by the front depth layer mesh alone (holes at disocclusions).
+  /// VolumeSteps is the number of ray-marching steps across the volume bounds.
+  vtkSetMacro(VolumeSynthesis, bool);
+  vtkGetMacro(VolumeSynthesis, bool);
+  vtkSetClampMacro(VolumeSteps, int, 8, 1024);
+  ///@}
+
+  ///@{
+  /// Radiality (paper Fig. 6 b-d), computed from the front depth layer when the proxies are
+  /// uploaded. Per pixel the angle between the surface normal (from the depth gradient) and
+  /// the proxy ray: 0 where the surface faces the camera, 90 at grazing surfaces and at depth
+  /// discontinuities (silhouettes). GetRadialityHistogram(): 18 bins of 5 degrees, fractions of
+  /// the pixels with a hit. A rotation by alpha turns the surfaces steeper than 90 - alpha away
+  /// from (or into) view, so GetPredictedRotationError(alpha) is the fraction of pixels with an
+  /// angle above 90 - alpha, and GetWarningAngle() the smallest rotation (whole degrees) whose
+  /// predicted error exceeds RotationErrorThreshold (default 0.2); 180 when none does.
+  const double* GetRadialityHistogram() const { return this->RadialityHistogram; }
+  double GetPredictedRotationError(double degrees) const;
+  double GetWarningAngle() const { return this->WarningAngle; }
+  vtkSetClampMacro(RotationErrorThreshold, double, 0.0, 1.0);
+  /// The angle (degrees) between the view direction and the generating camera's, last frame.
+  double GetViewRotation() const { return this->ViewRotation; }
+  /// 1 when the last frame was rotated past the warning angle (the warning was shown).
+  int GetRotationWarningShown() const { return this->RotationWarningShown; }
+  /// The text actor that shows the warning in the view (set by the representation).
+  void SetWarningActor(vtkTextActor* actor) { this->WarningActor = actor; }
+  ///@}
+
+  ///@{
+  /// Tests: with CheckTargets on, the next frame reads back every float render target that
+  /// ran (synthesis, normals, AO, lighting, enhancement, volume synthesis) and counts the
+  /// values that are NaN or infinite: GetNonFiniteTargetValues(), -1 before any check.
+  vtkSetMacro(CheckTargets, bool);
+  int GetNonFiniteTargetValues() const { return this->NonFiniteTargetValues; }
+  ///@}
+
+  ///@{
   /// Largest depth slope (depth change per pixel footprint) that the synthesis mesh bridges;
   /// steeper steps are treated as silhouettes and left open.
   vtkSetMacro(SilhouetteThreshold, double);
@@ -138,6 +183,15 @@ public:
   void ResetCounters();
   ///@}
 
+  ///@{
+  /// Profiling: with TimePasses on, each pass that runs is timed between two glFinish calls
+  /// and GetPassTimes() gives the last frame's milliseconds per pass (0 for a pass that did not
+  /// run). Off by default: the glFinish calls serialise the frame.
+  vtkSetMacro(TimePasses, bool);
+  vtkGetMacro(TimePasses, bool);
+  const double* GetPassTimes() const { return this->PassTimes; }
+  ///@}
+
 protected:
   vtkProxyImageMapper();
   ~vtkProxyImageMapper() override;
@@ -159,10 +213,23 @@ protected:
   double EnhancementContrast = 1.0;
   double EnhancementRadius = 4.0;
   double SilhouetteThreshold = 8.0;
+  bool VolumeSynthesis = true;
+  double RadialityHistogram[18] = {};
+  std::vector<double> RadialityAngles; // sorted per-pixel angles (degrees)
+  double WarningAngle = 180.0;
+  double RotationErrorThreshold = 0.2;
+  double ViewRotation = 0.0;
+  int RotationWarningShown = 0;
+  vtkTextActor* WarningActor = nullptr;
+  bool CheckTargets = false;
+  int NonFiniteTargetValues = -1;
+  int VolumeSteps = 96;
   int Output = OutputColor;
   double DepthEncodingRange[2] = { 0.0, 1.0 };
 
   int ShadersCompiled = 0;
+  bool TimePasses = false;
+  double PassTimes[NumberOfPasses] = {};
   int LastFramePasses = 0;
   int LastFrameSynthesized = 0;
 

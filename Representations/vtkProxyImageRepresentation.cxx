@@ -11,6 +11,10 @@
 #include "vtkPVRenderView.h"
 #include "vtkProxyImageMapper.h"
 #include "vtkRenderer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkProxyImageRepresentation);
 
@@ -20,12 +24,24 @@ vtkProxyImageRepresentation::vtkProxyImageRepresentation()
   this->Actor = vtkActor::New();
   this->Actor->SetMapper(this->Mapper);
   vtkMath::UninitializeBounds(this->DataBounds);
+  // The rotation warning (radiality histogram), shown by the mapper when it applies.
+  this->WarningText = vtkTextActor::New();
+  this->WarningText->SetInput("");
+  this->WarningText->GetTextProperty()->SetFontSize(14);
+  this->WarningText->GetTextProperty()->SetColor(1.0, 1.0, 0.0);
+  this->WarningText->GetTextProperty()->SetBold(1);
+  this->WarningText->GetTextProperty()->SetVerticalJustificationToTop();
+  this->WarningText->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  this->WarningText->SetPosition(0.01, 0.99);
+  this->Mapper->SetWarningActor(this->WarningText);
 }
 
 vtkProxyImageRepresentation::~vtkProxyImageRepresentation()
 {
+  this->Mapper->SetWarningActor(nullptr);
   this->Mapper->Delete();
   this->Actor->Delete();
+  this->WarningText->Delete();
 }
 
 int vtkProxyImageRepresentation::FillInputPortInformation(int, vtkInformation* info)
@@ -92,6 +108,7 @@ bool vtkProxyImageRepresentation::AddToView(vtkView* view)
   if (rview)
   {
     rview->GetRenderer()->AddActor(this->Actor);
+    rview->GetRenderer()->AddActor2D(this->WarningText);
     return this->Superclass::AddToView(view);
   }
   return false;
@@ -103,6 +120,7 @@ bool vtkProxyImageRepresentation::RemoveFromView(vtkView* view)
   if (rview)
   {
     rview->GetRenderer()->RemoveActor(this->Actor);
+    rview->GetRenderer()->RemoveActor2D(this->WarningText);
     return this->Superclass::RemoveFromView(view);
   }
   return false;
@@ -134,6 +152,9 @@ void vtkProxyImageRepresentation::SetEnhancementStrength(double v) { this->Mappe
 void vtkProxyImageRepresentation::SetEnhancementContrast(double v) { this->Mapper->SetEnhancementContrast(v); }
 void vtkProxyImageRepresentation::SetEnhancementRadius(double v) { this->Mapper->SetEnhancementRadius(v); }
 void vtkProxyImageRepresentation::SetSilhouetteThreshold(double v) { this->Mapper->SetSilhouetteThreshold(v); }
+void vtkProxyImageRepresentation::SetVolumeSynthesis(int v) { this->Mapper->SetVolumeSynthesis(v != 0); }
+void vtkProxyImageRepresentation::SetVolumeSteps(int v) { this->Mapper->SetVolumeSteps(v); }
+int vtkProxyImageRepresentation::GetVolumeSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::VolumeSynthesisPass); }
 void vtkProxyImageRepresentation::SetOutput(int v) { this->Mapper->SetOutput(v); }
 void vtkProxyImageRepresentation::SetDepthEncodingRange(double lo, double hi) { this->Mapper->SetDepthEncodingRange(lo, hi); }
 int vtkProxyImageRepresentation::GetSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SynthesisPass); }
@@ -146,6 +167,25 @@ int vtkProxyImageRepresentation::GetPassesRun() { return this->Mapper->GetPasses
 int vtkProxyImageRepresentation::GetShadersCompiled() { return this->Mapper->GetShadersCompiled(); }
 int vtkProxyImageRepresentation::GetLastFramePasses() { return this->Mapper->GetLastFramePasses(); }
 void vtkProxyImageRepresentation::ResetPassCounters() { this->Mapper->ResetCounters(); }
+void vtkProxyImageRepresentation::SetRotationErrorThreshold(double v) { this->Mapper->SetRotationErrorThreshold(v); }
+void vtkProxyImageRepresentation::SetCheckRenderTargets(int v) { this->Mapper->SetCheckTargets(v != 0); }
+double* vtkProxyImageRepresentation::GetRadialityHistogram()
+{
+  std::copy(this->Mapper->GetRadialityHistogram(), this->Mapper->GetRadialityHistogram() + 18,
+    this->Radiality);
+  return this->Radiality;
+}
+double vtkProxyImageRepresentation::GetWarningAngle() { return this->Mapper->GetWarningAngle(); }
+double vtkProxyImageRepresentation::GetViewRotation() { return this->Mapper->GetViewRotation(); }
+int vtkProxyImageRepresentation::GetRotationWarningShown() { return this->Mapper->GetRotationWarningShown(); }
+int vtkProxyImageRepresentation::GetNonFiniteTargetValues() { return this->Mapper->GetNonFiniteTargetValues(); }
+void vtkProxyImageRepresentation::SetTimePasses(int v) { this->Mapper->SetTimePasses(v != 0); }
+double* vtkProxyImageRepresentation::GetPassTimes()
+{
+  std::copy(this->Mapper->GetPassTimes(),
+    this->Mapper->GetPassTimes() + vtkProxyImageMapper::NumberOfPasses, this->PassTimes);
+  return this->PassTimes;
+}
 // clang-format on
 
 void vtkProxyImageRepresentation::PrintSelf(ostream& os, vtkIndent indent)

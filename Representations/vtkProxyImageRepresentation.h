@@ -20,6 +20,7 @@
 class vtkActor;
 class vtkImageData;
 class vtkProxyImageMapper;
+class vtkTextActor;
 
 class VTKPROXYIMAGESREPRESENTATIONS_EXPORT vtkProxyImageRepresentation
   : public vtkPVDataRepresentation
@@ -54,6 +55,10 @@ public:
   void SetEnhancementContrast(double v);
   void SetEnhancementRadius(double v);
   void SetSilhouetteThreshold(double v);
+  void SetVolumeSynthesis(int v);
+  void SetVolumeSteps(int v);
+  void SetRotationErrorThreshold(double v);
+  void SetCheckRenderTargets(int v);
   void SetOutput(int v);
   void SetDepthEncodingRange(double lo, double hi);
   ///@}
@@ -66,10 +71,20 @@ public:
   int GetLightingPassRuns();
   int GetEnhancementPassRuns();
   int GetCompositePassRuns();
+  int GetVolumeSynthesisPassRuns();
   int GetPassesRun();
   int GetShadersCompiled();
   int GetLastFramePasses();
   void ResetPassCounters();
+  /// Profiling (TimePasses): milliseconds of each pass in the last frame, in pass order.
+  void SetTimePasses(int v);
+  double* GetPassTimes() VTK_SIZEHINT(7);
+  /// Radiality histogram (18 bins of 5 degrees) and the rotation it predicts trouble past.
+  double* GetRadialityHistogram() VTK_SIZEHINT(18);
+  double GetWarningAngle();
+  double GetViewRotation();
+  int GetRotationWarningShown();
+  int GetNonFiniteTargetValues();
   ///@}
 
   /// The mapper (C++ tests).
@@ -88,6 +103,9 @@ protected:
   vtkProxyImageMapper* Mapper;
   vtkActor* Actor;
   double DataBounds[6];
+  double PassTimes[7] = {};
+  double Radiality[18] = {};
+  vtkTextActor* WarningText;
 
 private:
   vtkProxyImageRepresentation(const vtkProxyImageRepresentation&) = delete;

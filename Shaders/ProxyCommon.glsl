@@ -9,6 +9,8 @@
 //   proxyUnproject      ProxyCamera::UnprojectPinhole   (paper eq. 4, with the depth above)
 //   viewProject         ProxyCamera::ProjectPinhole     (of the view camera)
 //   viewCameraPoint     camera-frame point of a view pixel at ray distance t
+//   viewRay             the view camera's ray of a pixel (ProxyCamera::PixelRay, pinhole)
+//   proxyProjectPinhole ProxyCamera::ProjectPinhole     (of the proxy camera)
 // Camera models: 0 perspective, 1 orthographic, 2 volume distortion. Pixel coordinates are
 // continuous, pixel (i, j) has its centre at (i + 0.5, j + 0.5), row 0 at the bottom.
 // This file is spliced into a pass where it says //PROXY::Common::Dec.
@@ -93,6 +95,40 @@ vec2 viewProject(vec3 x, out float z)
     return lateral * uVScale + uVPole;
   }
   return lateral / max(z, 1e-20) * uVScale + uVPole;
+}
+
+// World ray of view pixel px (the view camera's own ray: from the eye for perspective, from the
+// camera plane for orthographic).
+void viewRay(vec2 px, out vec3 origin, out vec3 dir)
+{
+  vec2 q = (px - uVPole) / uVScale;
+  if (uVModel == 1)
+  {
+    origin = uVPos + q.x * uVRight + q.y * uVUp;
+    dir = uVFwd;
+  }
+  else
+  {
+    origin = uVPos;
+    dir = normalize(uVFwd + q.x * uVRight + q.y * uVUp);
+  }
+}
+
+// Pinhole projection of a world point into the proxy camera (ProxyCamera::ProjectPinhole):
+// pixel coordinates, and in `dist` the pinhole ray distance (from the eye; from the camera
+// plane for orthographic), the distance the pinhole map stores.
+vec2 proxyProjectPinhole(vec3 x, out float dist)
+{
+  vec3 v = x - uPPos;
+  float z = dot(v, uPFwd);
+  vec2 lateral = vec2(dot(v, uPRight), dot(v, uPUp));
+  if (uPModel == 1)
+  {
+    dist = z;
+    return lateral * uPScale + uPPole;
+  }
+  dist = z > 0.0 ? length(v) : -1.0;
+  return lateral / max(z, 1e-20) * uPScale + uPPole;
 }
 
 // Camera-frame point (x right, y up, z forward) of view pixel px at ray distance t (the

@@ -5,8 +5,8 @@
 // uColoring 0, Layers: the layers hit at the pixel are sorted by depth and composited front to
 //   back with their colour and opacity; relighting, ambient occlusion and enhancement shade them.
 // uColoring 1, Reference: the stored volume rendering, carried to the view by the front-most
-//   depth layer (or shown as it is at the generating camera); relighting and ambient occlusion
-//   of the front surface modulate it.
+//   depth layer or, with volume synthesis, by ray marching (uVolume); at the generating camera
+//   it is shown as it is. Relighting and ambient occlusion of the front surface modulate it.
 // uOutput 1 writes the front depth instead, encoded in 24 bits over uDepthRange
 //   (0 = no hit; else 1 + round((t - lo) / (hi - lo) * (2^24 - 2))), blending off: a readable
 //   channel for tests of the synthesized geometry.
@@ -22,6 +22,8 @@ uniform sampler2D uDiffuse;
 uniform sampler2D uSpecular;
 uniform sampler2D uAO;
 uniform sampler2D uEnhance;
+uniform sampler2D uVolume;    // volume synthesis: the ray-marched Reference colour
+uniform int uVolumeOn;
 uniform vec2 uProxySize;
 uniform int uIdentity;   // 1: the view is the generating camera, pixels map one to one
 uniform int uNumLayers;
@@ -101,6 +103,10 @@ void main()
     if (uIdentity != 0)
     {
       ref = texelFetch(uReference, p, 0);
+    }
+    else if (uVolumeOn != 0)
+    {
+      ref = texelFetch(uVolume, p, 0);
     }
     else
     {

@@ -23,6 +23,11 @@ W, H = 192, 160
 ANGLES = [0, 15, 30, 45, 60]
 # Floors on the depth correlation (measured minus a margin; see the user guide table).
 FLOORS = {15: 0.97, 30: 0.93}
+# Floors on MNI152's Reference PSNR with volume synthesis (ray marching, paper 4.3.1), measured
+# 21.5 dB at 15 and 18.3 dB at 30 degrees, minus 1.5 dB; and the gain over the layer-mesh
+# colouring (measured +3.2 and +2.7 dB), asserted at >= 1.5 dB.
+PSNR_FLOORS = {15: 20.0, 30: 16.8}
+PSNR_GAIN = 1.5
 
 
 def scene_sphere():
@@ -68,6 +73,8 @@ def run(scene):
     gen.UpdatePipeline()
     view = R.make_view(W, H)
     d = R.show_proxy(gen, view)
+    # No rotation warning text in the measured images (TestRepresentationRadiality tests it).
+    d.RotationErrorThreshold = 1.0
     truth_gen = ProxyImages(Input=vol, CameraModel="Perspective", IsoValues=iso, ImageSize=[W, H],
                             ColorTransferFunction=lut, ScalarOpacityFunction=pwf, Scalars=scalars,
                             ScalarOpacityUnitDistance=1.0)
@@ -80,6 +87,9 @@ def run(scene):
         synth = R.capture_depth(view, d, lo, hi)
         d.ProxyColoring = "Reference"
         color = T.capture_view(view)
+        d.VolumeSynthesis = 0
+        mesh_color = T.capture_view(view)
+        d.VolumeSynthesis = 1
         d.ProxyColoring = "Layers"
         R.generator_camera(truth_gen, rpos, centre, up)
         _, truth_arrays = T.fetch_arrays(truth_gen)
@@ -87,9 +97,16 @@ def run(scene):
         r, n = R.correlation(synth, truth)
         cover = np.isfinite(synth).sum() / max(1, np.isfinite(truth).sum())
         p = T.psnr(color, T.quantize(truth_arrays["Reference"][..., :3]))
-        rows.append((angle, r, cover, p))
+        pm = T.psnr(mesh_color, T.quantize(truth_arrays["Reference"][..., :3]))
+        rows.append((angle, r, cover, p, pm))
         print("%-7s %4d deg  depth correlation %.4f (%d px)  coverage %.3f  Reference PSNR %.2f dB"
-              % (name, angle, r, n, cover, p))
+              " (volume synthesis), %.2f dB (layer mesh)" % (name, angle, r, n, cover, p, pm))
+        T.check(np.all(np.isfinite(mesh_color)), "%s %d deg: the mesh image is finite" % (name, angle))
+        if name == "MNI152" and angle in PSNR_FLOORS:
+            T.check(p >= PSNR_FLOORS[angle], "MNI152 %d deg: volume synthesis Reference PSNR %.2f >= %.1f dB"
+                    % (angle, p, PSNR_FLOORS[angle]))
+            T.check(p >= pm + PSNR_GAIN, "MNI152 %d deg: volume synthesis gains %.2f dB >= %.1f over the mesh"
+                    % (angle, p - pm, PSNR_GAIN))
         T.check(np.all(np.isfinite(color)) and color.min() >= 0 and color.max() <= 255,
                 "%s %d deg: the image is finite" % (name, angle))
         if angle == 0:
@@ -118,3 +135,7 @@ print("\nDepth correlation with the generator at the rotated camera (paper Fig. 
 print("%-8s" % "angle" + "".join("%10s" % k for k in results))
 for i, a in enumerate(ANGLES + [90, 180]):
     print("%-8d" % a + "".join("%10.4f" % results[k][i][1] for k in results))
+print("\nReference PSNR (dB) at the rotated camera, volume synthesis / layer mesh:")
+print("%-8s" % "angle" + "".join("%18s" % k for k in results))
+for i, a in enumerate(ANGLES + [90, 180]):
+    print("%-8d" % a + "".join("%9.2f /%7.2f" % (results[k][i][3], results[k][i][4]) for k in results))
