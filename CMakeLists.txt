@@ -25,6 +25,8 @@ find_package(glm QUIET)
 
 # VTK-free maths (camera models, interval binning, compositing, ray integration).
 add_subdirectory(Filters/Core)
+# VTK-free colour-model maths (k-means, per-cluster linear model, attenuation propagation).
+add_subdirectory(Model/Core)
 
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

@@ -15,6 +15,14 @@ foreach (src IN LISTS test_sources)
     find_package(OpenEXR 3.1 REQUIRED CONFIG)
     target_link_libraries(${name} PRIVATE ProxyImages::IO VTK::IOCore OpenEXR::OpenEXR)
   endif ()
+  # TestCoreColorModel*: the VTK-free colour-model maths (Model/Core).
+  if (name MATCHES "^TestCoreColorModel")
+    target_link_libraries(${name} PRIVATE ProxyImagesColorModelCore)
+  endif ()
+  # TestColorModel*: the colour-model filters (ProxyImages::Model) with the bundle I/O.
+  if (name MATCHES "^TestColorModel" AND TARGET ProxyImages::Model)
+    target_link_libraries(${name} PRIVATE ProxyImages::Model ProxyImages::IO VTK::IOCore)
+  endif ()
   add_test(NAME cxx.${name} COMMAND ${name})
   set_tests_properties(cxx.${name} PROPERTIES
     ENVIRONMENT "PROXYIMAGES_DATA=${PROXYIMAGES_DATA_DIR};PROXYIMAGES_TEST_OUTPUT=${PROXYIMAGES_TEST_OUTPUT}"

@@ -1,0 +1,142 @@
+"""Shared helpers of the colour-model tests and benchmark (Testing/Python/TestColorModel*.py,
+Testing/Benchmarks/bench_color_model.py): the three volumes, opacity-map families that
+progressively reveal inner structures, generation, training, prediction and error metrics.
+
+Every map of a family is  o(x) = floor + (1 - t) * outer bump + t * inner bump  over the
+normalised scalar x in [0, 1], so t = 0 shows the outer structure and t = 1 the inner one. The
+floor (a small opacity everywhere) keeps every interval visible in the generating map: an
+interval that is transparent when the proxies are made carries no information
+(Documentation/colour-model.md).
+"""
+import math
+import time
+
+import numpy as np
+
+# name: (shape or None for MNI152, outer x, inner x, bump width, peak opacity per unit, floor)
+VOLUMES = {
+    "Nested Shells": ("Nested Shells", 0.90, 0.75, 0.06, 0.25, 0.004),
+    "Asymmetric Blobs": ("Asymmetric Blobs", 0.25, 0.75, 0.10, 0.10, 0.002),
+    "MNI152": (None, 0.35, 0.62, 0.08, 0.06, 0.0015),
+}
+
+COLOR_POINTS = [0.0, 0.23, 0.30, 0.75,
+                0.25, 0.25, 0.70, 0.80,
+                0.50, 0.85, 0.85, 0.35,
+                0.75, 0.95, 0.45, 0.15,
+                1.00, 0.70, 0.02, 0.15]
+
+
+def opacity_points(volume, t, lo, hi, n=33):
+    """Control points (x, y, 0.5, 0) of the family's map at t over the scalar range [lo, hi]."""
+    _, xo, xi, w, peak, floor = VOLUMES[volume]
+    pts = []
+    for i in range(n):
+        x = i / (n - 1.0)
+        y = floor + peak * ((1.0 - t) * math.exp(-((x - xo) / w) ** 2) + t * math.exp(-((x - xi) / w) ** 2))
+        pts += [lo + (hi - lo) * x, min(1.0, y), 0.5, 0.0]
+    return pts
+
+
+def make_volume(name, dims=96):
+    """(source proxy, scalar range, camera dict) of a benchmark volume."""
+    import paraview.simple as pvs
+    import proxyimages_testing as pit
+    shape = VOLUMES[name][0]
+    if shape is None:
+        img = pit.read_mni152()
+        src = pit.producer_for(img, "mni152")
+        rng = img.GetPointData().GetScalars().GetRange()
+        b = img.GetBounds()
+    else:
+        src = load_plugin()['ProxyAnalyticVolume'](Shape=shape, Dimensions=[dims, dims, dims])
+        src.UpdatePipeline()
+        info = src.GetDataInformation()
+        b = info.GetBounds()
+        rng = src.PointData[0].GetRange()
+    c = [0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])]
+    r = 0.5 * math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2)
+    d = [0.45, -0.8, 0.4]
+    nd = math.sqrt(sum(v * v for v in d))
+    dist = r / math.sin(math.radians(15.0)) * 0.9
+    cam = dict(CameraPosition=[c[a] + dist * d[a] / nd for a in range(3)], CameraFocalPoint=c,
+               CameraViewUp=[0.0, 0.0, 1.0], CameraViewAngle=30.0)
+    return src, (float(rng[0]), float(rng[1])), cam
+
+
+_maps = {}
+NS = {"__doc__": "plugin namespace"}  # not empty: LoadPlugin treats an empty dict as "none"
+
+
+def load_plugin():
+    """Loads the plugin; its filters (ProxyImages, ColorModel, ...) land in NS and are returned."""
+    import proxyimages_testing as pit
+    if "ProxyImages" not in NS:
+        pit.load_plugin(NS)
+    return NS
+
+
+def opacity_function(volume, t, rng, key=None):
+    """A piecewise function proxy holding the family's map at t."""
+    import paraview.simple as pvs
+    from paraview import servermanager
+    k = key or ("%s-%g" % (volume, t))
+    if k not in _maps:
+        f = pvs.CreatePiecewiseFunction()
+        _maps[k] = f
+    f = _maps[k]
+    f.Points = opacity_points(volume, t, rng[0], rng[1])
+    return f
+
+
+def color_function(rng, key="cm-lut"):
+    import paraview.simple as pvs
+    if key not in _maps:
+        _maps[key] = pvs.GetColorTransferFunction(key)
+    lut = _maps[key]
+    pts = []
+    for i in range(0, len(COLOR_POINTS), 4):
+        pts += [rng[0] + (rng[1] - rng[0]) * COLOR_POINTS[i]] + COLOR_POINTS[i + 1:i + 4]
+    lut.RGBPoints = pts
+    lut.ColorSpace = "RGB"
+    return lut
+
+
+def generate(src, volume, t, rng, cam, size, intervals=16, unit=1.0):
+    import paraview.simple as pvs
+    g = load_plugin()['ProxyImages'](Input=src, ImageSize=[size, size], NumberOfIntervals=intervals,
+                        IsoValues=[], ScalarOpacityFunction=opacity_function(volume, t, rng),
+                        ColorTransferFunction=color_function(rng), ScalarOpacityUnitDistance=unit,
+                        **cam)
+    g.UpdatePipeline()
+    return g
+
+
+def reference(proxy):
+    import proxyimages_testing as pit
+    _, arrays = pit.fetch_arrays(proxy)
+    return arrays["Reference"]
+
+
+def metrics(pred, ref):
+    """SSD (sum of squared RGB differences, colours in [0,1]) and PSNR (peak 1) over all pixels."""
+    d = np.asarray(pred, np.float64)[..., :3] - np.asarray(ref, np.float64)[..., :3]
+    ssd = float(np.sum(d * d))
+    mse = ssd / d.size
+    return ssd, (float("inf") if mse == 0 else 10.0 * math.log10(1.0 / mse))
+
+
+def predict(model, volume, t, rng, propagation=2):
+    import paraview.simple as pvs
+    import proxyimages_testing as pit
+    p = load_plugin()['PredictColors'](Input=model, ScalarOpacityFunction=opacity_function(volume, t, rng, key="pred-%s-%g" % (volume, t)),
+                          Propagation=propagation)
+    t0 = time.perf_counter()
+    p.UpdatePipeline()
+    wall = time.perf_counter() - t0
+    data, arrays = pit.fetch_arrays(p)
+    fd = data.GetFieldData()
+    core = fd.GetArray("PredictionSeconds").GetValue(0)
+    clamped = fd.GetArray("PredictionClampedFraction").GetValue(0)
+    pvs.Delete(p)
+    return arrays["Predicted"], core, wall, clamped
