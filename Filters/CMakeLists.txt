@@ -3,5 +3,7 @@ set(classes
   vtkProxyImageGenerator)
 
 vtk_module_add_module(ProxyImages::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ProxyDistributed.cxx
+  PRIVATE_HEADERS ProxyDistributed.h)
 vtk_module_link(ProxyImages::Filters PRIVATE ProxyImagesCore)

@@ -87,6 +87,8 @@ int vtkProxyAnalyticVolume::RequestInformation(
   }
   int extent[6] = { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  // Pieces of a distributed pipeline (pvbatch, pvserver) are made on their own.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
@@ -97,6 +99,7 @@ int vtkProxyAnalyticVolume::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkImageData* out = vtkImageData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   int d[3];
   for (int a = 0; a < 3; ++a)
   {
@@ -107,27 +110,46 @@ int vtkProxyAnalyticVolume::RequestData(
     }
     d[a] = this->Dimensions[a];
   }
-  out->SetExtent(0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1);
+  // The requested piece (the whole volume unless the pipeline asks for less).
+  int ext[6] = { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 };
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int u[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), u);
+    for (int a = 0; a < 3; ++a)
+    {
+      ext[2 * a] = std::max(ext[2 * a], u[2 * a]);
+      ext[2 * a + 1] = std::min(ext[2 * a + 1], u[2 * a + 1]);
+    }
+  }
+  if (ext[1] < ext[0] || ext[3] < ext[2] || ext[5] < ext[4])
+  {
+    out->Initialize();
+    return 1;
+  }
+  out->SetExtent(ext);
+  const int n[3] = { ext[1] - ext[0] + 1, ext[3] - ext[2] + 1, ext[5] - ext[4] + 1 };
   out->SetSpacing(this->Spacing);
   out->SetOrigin(this->Origin);
   vtkNew<vtkFloatArray> values;
   values->SetName("Scalars");
-  values->SetNumberOfTuples(static_cast<vtkIdType>(d[0]) * d[1] * d[2]);
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n[0]) * n[1] * n[2]);
   float* v = values->GetPointer(0);
   const double half[3] = { 0.5 * (d[0] - 1) * this->Spacing[0], 0.5 * (d[1] - 1) * this->Spacing[1],
     0.5 * (d[2] - 1) * this->Spacing[2] };
   const int shape = this->Shape;
-  vtkSMPTools::For(0, d[2], [&](vtkIdType k0, vtkIdType k1) {
+  vtkSMPTools::For(ext[4], ext[5] + 1, [&](vtkIdType k0, vtkIdType k1) {
     for (vtkIdType k = k0; k < k1; ++k)
     {
-      for (int j = 0; j < d[1]; ++j)
+      for (int j = ext[2]; j <= ext[3]; ++j)
       {
-        for (int i = 0; i < d[0]; ++i)
+        for (int i = ext[0]; i <= ext[1]; ++i)
         {
           const double u = 2.0 * i / (d[0] - 1) - 1.0;
           const double w2 = 2.0 * j / (d[1] - 1) - 1.0;
           const double w3 = 2.0 * k / (d[2] - 1) - 1.0;
-          v[(k * d[1] + j) * d[0] + i] = static_cast<float>(Evaluate(shape, u, w2, w3, half));
+          v[((k - ext[4]) * n[1] + (j - ext[2])) * n[0] + (i - ext[0])] =
+            static_cast<float>(Evaluate(shape, u, w2, w3, half));
         }
       }
     }

@@ -4,6 +4,8 @@
 #include "ProxyCamera.h"
 #include "ProxyCompositing.h"
 #include "MacroCellGrid.h"
+#include "PieceComposition.h"
+#include "ProxyDistributed.h"
 #include "RayIntegrator.h"
 #include "TransferTables.h"
 
@@ -17,6 +19,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -197,16 +200,47 @@ int vtkProxyImageGenerator::RequestInformation(
 
 //------------------------------------------------------------------------------
 int vtkProxyImageGenerator::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Every ray may cross the whole volume: ask for all of it.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (!inInfo || !inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
-    int whole[6];
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+    return 1;
   }
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int pieces =
+    outInfo && outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
+  if (!proxyimages::IsDistributedRequest(vtkMultiProcessController::GetGlobalController(), pieces))
+  {
+    // Serial: every ray may cross the whole volume, ask for all of it.
+    inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
+    return 1;
+  }
+  // Distributed (Documentation/scale-out.md): this rank's piece of the volume, with the ghost
+  // layers the sampling needs (the sample after the last owned one, and trilinear stencils).
+  const int piece = outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  const int requestedGhosts = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  const double minSpacing =
+    std::min(std::fabs(spacing[0]), std::min(std::fabs(spacing[1]), std::fabs(spacing[2])));
+  const double ds = this->SampleDistance > 0.0 ? this->SampleDistance : 0.5 * minSpacing;
+  const int ghosts = std::max(requestedGhosts, proxyimages::GhostLevelsForSampling(ds, minSpacing));
+  // The executive splits the whole extent by piece (vtkExtentTranslator, with the ghost layers)
+  // for producers that can make sub-extents, and marks the ghost cells; the generator finds its
+  // owned cells from them (Core/PieceComposition.h), so it does not split here itself.
+  inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), piece);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts);
+  inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
   return 1;
 }
 
@@ -294,112 +328,186 @@ int vtkProxyImageGenerator::RequestData(
     return 0;
   }
 
+  // ---- Distributed execution (pvbatch / pvserver with MPI, Documentation/scale-out.md) -----
+  // Each rank traces the part of every ray inside the cells it owns; rank 0 composes. Every rank
+  // must reach the same collective calls, so local failures are agreed on, not returned early.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int requestedPieces =
+    outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  const bool distributed = IsDistributedRequest(controller, requestedPieces);
+  bool localEmpty = false;
+  if (distributed)
+  {
+    int e[6];
+    input->GetExtent(e);
+    localEmpty = input->GetNumberOfPoints() == 0 || e[1] <= e[0] || e[3] <= e[2] || e[5] <= e[4];
+  }
+
   // ---- Input volume checks -------------------------------------------------------------
-  int extent[6];
-  input->GetExtent(extent);
-  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
+  int dims[3] = { 0, 0, 0 };
+  vtkDataArray* scalars = nullptr;
+  vtkIdType nPoints = 0;
+  auto checkInput = [&]() -> bool {
+    input->GetExtent(extent);
+    if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+    {
+      vtkErrorMacro("The input volume is empty (extent " << extent[0] << " " << extent[1] << " "
+                                                         << extent[2] << " " << extent[3] << " "
+                                                         << extent[4] << " " << extent[5] << ").");
+      return false;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    }
+    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+    {
+      vtkErrorMacro("Proxy Images needs a 3D volume with at least 2 points along each axis; the "
+                    "input is "
+        << dims[0] << " x " << dims[1] << " x " << dims[2]
+        << " (a 2D image has no thickness to render).");
+      return false;
+    }
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    scalars = this->GetInputArrayToProcess(0, inputVector, association);
+    if (scalars && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                  << "' is not a point-data array; Proxy Images needs point data "
+                                     "(cell data can be converted with Cell Data to Point Data).");
+      return false;
+    }
+    if (!scalars)
+    {
+      scalars = input->GetPointData()->GetScalars();
+    }
+    if (!scalars)
+    {
+      vtkErrorMacro("The input volume has no point scalars to render. Proxy Images needs a "
+                    "point-data array (cell data can be converted with Cell Data to Point Data).");
+      return false;
+    }
+    nPoints = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+    if (scalars->GetNumberOfTuples() != nPoints)
+    {
+      vtkErrorMacro("The scalar array has " << scalars->GetNumberOfTuples() << " tuples but the "
+                                            << "volume has " << nPoints << " points.");
+      return false;
+    }
+    if (scalars->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The scalar array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                         << "' has " << scalars->GetNumberOfComponents()
+                                         << " components; Proxy Images renders one component.");
+      return false;
+    }
+    return true;
+  };
+  bool localOk = localEmpty || checkInput();
+  if (!distributed && !localOk)
   {
-    vtkErrorMacro("The input volume is empty (extent " << extent[0] << " " << extent[1] << " "
-                                                       << extent[2] << " " << extent[3] << " "
-                                                       << extent[4] << " " << extent[5] << ").");
-    return 0;
-  }
-  int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1 };
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-  {
-    vtkErrorMacro("Proxy Images needs a 3D volume with at least 2 points along each axis; the "
-                  "input is "
-      << dims[0] << " x " << dims[1] << " x " << dims[2]
-      << " (a 2D image has no thickness to render).");
-    return 0;
-  }
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  if (scalars && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "")
-                                << "' is not a point-data array; Proxy Images needs point data "
-                                   "(cell data can be converted with Cell Data to Point Data).");
-    return 0;
-  }
-  if (!scalars)
-  {
-    scalars = input->GetPointData()->GetScalars();
-  }
-  if (!scalars)
-  {
-    vtkErrorMacro("The input volume has no point scalars to render. Proxy Images needs a "
-                  "point-data array (cell data can be converted with Cell Data to Point Data).");
-    return 0;
-  }
-  const vtkIdType nPoints = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
-  if (scalars->GetNumberOfTuples() != nPoints)
-  {
-    vtkErrorMacro("The scalar array has " << scalars->GetNumberOfTuples() << " tuples but the "
-                                          << "volume has " << nPoints << " points.");
-    return 0;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The scalar array '" << (scalars->GetName() ? scalars->GetName() : "")
-                                       << "' has " << scalars->GetNumberOfComponents()
-                                       << " components; Proxy Images renders one component.");
     return 0;
   }
 
-  // ---- Volume as floats ----------------------------------------------------------------------
+  // ---- Volume as floats (when distributed: this rank's piece, ghost layers included) --------
   std::vector<float> values;
-  try
-  {
-    values.resize(nPoints);
-  }
-  catch (const std::bad_alloc&)
-  {
-    vtkErrorMacro("Not enough memory for a " << nPoints << "-voxel float copy of the volume.");
-    return 0;
-  }
   vtkIdType nonFinite = 0;
-  if (scalars->HasStandardMemoryLayout())
+  if (localOk && !localEmpty)
   {
-    switch (scalars->GetDataType())
+    bool copied = true;
+    try
     {
-      vtkTemplateMacro(CopyToFloat(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), nPoints,
-        1, 0, values.data(), nonFinite));
-      default:
-        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+      values.resize(nPoints);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Not enough memory for a " << nPoints << "-voxel float copy of the volume.");
+      copied = false;
+    }
+    if (copied && scalars->HasStandardMemoryLayout())
+    {
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(CopyToFloat(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+          nPoints, 1, 0, values.data(), nonFinite));
+        default:
+          vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+          copied = false;
+      }
+    }
+    else if (copied)
+    {
+      for (vtkIdType i = 0; i < nPoints; ++i)
+      {
+        values[i] = static_cast<float>(scalars->GetComponent(i, 0));
+        nonFinite += std::isfinite(values[i]) ? 0 : 1;
+      }
+    }
+    if (!copied)
+    {
+      if (!distributed)
+      {
         return 0;
+      }
+      localOk = false;
     }
   }
-  else
+
+  // Distributed: agree on the pieces (which rank owns which cells), then on the global
+  // statistics over owned points, so that every rank bins and maps exactly as a serial run.
+  DistributedVolume dv;
+  vtkIdType totalPoints = nPoints;
+  double srange[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
+  if (distributed)
   {
-    for (vtkIdType i = 0; i < nPoints; ++i)
+    std::string why;
+    if (!AgreeOnPieces(controller, localOk ? input : nullptr, localOk, this->SampleDistance, dv, why))
     {
-      values[i] = static_cast<float>(scalars->GetComponent(i, 0));
-      nonFinite += std::isfinite(values[i]) ? 0 : 1;
+      vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
+      return 0;
     }
+    ReduceOwnedStatistics(controller, localEmpty ? nullptr : values.data(), extent, dv);
+    nonFinite = static_cast<vtkIdType>(dv.NonFinite);
+    totalPoints = static_cast<vtkIdType>(dv.Points);
+    srange[0] = dv.Range[0];
+    srange[1] = dv.Range[1];
   }
+  const bool reportHere = !distributed || dv.Rank == 0; // warnings once, not once per rank
   this->NumberOfNonFiniteVoxels = nonFinite;
-  if (nonFinite == nPoints)
+  if (nonFinite == totalPoints)
   {
-    vtkErrorMacro("Every voxel of the input is NaN or infinite; there is nothing to render.");
+    if (reportHere)
+    {
+      vtkErrorMacro("Every voxel of the input is NaN or infinite; there is nothing to render.");
+    }
     return 0;
   }
-  if (nonFinite > 0)
+  if (nonFinite > 0 && reportHere)
   {
-    vtkWarningMacro(<< nonFinite << " of " << nPoints
+    vtkWarningMacro(<< nonFinite << " of " << totalPoints
                     << " voxels are NaN or infinite; they are skipped (left out of the "
-                       "interpolation).");
+                       "interpolation)."
+                    << (distributed ? " Distributed run: a depth crossing whose samples lie on "
+                                      "both sides of a run of non-finite samples that straddles "
+                                      "a piece boundary is not found (Documentation/scale-out.md)."
+                                    : ""));
   }
   this->UpdateProgress(0.05);
 
   // Scalar range of the finite values.
-  double srange[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-  for (float v : values)
+  if (!distributed)
   {
-    if (std::isfinite(v))
+    for (float v : values)
     {
-      srange[0] = std::min(srange[0], static_cast<double>(v));
-      srange[1] = std::max(srange[1], static_cast<double>(v));
+      if (std::isfinite(v))
+      {
+        srange[0] = std::min(srange[0], static_cast<double>(v));
+        srange[1] = std::max(srange[1], static_cast<double>(v));
+      }
     }
   }
   double tableRange[2] = { srange[0], srange[1] };
@@ -407,8 +515,16 @@ int vtkProxyImageGenerator::RequestData(
 
   // ---- Grid geometry ---------------------------------------------------------------------------
   double spacing[3], origin[3], direction[9];
-  input->GetSpacing(spacing);
-  input->GetOrigin(origin);
+  if (distributed)
+  {
+    std::copy(dv.Spacing, dv.Spacing + 3, spacing);
+    std::copy(dv.Origin, dv.Origin + 3, origin);
+  }
+  else
+  {
+    input->GetSpacing(spacing);
+    input->GetOrigin(origin);
+  }
   for (int a = 0; a < 3; ++a)
   {
     if (!std::isfinite(spacing[a]) || spacing[a] == 0.0 || !std::isfinite(origin[a]))
@@ -419,12 +535,14 @@ int vtkProxyImageGenerator::RequestData(
       return 0;
     }
   }
-  vtkMatrix3x3* dirMatrix = input->GetDirectionMatrix();
+  vtkMatrix3x3* dirMatrix = distributed ? nullptr : input->GetDirectionMatrix();
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
-      direction[3 * r + c] = dirMatrix ? dirMatrix->GetElement(r, c) : (r == c ? 1.0 : 0.0);
+      direction[3 * r + c] = distributed
+        ? dv.Direction[3 * r + c]
+        : (dirMatrix ? dirMatrix->GetElement(r, c) : (r == c ? 1.0 : 0.0));
     }
   }
   VolumeGrid grid;
@@ -439,6 +557,31 @@ int vtkProxyImageGenerator::RequestData(
     input->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], p0);
     grid.SetGeometry(p0, spacing, direction);
   }
+  // The whole volume: rays are cut against it, so that every piece takes the serial samples
+  // (the local grid, ghost layers included, is only sampled).
+  VolumeGrid wholeGrid = grid;
+  int wdims[3] = { dims[0], dims[1], dims[2] };
+  if (distributed)
+  {
+    double p0[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      wdims[a] = dv.WholeExtent[2 * a + 1] - dv.WholeExtent[2 * a] + 1;
+      wholeGrid.Dims[a] = wdims[a];
+      p0[a] = origin[a];
+      for (int c = 0; c < 3; ++c)
+      {
+        p0[a] += direction[3 * a + c] * spacing[c] * dv.WholeExtent[2 * c];
+      }
+    }
+    if (!localEmpty)
+    {
+      input->TransformIndexToPhysicalPoint(
+        dv.WholeExtent[0], dv.WholeExtent[2], dv.WholeExtent[4], p0);
+    }
+    wholeGrid.Values = nullptr;
+    wholeGrid.SetGeometry(p0, spacing, direction);
+  }
   // World bounds of the volume (all 8 corners).
   double bounds[6] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
@@ -446,8 +589,8 @@ int vtkProxyImageGenerator::RequestData(
   std::vector<glm::dvec3> corners;
   for (int c = 0; c < 8; ++c)
   {
-    const glm::dvec3 idx((c & 1) ? dims[0] - 1 : 0, (c & 2) ? dims[1] - 1 : 0, (c & 4) ? dims[2] - 1 : 0);
-    const glm::dvec3 p = grid.Origin + grid.IndexToWorld * idx;
+    const glm::dvec3 idx((c & 1) ? wdims[0] - 1 : 0, (c & 2) ? wdims[1] - 1 : 0, (c & 4) ? wdims[2] - 1 : 0);
+    const glm::dvec3 p = wholeGrid.Origin + wholeGrid.IndexToWorld * idx;
     corners.push_back(p);
     for (int a = 0; a < 3; ++a)
     {
@@ -530,9 +673,18 @@ int vtkProxyImageGenerator::RequestData(
   }
   WidenDegenerateRange(irange[0], irange[1]);
   const int L = this->NumberOfIntervals;
-  const IntervalBinning binning = this->IntervalSpacing == EQUAL_COUNT
-    ? IntervalBinning::EqualCount(values.data(), values.size(), irange[0], irange[1], L)
-    : IntervalBinning::Uniform(irange[0], irange[1], L);
+  IntervalBinning binning = IntervalBinning::Uniform(irange[0], irange[1], L);
+  if (this->IntervalSpacing == EQUAL_COUNT && distributed)
+  {
+    // The histograms of the owned points add up to the serial one.
+    IntervalBinning::Histogram histogram(irange[0], irange[1]);
+    ReduceHistogram(controller, localEmpty ? nullptr : values.data(), extent, dv, histogram);
+    binning = IntervalBinning::EqualCountFromHistogram(histogram, L);
+  }
+  else if (this->IntervalSpacing == EQUAL_COUNT)
+  {
+    binning = IntervalBinning::EqualCount(values.data(), values.size(), irange[0], irange[1], L);
+  }
 
   std::vector<float> opacityTable(TableSize), rgbTable(3 * TableSize);
   if (this->ScalarOpacityFunction && this->ScalarOpacityFunction->GetSize() > 0)
@@ -629,7 +781,7 @@ int vtkProxyImageGenerator::RequestData(
   settings.ComputeDepth = nIso > 0;
   // Min/max blocks for exact empty-space skipping (none when there are non-finite voxels).
   MacroCellGrid emptySpace;
-  if (emptySpace.Build(grid))
+  if (!localEmpty && emptySpace.Build(grid))
   {
     emptySpace.ClassifyOpacity(tables);
     settings.EmptySpace = &emptySpace;
@@ -641,6 +793,8 @@ int vtkProxyImageGenerator::RequestData(
   float* opPtr = opArr ? opArr->GetPointer(0) : nullptr;
   float* refPtr = refArr ? refArr->GetPointer(0) : nullptr;
 
+  // Distributed: where each pixel's ray enters this rank's cells (+inf: it does not).
+  std::vector<double> entry(distributed ? nPixels : 0, std::numeric_limits<double>::infinity());
   auto traceRows = [&](vtkIdType rowBegin, vtkIdType rowEnd, long long& samples) {
     PixelProxy px;
     RayStatistics stats;
@@ -653,10 +807,26 @@ int vtkProxyImageGenerator::RequestData(
         const glm::dvec2 q(i + 0.5, j + 0.5);
         const Ray ray = camera.PixelRay(q.x, q.y);
         double t0, t1;
-        if (RayIntegrator::IntersectGrid(grid, ray, t0, t1))
+        if (RayIntegrator::IntersectGrid(wholeGrid, ray, t0, t1))
         {
-          RayIntegrator::Integrate(grid, ray, t0, t1, t0, std::numeric_limits<double>::infinity(),
-            settings, px, &stats);
+          double own0 = t0, own1 = std::numeric_limits<double>::infinity();
+          bool mine = true;
+          if (distributed)
+          {
+            // The part [own0, own1) of the ray in the cells this rank owns.
+            mine = !localEmpty &&
+              OwnedInterval(wholeGrid.WorldToIndex * (ray.Origin - wholeGrid.Origin),
+                wholeGrid.WorldToIndex * ray.Direction, dv.Mine, dv.Whole, own0, own1) &&
+              own1 > t0 && own0 < t1;
+            if (mine)
+            {
+              entry[id] = std::max(own0, t0);
+            }
+          }
+          if (mine)
+          {
+            RayIntegrator::Integrate(grid, ray, t0, t1, own0, own1, settings, px, &stats);
+          }
         }
         for (int l = 0; l < nIso; ++l)
         {
@@ -720,7 +890,7 @@ int vtkProxyImageGenerator::RequestData(
       totalSamples += s;
     }
     this->UpdateProgress(0.1 + 0.9 * (c + 1) / chunks);
-    if (this->GetAbortExecute())
+    if (!distributed && this->GetAbortExecute()) // ranks must not leave the collectives
     {
       vtkWarningMacro("Proxy generation aborted; the output is empty.");
       output->Initialize();
@@ -730,6 +900,94 @@ int vtkProxyImageGenerator::RequestData(
   timer->StopTimer();
   this->TraversalSeconds = timer->GetElapsedTime();
   this->NumberOfSamples = totalSamples;
+
+  // ---- Distributed: gather the partial proxies on rank 0 and compose them ------------------
+  std::vector<double> pieceBytes, piecePixels;
+  double composeCounts[2] = { 0.0, 0.0 }; // pixels with several pieces, of them out of rank order
+  if (distributed)
+  {
+    ProxyLayout layout;
+    layout.IsoValues = nIso;
+    layout.Distortion = wantDistortion;
+    layout.Intervals = wantAtt ? L : 0;
+    layout.Opacity = wantOpacity;
+    layout.Reference = wantRef;
+    const int comps = layout.Components();
+    PartialProxyImage part;
+    for (vtkIdType id = 0; id < nPixels; ++id)
+    {
+      if (!std::isfinite(entry[id]))
+      {
+        continue;
+      }
+      // A partial proxy with no opacity and no hit is the identity of the composition: not sent.
+      bool identity = !(opPtr && opPtr[id] > 0.0f);
+      for (int l = 0; l < nIso && identity; ++l)
+      {
+        identity = depthPtr[id * nIso + l] < 0.0f;
+      }
+      if (identity)
+      {
+        continue;
+      }
+      part.Pixels.push_back(static_cast<std::int32_t>(id));
+      part.Entry.push_back(entry[id]);
+      const std::size_t at = part.Values.size();
+      part.Values.resize(at + comps);
+      float* v = part.Values.data() + at;
+      for (int l = 0; l < nIso; ++l)
+      {
+        *v++ = depthPtr[id * nIso + l];
+      }
+      for (int l = 0; distPtr && l < nIso; ++l)
+      {
+        *v++ = distPtr[id * nIso + l];
+      }
+      for (int k = 0; attPtr && k < L; ++k)
+      {
+        *v++ = attPtr[id * L + k];
+      }
+      if (opPtr)
+      {
+        *v++ = opPtr[id];
+      }
+      for (int c = 0; refPtr && c < 4; ++c)
+      {
+        *v++ = refPtr[id * 4 + c];
+      }
+    }
+    std::vector<PartialProxyImage> parts;
+    std::string why;
+    if (!GatherPartialImages(controller, part, layout, static_cast<std::size_t>(nPixels), parts,
+          pieceBytes, why))
+    {
+      vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
+      output->Initialize();
+      return 0;
+    }
+    if (dv.Rank != 0)
+    {
+      // The full proxy image lives on rank 0. The other ranks output an empty image, so that
+      // Fetch and ParaView's delivery bring the image to the client once.
+      output->Initialize();
+      return 1;
+    }
+    ProxyImageBuffers buffers;
+    buffers.Depth = depthPtr;
+    buffers.Distortion = distPtr;
+    buffers.Attenuation = attPtr;
+    buffers.Opacity = opPtr;
+    buffers.Reference = refPtr;
+    std::size_t multi = 0, reordered = 0;
+    ComposePartialImages(
+      parts, layout, static_cast<std::size_t>(nPixels), buffers, &multi, &reordered);
+    composeCounts[0] = static_cast<double>(multi);
+    composeCounts[1] = static_cast<double>(reordered);
+    for (const auto& p : parts)
+    {
+      piecePixels.push_back(static_cast<double>(p.Pixels.size()));
+    }
+  }
 
   vtkPointData* pd = output->GetPointData();
   if (depthArr)
@@ -807,6 +1065,24 @@ int vtkProxyImageGenerator::RequestData(
     fd->AddArray(opTab);
     fd->AddArray(rgbTab);
     fd->AddArray(MakeField("GenerationTableRange", tableRange, 2));
+  }
+  if (distributed)
+  {
+    // Distributed runs only: what each rank contributed (tests, benchmarks).
+    const int n = static_cast<int>(dv.Owned.size());
+    std::vector<double> owned(6 * n);
+    for (int r = 0; r < n; ++r)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        owned[6 * r + 2 * a] = dv.Owned[r].Lo[a];
+        owned[6 * r + 2 * a + 1] = dv.Owned[r].Hi[a];
+      }
+    }
+    fd->AddArray(MakeField("PieceOwnedExtents", owned.data(), 6 * n));
+    fd->AddArray(MakeField("PiecePixels", piecePixels.data(), n));
+    fd->AddArray(MakeField("PieceBytesSent", pieceBytes.data(), n));
+    fd->AddArray(MakeField("ComposedPixelCounts", composeCounts, 2));
   }
   output->SetFieldData(fd);
   return 1;

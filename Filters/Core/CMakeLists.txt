@@ -3,6 +3,7 @@ add_library(ProxyImagesCore STATIC
   ProxyCamera.cxx
   IntervalBinning.cxx
   ProxyCompositing.cxx
+  PieceComposition.cxx
   TransferTables.cxx
   RayIntegrator.cxx
   MacroCellGrid.cxx)

@@ -49,32 +49,53 @@ IntervalBinning IntervalBinning::FromEdges(const std::vector<double>& edges)
   return b;
 }
 
+IntervalBinning::Histogram::Histogram(double lo, double hi)
+{
+  WidenDegenerateRange(lo, hi);
+  this->Lo = lo;
+  this->Hi = hi;
+  this->Counts.assign(Bins, 0.0);
+  this->Min = hi;
+  this->Max = lo;
+}
+
+void IntervalBinning::Histogram::Add(double v)
+{
+  if (!std::isfinite(v) || v < this->Lo || v > this->Hi)
+  {
+    return;
+  }
+  const double scale = Bins / (this->Hi - this->Lo);
+  this->Min = std::min(this->Min, v);
+  this->Max = std::max(this->Max, v);
+  int k = static_cast<int>((v - this->Lo) * scale);
+  k = std::min(std::max(k, 0), Bins - 1);
+  this->Counts[k] += 1.0;
+  this->Total += 1.0;
+}
+
 IntervalBinning IntervalBinning::EqualCount(
   const float* values, std::size_t n, double lo, double hi, int count)
 {
-  count = std::max(1, count);
-  WidenDegenerateRange(lo, hi);
   // A fine histogram; quantile edges are interpolated linearly inside its bins.
-  const int bins = 1 << 14;
-  std::vector<double> hist(bins, 0.0);
-  const double scale = bins / (hi - lo);
-  double total = 0.0;
-  double vmin = hi, vmax = lo;
+  Histogram histogram(lo, hi);
   for (std::size_t i = 0; i < n; ++i)
   {
-    const double v = values[i];
-    if (!std::isfinite(v) || v < lo || v > hi)
-    {
-      continue;
-    }
-    vmin = std::min(vmin, v);
-    vmax = std::max(vmax, v);
-    int k = static_cast<int>((v - lo) * scale);
-    k = std::min(std::max(k, 0), bins - 1);
-    hist[k] += 1.0;
-    total += 1.0;
+    histogram.Add(values[i]);
   }
-  if (total <= 0.0 || !(vmax > vmin))
+  return EqualCountFromHistogram(histogram, count);
+}
+
+IntervalBinning IntervalBinning::EqualCountFromHistogram(const Histogram& histogram, int count)
+{
+  count = std::max(1, count);
+  const double lo = histogram.Lo, hi = histogram.Hi;
+  const int bins = Histogram::Bins;
+  const std::vector<double>& hist = histogram.Counts;
+  const double scale = bins / (hi - lo);
+  const double total = histogram.Total;
+  const double vmin = histogram.Min, vmax = histogram.Max;
+  if (total <= 0.0 || !(vmax > vmin) || static_cast<int>(hist.size()) != bins)
   {
     // No values, or all equal (a constant volume): nothing to separate.
     return Uniform(lo, hi, count);

@@ -28,6 +28,22 @@ public:
   static IntervalBinning EqualCount(
     const float* values, std::size_t n, double lo, double hi, int count);
 
+  /// The histogram EqualCount works on: 2^14 bins over [lo, hi] (after WidenDegenerateRange)
+  /// of the finite values inside it, with their count, min and max. Histograms of the pieces of
+  /// a distributed volume add up (counts and Total summed, Min/Max reduced) to the histogram of
+  /// the whole, so EqualCountFromHistogram gives every rank the serial edges.
+  struct Histogram
+  {
+    static constexpr int Bins = 1 << 14;
+    double Lo = 0.0, Hi = 1.0;
+    std::vector<double> Counts;
+    double Total = 0.0;
+    double Min = 0.0, Max = 0.0; ///< start as Hi, Lo (empty)
+    Histogram(double lo, double hi);
+    void Add(double value);
+  };
+  static IntervalBinning EqualCountFromHistogram(const Histogram& histogram, int count);
+
   /// Builds from explicit edges (count + 1 of them, strictly increasing).
   static IntervalBinning FromEdges(const std::vector<double>& edges);
 

@@ -22,3 +22,18 @@ foreach (src IN LISTS py_tests)
     ENVIRONMENT "PROXYIMAGES_PLUGIN=${PROXYIMAGES_PLUGIN_FILE};PROXYIMAGES_DATA=${PROXYIMAGES_DATA_DIR};PROXYIMAGES_TEST_OUTPUT=${PROXYIMAGES_TEST_OUTPUT};PROXYIMAGES_SOURCE=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
     TIMEOUT 900)
 endforeach ()
+
+# Scale-out (issue 7): the serial references are a fixture of the distributed tests, which also
+# run on 3 ranks; the client-server test starts its own pvserver and must stop it in time.
+if (TEST py.TestScaleOutSerialReference AND TEST py.TestMPIScaleOut)
+  set_tests_properties(py.TestScaleOutSerialReference PROPERTIES FIXTURES_SETUP scaleout_reference)
+  add_test(NAME py.TestMPIScaleOut_np3 COMMAND ${xvfb} ${MPIEXEC_PROG} --allow-run-as-root
+    --oversubscribe -np 3 ${PVBATCH} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIScaleOut.py")
+  get_test_property(py.TestMPIScaleOut ENVIRONMENT scaleout_env)
+  set_tests_properties(py.TestMPIScaleOut_np3 PROPERTIES ENVIRONMENT "${scaleout_env}" TIMEOUT 900)
+  set_tests_properties(py.TestMPIScaleOut py.TestMPIScaleOut_np3 PROPERTIES
+    FIXTURES_REQUIRED scaleout_reference)
+endif ()
+if (TEST py.TestClientServerProxies)
+  set_tests_properties(py.TestClientServerProxies PROPERTIES TIMEOUT 300)
+endif ()

@@ -1,0 +1,120 @@
+/**
+ * @brief   Scale-out of proxy generation: which piece of a distributed volume owns which part of
+ *          a ray, and the exact composition of the pieces' partial proxy images. Plain C++, no
+ *          VTK (the MPI exchange lives in the generator, see Documentation/scale-out.md).
+ *
+ * Ownership. Each piece owns a box of cells in the global index space of the whole volume,
+ * half open, [Lo, Hi) on each axis; a box face on the whole volume's boundary is open to
+ * infinity, so the boxes of a partition cover the closed volume, and every sample position of a
+ * ray (RayIntegrator.h) belongs to exactly one piece. The part of a ray a piece owns is the
+ * convex interval [own0, own1) of the ray inside its box. Boundaries between neighbouring
+ * pieces are computed from the same plane on every rank (same o, d, same formula), so the
+ * intervals of neighbours meet exactly.
+ *
+ * Composition. Every rank sends, for the pixels its box touches, the entry parameter of the ray
+ * into its box and its partial proxy (float32). Per pixel the pieces are sorted by entry (ties by
+ * rank) and composed front to back with CompositeBehind (ProxyCompositing.h).
+ */
+#ifndef PieceComposition_h
+#define PieceComposition_h
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace proxyimages
+{
+
+/// Cells [Lo, Hi) on each axis, global index space (extent indices). Empty if Hi <= Lo anywhere.
+struct CellBox
+{
+  int Lo[3] = { 0, 0, 0 };
+  int Hi[3] = { 0, 0, 0 };
+
+  bool IsEmpty() const;
+  long long Volume() const; ///< number of cells, 0 when empty
+  bool Overlaps(const CellBox& o) const;
+  bool Contains(const CellBox& o) const;
+  /// The box of cells of a point extent [e0, e1] per axis (cells e0 .. e1 - 1).
+  static CellBox FromPointExtent(const int extent[6]);
+};
+
+/// Decides the boxes the pieces own. `nonGhost[r]` is the box of rank r's cells that are not
+/// ghosts (its whole piece when it has no ghost array), `full[r]` the box of all its cells, and
+/// `whole` the whole volume. If the non-ghost boxes are disjoint and cover `whole`, they are
+/// used; otherwise the full boxes are taken rank by rank, a box that overlaps one taken before
+/// is dropped (a source that gives every rank the whole volume, or data only on some ranks), and
+/// they must cover `whole`. Returns false with a reason when no partition is found.
+bool ResolveOwnership(const std::vector<CellBox>& nonGhost, const std::vector<CellBox>& full,
+  const CellBox& whole, std::vector<CellBox>& owned, std::string* why);
+
+/// Ghost layers a piece needs so that the sample after its last owned one, and the trilinear
+/// stencils of both, lie in its data: ceil(ds / smallest spacing), at least 1.
+int GhostLevelsForSampling(double sampleDistance, double minSpacing);
+
+/// True when the full box of a piece holds its owned box grown by `ghost` cells (clamped to the
+/// whole volume).
+bool HasGhostLayers(const CellBox& owned, const CellBox& full, const CellBox& whole, int ghost);
+
+/// The part [own0, own1) of the ray o + t d (index space of the whole volume, index 0 = the
+/// whole extent's minimum) inside the half-open `box` (global extent indices), whose faces on
+/// `whole`'s boundary are open to infinity. Returns false when the ray misses the box.
+bool OwnedInterval(const glm::dvec3& o, const glm::dvec3& d, const CellBox& box,
+  const CellBox& whole, double& own0, double& own1);
+
+/// Which proxies a partial image carries, in this order per pixel: Depth (IsoValues), Distortion
+/// (IsoValues, when Distortion), Attenuation (Intervals), Opacity (when Opacity), Reference (4,
+/// when Reference).
+struct ProxyLayout
+{
+  int IsoValues = 0;
+  bool Distortion = false;
+  int Intervals = 0;
+  bool Opacity = false;
+  bool Reference = false;
+
+  int Components() const
+  {
+    return IsoValues * (Distortion ? 2 : 1) + Intervals + (Opacity ? 1 : 0) + (Reference ? 4 : 0);
+  }
+};
+
+/// The partial proxies of one piece, for the pixels it touches.
+struct PartialProxyImage
+{
+  std::vector<std::int32_t> Pixels; ///< pixel ids (j * W + i), increasing
+  std::vector<double> Entry;        ///< ray parameter where the pixel's ray enters the piece
+  std::vector<float> Values;        ///< Components() floats per listed pixel (ProxyLayout order)
+
+  /// Bytes: a header, then the pixel ids, entries and values.
+  void Serialize(const ProxyLayout& layout, std::vector<char>& bytes) const;
+  /// Reads what Serialize wrote; false (with a reason) on a malformed or mismatched buffer.
+  bool Deserialize(const ProxyLayout& layout, const char* bytes, std::size_t n,
+    std::size_t numberOfPixels, std::string* why);
+};
+
+/// Output arrays of a composed proxy image (any may be null when the layout lacks it).
+struct ProxyImageBuffers
+{
+  float* Depth = nullptr;       ///< IsoValues per pixel
+  float* Distortion = nullptr;  ///< IsoValues per pixel
+  float* Attenuation = nullptr; ///< Intervals per pixel
+  float* Opacity = nullptr;
+  float* Reference = nullptr; ///< 4 per pixel, clamped to [0, 1]
+};
+
+/// Composes the pieces' partial images front to back, per pixel ordered by entry (ties by piece
+/// index), into `out` (numberOfPixels pixels). Pixels no piece touches get the background
+/// (depth and distortion -1, zeros).
+/// `multiPiece` (optional) counts pixels with more than one piece, `reordered` those whose
+/// front-to-back order is not the piece index order.
+void ComposePartialImages(const std::vector<PartialProxyImage>& pieces, const ProxyLayout& layout,
+  std::size_t numberOfPixels, const ProxyImageBuffers& out, std::size_t* multiPiece = nullptr,
+  std::size_t* reordered = nullptr);
+
+} // namespace proxyimages
+
+#endif

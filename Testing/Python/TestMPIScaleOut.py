@@ -1,0 +1,111 @@
+"""Distributed proxy generation equals serial (issue 7). Run under mpiexec -np 2 (and -np 3)
+pvbatch; the serial references come from TestScaleOutSerialReference.py (ctest fixture).
+
+For every case of scaleout_cases.py (analytic volume and MNI152 .pvti with all three camera
+models, Wavelet, a camera inside the volume, a view that leaves a piece empty, and MNI152 held
+by rank 0 only) it asserts:
+- the run was really distributed (per-piece records on rank 0, one per rank);
+- every array equals the serial one: |difference| <= 1e-5 (Attenuation, Opacity, Reference,
+  Distortion), Depth within 1e-4 voxel (spacing 1 here) and the same pixels hit;
+- Fetch of all ranks brings the image once (W x H points, not duplicated);
+- case-specific: pixels composed out of rank order exist (inside camera), a rank contributes no
+  pixel (empty piece), all ranks contribute (pvti, analytic), rank 0 owns everything when only it
+  has the data.
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import proxyimages_testing as pt  # noqa: E402
+import scaleout_cases as sc  # noqa: E402
+
+from paraview import servermanager  # noqa: E402
+from paraview.simple import *  # noqa: E402,F401,F403
+from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
+
+pt.load_plugin(globals())
+sc.NS = globals()
+nranks = vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()
+assert nranks >= 2, "run under mpiexec -np 2 or more (got %d rank)" % nranks
+
+failures = []
+rows = []
+for name, build in sc.cases():
+    ref_path = os.path.join(sc.ref_dir(), name + ".npz")
+    if not os.path.exists(ref_path):
+        raise RuntimeError("serial reference missing: %s (run py.TestScaleOutSerialReference)" % ref_path)
+    ref = np.load(ref_path)
+    print("case %s" % name, flush=True)
+    gen = build()
+    data, arrays, field = sc.arrays_of(gen, distributed=True)
+    w, h, _ = data.GetDimensions()
+    # Distributed for real, with one record per rank.
+    for key in ("PiecePixels", "PieceBytesSent", "PieceOwnedExtents", "ComposedPixelCounts"):
+        if key not in field:
+            failures.append("%s: field %s missing (not a distributed run?)" % (name, key))
+    if failures:
+        break
+    pixels = field["PiecePixels"]
+    if len(pixels) != nranks:
+        failures.append("%s: %d piece records for %d ranks" % (name, len(pixels), nranks))
+    # The image reaches the client once.
+    everything = servermanager.Fetch(gen)
+    if everything.GetNumberOfPoints() != w * h:
+        failures.append("%s: Fetch of all ranks has %d points, expected %d"
+                        % (name, everything.GetNumberOfPoints(), w * h))
+    ref_names = sorted(k[len("point_"):] for k in ref.files if k.startswith("point_"))
+    if sorted(arrays) != ref_names:
+        failures.append("%s: arrays %s, serial %s" % (name, sorted(arrays), ref_names))
+    diffs = {}
+    for k in ref_names:
+        a, b = arrays.get(k), ref["point_" + k]
+        if a is None or a.shape != b.shape:
+            failures.append("%s: %s shape %s vs %s" % (name, k, None if a is None else a.shape, b.shape))
+            continue
+        if k in ("Depth", "Distortion"):
+            hit_a, hit_b = a >= 0, b >= 0
+            if np.any(hit_a != hit_b):
+                failures.append("%s: %s hits differ at %d pixels" % (name, k, int(np.sum(hit_a != hit_b))))
+            both = hit_a & hit_b
+            d = float(np.max(np.abs(a[both] - b[both]))) if np.any(both) else 0.0
+            tol = 1e-4 if k == "Depth" else 1e-5
+        else:
+            d = float(np.max(np.abs(a.astype(np.float64) - b)))
+            tol = 1e-5
+        diffs[k] = d
+        if not d <= tol:
+            failures.append("%s: %s max |parallel - serial| = %.3g > %g" % (name, k, d, tol))
+    # Serial field data are reproduced (camera, intervals, range, bounds...).
+    for k in ref.files:
+        if k.startswith("field_"):
+            fk = k[len("field_"):]
+            if fk not in field or field[fk].shape != ref[k].shape or \
+                    not np.allclose(field[fk], ref[k], rtol=1e-12, atol=1e-9):
+                failures.append("%s: field %s differs from serial" % (name, fk))
+    multi, reordered = field["ComposedPixelCounts"]
+    if name == "analytic_inside" and not reordered > 0:
+        failures.append("%s: no pixel composed out of rank order (%d multi-piece)" % (name, multi))
+    if name == "wavelet_empty" and not np.any(pixels == 0):
+        failures.append("%s: no empty piece (pixels per rank %s)" % (name, pixels))
+    if name.startswith(("mnipvti", "analytic_P", "analytic_O", "analytic_V")) and not np.all(pixels > 0):
+        failures.append("%s: a rank contributed nothing (pixels per rank %s)" % (name, pixels))
+    if name.startswith("mnirank0"):
+        owned = field["PieceOwnedExtents"].reshape(nranks, 6)
+        if not np.all(owned[1:, 1::2] <= owned[1:, 0::2]):
+            failures.append("%s: ranks other than 0 own cells %s" % (name, owned))
+    rows.append((name, diffs, pixels, field["PieceBytesSent"], multi, reordered))
+    Delete(gen)
+
+print("ranks: %d" % nranks)
+print("| case | max diff per array | pixels per rank | bytes sent per rank | multi-piece px | reordered px |")
+print("|---|---|---|---|---|---|")
+for name, diffs, pixels, sent, multi, reordered in rows:
+    print("| %s | %s | %s | %s | %d | %d |" % (
+        name, ", ".join("%s %.1e" % kv for kv in sorted(diffs.items())),
+        " ".join("%d" % p for p in pixels), " ".join("%d" % b for b in sent), multi, reordered))
+if failures:
+    print("\n".join(["FAILED:"] + failures))
+    sys.exit(1)
+print("OK")

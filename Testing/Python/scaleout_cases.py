@@ -1,0 +1,158 @@
+"""Cases of the scale-out tests (issue 7): the same pipelines run serially in pvpython
+(TestScaleOutSerialReference.py writes their arrays to .npz) and distributed under
+mpiexec pvbatch (TestMPIScaleOut.py compares). Every case builds a Proxy Images filter on a
+volume source; `cases()` lists (name, builder)."""
+import os
+
+import numpy as np
+
+import proxyimages_testing as pt
+
+MODELS = ["Perspective", "Orthographic", "Volume Distortion"]
+PVTI_NAME = "mni152_pieces.pvti"
+# The namespace the plugin was loaded into (the test script sets it to its globals()).
+NS = {}
+
+
+def ref_dir():
+    d = os.path.join(pt.output_dir(), "scaleout")
+    os.makedirs(d, exist_ok=True)
+    return d
+
+
+def write_mni_pvti():
+    """MNI152 as a .pvti of 4 pieces (serial writer); returns its path."""
+    from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+
+    path = os.path.join(ref_dir(), PVTI_NAME)
+    w = vtkXMLPImageDataWriter()
+    w.SetInputData(pt.read_mni152())
+    w.SetFileName(path)
+    w.SetNumberOfPieces(4)
+    w.SetStartPiece(0)
+    w.SetEndPiece(3)
+    w.SetDataModeToAppended()
+    w.EncodeAppendedDataOff()
+    if not w.Write():
+        raise RuntimeError("could not write " + path)
+    return path
+
+
+def _camera(gen, model, pos, foc, up=(0, 1, 0), angle=30.0, scale=1.0):
+    gen.CameraModel = model
+    gen.CameraPosition = list(pos)
+    gen.CameraFocalPoint = list(foc)
+    gen.CameraViewUp = list(up)
+    gen.CameraViewAngle = angle
+    gen.CameraParallelScale = scale
+
+
+def _maps(lo, hi, peak):
+    from paraview.simple import CreatePiecewiseFunction, GetColorTransferFunction
+
+    otf = CreatePiecewiseFunction(Points=[lo, 0.0, 0.5, 0.0, peak, 0.6, 0.5, 0.0, hi, 0.9, 0.5, 0.0])
+    ctf = GetColorTransferFunction("ScaleOutColors")
+    ctf.RGBPoints = [lo, 0.1, 0.2, 0.8, 0.5 * (lo + hi), 0.9, 0.9, 0.9, hi, 0.8, 0.1, 0.1]
+    return otf, ctf
+
+
+def analytic(model, camera="oblique"):
+    ProxyAnalyticVolume, ProxyImages = NS["ProxyAnalyticVolume"], NS["ProxyImages"]
+
+    src = ProxyAnalyticVolume(Shape="Asymmetric Blobs", Dimensions=[40, 36, 46])
+    src.UpdatePipelineInformation()
+    otf, ctf = _maps(0.0, 1.0, 0.7)
+    gen = ProxyImages(Input=src, ImageSize=[72, 60], IsoValues=[0.25, 0.55], NumberOfIntervals=8,
+                      IntervalSpacing="Equal Count", ScalarOpacityFunction=otf,
+                      ColorTransferFunction=ctf, ScalarOpacityUnitDistance=4.0)
+    # Volume: x 0..39, y 0..35, z 0..45 (spacing 1, origin 0).
+    if camera == "oblique":
+        _camera(gen, model, (-40.0, 70.0, 95.0), (19.5, 17.5, 22.5), angle=35.0, scale=34.0)
+    elif camera == "inside":
+        # Inside the volume, looking across the piece boundaries with a wide angle: the pieces are
+        # met in different orders in different parts of the image.
+        _camera(gen, model, (24.0, 22.0, 35.0), (10.0, 8.0, 10.0), angle=110.0, scale=30.0)
+    return gen
+
+
+def mni_pvti(model):
+    from paraview.simple import XMLPartitionedImageDataReader
+
+    ProxyImages = NS["ProxyImages"]
+
+    path = os.path.join(ref_dir(), PVTI_NAME)
+    src = XMLPartitionedImageDataReader(FileName=[path])
+    otf, ctf = _maps(0.0, 100.0, 70.0)
+    gen = ProxyImages(Input=src, ImageSize=[64, 72], IsoValues=[40.0, 75.0], NumberOfIntervals=12,
+                      ScalarOpacityFunction=otf, ColorTransferFunction=ctf,
+                      ScalarOpacityUnitDistance=6.0)
+    _camera(gen, model, (-160.0, 260.0, 150.0), (98.0, 116.0, 94.0), up=(0, 0, 1), angle=40.0,
+            scale=150.0)
+    return gen
+
+
+def mni_rank0(model):
+    """A serial source: under pvbatch the TrivialProducer holds the volume on rank 0 only."""
+    ProxyImages = NS["ProxyImages"]
+    src = pt.producer_for(pt.read_mni152(), "mni_rank0")
+    gen = ProxyImages(Input=src, ImageSize=[48, 40], IsoValues=[60.0], NumberOfIntervals=6)
+    _camera(gen, model, (300.0, 116.0, 94.0), (98.0, 116.0, 94.0), up=(0, 0, 1), angle=45.0,
+            scale=120.0)
+    return gen
+
+
+def wavelet(model, camera="oblique"):
+    from paraview.simple import Wavelet
+
+    ProxyImages = NS["ProxyImages"]
+
+    src = Wavelet(WholeExtent=[-24, 24, -20, 20, -22, 22])
+    gen = ProxyImages(Input=src, ImageSize=[64, 56], IsoValues=[150.0, 220.0],
+                      NumberOfIntervals=10, ScalarOpacityUnitDistance=8.0)
+    if camera == "oblique":
+        _camera(gen, model, (70.0, -50.0, 90.0), (0.0, 0.0, 0.0), up=(0, 1, 0), angle=40.0,
+                scale=40.0)
+    elif camera == "empty":
+        # Looks only at part of the x > 0 half, from above: the piece(s) at x < 0 see nothing.
+        _camera(gen, model, (12.0, 3.0, 120.0), (12.0, 3.0, 21.0), angle=6.0, scale=4.0)
+    return gen
+
+
+def cases(include_rank0=False):
+    # include_rank0: MNI152 in a TrivialProducer, which holds the data on rank 0 only. Off: the
+    # other ranks' producer outputs a bare vtkDataObject, the pipeline refuses to run the
+    # generator there, and rank 0 waits in the collectives (Documentation/scale-out.md).
+    out = []
+    for m in MODELS:
+        out.append(("analytic_" + m, lambda m=m: analytic(m)))
+        out.append(("mnipvti_" + m, lambda m=m: mni_pvti(m)))
+    out.append(("analytic_inside", lambda: analytic("Perspective", "inside")))
+    out.append(("wavelet_oblique", lambda: wavelet("Perspective")))
+    out.append(("wavelet_distortion", lambda: wavelet("Volume Distortion")))
+    out.append(("wavelet_empty", lambda: wavelet("Orthographic", "empty")))
+    if include_rank0:
+        out.append(("mnirank0_Perspective", lambda: mni_rank0("Perspective")))
+    return out
+
+
+def arrays_of(gen, distributed):
+    """{name: array} of the point arrays of the generator's full image (rank 0's under MPI), and
+    the field data record."""
+    from paraview import servermanager
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    gen.UpdatePipeline()
+    data = servermanager.Fetch(gen, 0) if distributed else servermanager.Fetch(gen)
+    w, h, _ = data.GetDimensions()
+    out = {}
+    pd = data.GetPointData()
+    for i in range(pd.GetNumberOfArrays()):
+        a = pd.GetArray(i)
+        out[a.GetName()] = vtk_to_numpy(a).reshape(h, w, a.GetNumberOfComponents()).copy()
+    fd = data.GetFieldData()
+    field = {}
+    for i in range(fd.GetNumberOfArrays()):
+        a = fd.GetAbstractArray(i)
+        if a.IsA("vtkDataArray"):
+            field[a.GetName()] = vtk_to_numpy(a).copy()
+    return data, out, field
