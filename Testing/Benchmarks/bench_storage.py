@@ -170,8 +170,7 @@ def main():
             print("| %s | %s | %s | %.2e | %.2e | %.2e | %.2e |" % (
                 prec, comp, psnr, ref["max"], depth_err, att["max"], op["max"]))
     print()
-    print("Colour-model predictions are not stored yet (a later issue adds the model); their PSNR "
-          "loss belongs in this table once they are.")
+    print("Colour-model predictions from stored bundles: Testing/Benchmarks/bench_storage_prediction.py.")
 
 
 if __name__ == "__main__":
