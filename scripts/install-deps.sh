@@ -20,7 +20,7 @@ PACKAGES=(
   # running GL tests without a display
   xvfb xauth libgl1-mesa-dri
   # data download (pip) and unpacking
-  python3-pip unzip ca-certificates
+  python3-pip unzip ca-certificates pkg-config
   # plots and colour maps in benchmarks and documentation pictures
   python3-matplotlib
 )

@@ -30,6 +30,8 @@ SOURCE = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 
 import bench_generator as bench  # noqa: E402  (maps, camera, NIfTI plugin lookup)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "Python"))
+import proxyimages_views as views  # noqa: E402  (OpenImageIO image files)
 
 import matplotlib  # noqa: E402
 
@@ -53,7 +55,9 @@ def array(data, name):
 
 
 def save(path, rgb):
-    plt.imsave(path, np.clip(rgb, 0.0, 1.0))
+    # rgb rows here go top down (see `arr`); views.write_png takes the proxy layout (row 0 at the
+    # bottom), so flip back. Written through OpenImageIO.
+    views.write_png(path, np.clip(rgb, 0.0, 1.0)[::-1, :, :3])
     print("wrote %s (%d bytes)" % (path, os.path.getsize(path)))
 
 

@@ -1,6 +1,10 @@
 # Every Test*.cxx here is one ctest test. Tests named TestCore* link only the VTK-free maths;
 # the others also link the ProxyImages::Filters VTK module.
 file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.cxx")
+# OpenImageIO for image metrics (ImageMetrics.h). Through pkg-config: Debian's CMake config of
+# OpenImageIO names /usr/include/opencv4, which is not installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 foreach (src IN LISTS test_sources)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
@@ -21,7 +25,8 @@ foreach (src IN LISTS test_sources)
   endif ()
   # TestColorModel*: the colour-model filters (ProxyImages::Model) with the bundle I/O.
   if (name MATCHES "^TestColorModel" AND TARGET ProxyImages::Model)
-    target_link_libraries(${name} PRIVATE ProxyImages::Model ProxyImages::IO VTK::IOCore)
+    target_link_libraries(${name} PRIVATE ProxyImages::Model ProxyImages::IO VTK::IOCore
+      PkgConfig::OIIO)
   endif ()
   add_test(NAME cxx.${name} COMMAND ${name})
   set_tests_properties(cxx.${name} PROPERTIES

@@ -9,6 +9,7 @@
  *   interval edges, a NaN or out-of-[0,1] training colour, no Reference, prediction on
  *   proxies without a model.
  */
+#include "ImageMetrics.h"
 #include "TestHelpers.h"
 #include "VtkTestHelpers.h"
 
@@ -72,18 +73,7 @@ vtkSmartPointer<vtkImageData> Generate(vtkProxyAnalyticVolume* vol, vtkPiecewise
 
 double Psnr(vtkFloatArray* a, vtkFloatArray* b)
 {
-  double s = 0.0;
-  const vtkIdType n = a->GetNumberOfTuples();
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double d = a->GetComponent(i, c) - b->GetComponent(i, c);
-      s += d * d;
-    }
-  }
-  const double mse = s / (3.0 * n);
-  return mse > 0 ? 10.0 * std::log10(1.0 / mse) : 200.0;
+  return testing::Psnr(a, b, 3);
 }
 
 vtkFloatArray* Arr(vtkImageData* img, const char* name)

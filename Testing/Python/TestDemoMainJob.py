@@ -9,8 +9,8 @@ os.environ["PROXYIMAGES_DEMO_OUT"] = out
 source = os.environ["PROXYIMAGES_SOURCE"]
 runpy.run_path(os.path.join(source, "scripts", "demo.py"), run_name="__main__")
 
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
+sys.path.insert(0, os.path.join(source, "Python"))
+import proxyimages_views as views  # noqa: E402  (OpenImageIO)
 
 failures = []
 for name in ["depth_0.png", "depth_1.png", "attenuation.png", "opacity.png", "reference.png"]:
@@ -18,12 +18,9 @@ for name in ["depth_0.png", "depth_1.png", "attenuation.png", "opacity.png", "re
     if not os.path.isfile(path):
         failures.append("missing " + path)
         continue
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    px = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())
-    lit = (px.reshape(px.shape[0], -1).max(axis=1) > 10).mean()
-    print("%s: %s, %.1f%% of pixels lit" % (name, r.GetOutput().GetDimensions(), 100 * lit))
+    px = views.read_image(path)
+    lit = (px.reshape(-1, px.shape[2]).max(axis=1) > 10 / 255.0).mean()
+    print("%s: %s, %.1f%% of pixels lit" % (name, px.shape, 100 * lit))
     if not (0.05 < lit < 0.95):
         failures.append("%s looks blank or full (%.3f lit)" % (name, lit))
 

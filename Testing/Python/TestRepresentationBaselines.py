@@ -11,7 +11,6 @@ import numpy as np
 import proxyimages_testing as T
 import representation_testing as R
 from paraview.simple import *
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 from vtkmodules.vtkTestingRendering import vtkTesting
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -55,13 +54,8 @@ OFF = {"Relighting": 0, "AmbientOcclusion": 0, "AOMethod": "Anisotropic", "Enhan
 
 
 def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    w, h, _ = img.GetDimensions()
-    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[..., :3]
-    return a.astype(np.float64)
+    """8-bit levels (H, W, 3), row 0 at the bottom, read through OpenImageIO."""
+    return np.floor(T._views().read_image(path)[..., :3] * 255.0 + 0.5)
 
 
 failures = []

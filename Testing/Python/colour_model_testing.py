@@ -121,9 +121,9 @@ def reference(proxy):
 def metrics(pred, ref):
     """SSD (sum of squared RGB differences, colours in [0,1]) and PSNR (peak 1) over all pixels."""
     d = np.asarray(pred, np.float64)[..., :3] - np.asarray(ref, np.float64)[..., :3]
+    import proxyimages_testing as pit
     ssd = float(np.sum(d * d))
-    mse = ssd / d.size
-    return ssd, (float("inf") if mse == 0 else 10.0 * math.log10(1.0 / mse))
+    return ssd, pit.psnr(np.asarray(pred, np.float64)[..., :3], np.asarray(ref, np.float64)[..., :3], peak=1.0)
 
 
 def predict(model, volume, t, rng, propagation=2):
