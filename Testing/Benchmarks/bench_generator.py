@@ -204,7 +204,9 @@ def time_generation(gen, runs):
     return statistics.median(times), times
 
 
-def time_volume_rendering(reader, cam, size, frames, lut, pwf, array):
+def time_volume_rendering(reader, cam, size, frames, lut, pwf, array, keep=None):
+    """Median frame time of ParaView's volume rendering (see the module docstring). If `keep` is a
+    dict, keep["image"] gets the checked capture: (size, size, 3) uint8, row 0 at the bottom."""
     from vtkmodules.vtkCommonCore import vtkCommand
     view = CreateView("RenderView")
     view.ViewSize = [size, size]
@@ -247,6 +249,8 @@ def time_volume_rendering(reader, cam, size, frames, lut, pwf, array):
     from vtkmodules.util.numpy_support import vtk_to_numpy
     img = vtk_to_numpy(w2i.GetOutput().GetPointData().GetScalars())
     lit = float((img[:, :3].max(axis=1) > 8).mean())
+    if keep is not None:
+        keep["image"] = img[:, :3].reshape(size, size, 3).copy()
     times = []
     before = count[0]
     for i in range(frames):
