@@ -15,14 +15,39 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSMP.h" // for VTK_SMP_ENABLE_STDTHREAD
+#include "vtkSMPTools.h"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 
 vtkStandardNewMacro(vtkProxyPredictColors);
 vtkCxxSetObjectMacro(vtkProxyPredictColors, ScalarOpacityFunction, vtkPiecewiseFunction);
 
 using namespace proxyimages;
+
+namespace
+{
+/// The vtkSMPTools backend of the prediction, as in the generator: Debian's ParaView 5.11 builds
+/// VTK with Sequential as the default (STDThread is built too), so unless the user chose a
+/// backend (VTK_SMP_BACKEND_IN_USE) or the default is already parallel, run on STDThread.
+std::string PredictionBackend()
+{
+  const std::string current = vtkSMPTools::GetBackend();
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+#if VTK_SMP_ENABLE_STDTHREAD
+  if (current == "Sequential" && !(chosen && *chosen))
+  {
+    return "STDThread";
+  }
+#endif
+  (void)chosen;
+  return current;
+}
+}
 
 vtkProxyPredictColors::vtkProxyPredictColors()
 {
@@ -146,9 +171,33 @@ int vtkProxyPredictColors::RequestData(
   predicted->SetName("Predicted");
   predicted->SetNumberOfComponents(4);
   predicted->SetNumberOfTuples(n);
+  // Rows in blocks of 8 over vtkSMPTools threads (small blocks balance the load when other
+  // work shares the cores); each block predicts on its own thread.
   ColorModel::PredictionStats stats;
-  model.Predict(att, static_cast<std::size_t>(n), &prop, predicted->GetPointer(0), &stats,
-    this->PrunedSearch);
+  std::atomic<long long> background(0), clamped(0), evaluations(0);
+  int dims[3];
+  input->GetDimensions(dims);
+  const vtkIdType rowLength = std::max(1, dims[0]);
+  const vtkIdType rows = (n + rowLength - 1) / rowLength;
+  float* out = predicted->GetPointer(0);
+  const bool pruned = this->PrunedSearch != 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  vtkSMPTools::LocalScope(vtkSMPTools::Config(PredictionBackend()), [&]() {
+    vtkSMPTools::For(0, rows, 8, [&](vtkIdType r0, vtkIdType r1) {
+      const vtkIdType b = r0 * rowLength, e = std::min(n, r1 * rowLength);
+      ColorModel::PredictionStats s;
+      model.Predict(att + b * L, static_cast<std::size_t>(e - b), &prop, out + 4 * b, &s, pruned,
+        false);
+      background += s.Background;
+      clamped += s.Clamped;
+      evaluations += s.DistanceEvaluations;
+    });
+  });
+  stats.Pixels = n;
+  stats.Background = background;
+  stats.Clamped = clamped;
+  stats.DistanceEvaluations = evaluations;
+  stats.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   this->ClampedFraction = stats.ClampedFraction();
   this->PredictionSeconds = stats.Seconds;
   const long long visible = stats.Pixels - stats.Background;

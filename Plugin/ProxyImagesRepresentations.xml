@@ -39,7 +39,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="Relighting" command="SetRelighting" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Relight the proxies from depth: normals from the depth gradient of the view (after synthesis), Blinn-Phong with the headlight. Uses the display's Ambient, Diffuse, Specular and SpecularPower.</Documentation>
+        <Documentation>Relight the proxies from depth: normals from the depth gradient of the stored depth layers (computed once per proxy set, in proxy space, and carried to new views by view synthesis), Blinn-Phong with the view's lights: ParaView's light kit (key, fill, back and head lights; the view's KeyLightElevation etc.) or, with the light kit off, a headlight. Uses the display's Ambient, Diffuse, Specular and SpecularPower.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />
@@ -115,6 +115,32 @@
         <IntRangeDomain name="range" min="8" max="1024" />
         <Documentation>Ray-marching steps across the volume bounds for volume synthesis (each hit is refined by 6 bisection steps).</Documentation>
       </IntVectorProperty>
+      <ProxyProperty name="ScalarOpacityFunction" command="SetScalarOpacityFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions" />
+        </ProxyGroupDomain>
+        <Documentation>The display's opacity map (shared with the volume representation, the one ParaView's colour/opacity editor edits). When the proxies carry a colour model (Color Model filter) and this map differs from the generating one, the Reference colouring shows the volume rendering predicted under it (paper section 6.3).</Documentation>
+      </ProxyProperty>
+      <IntVectorProperty name="ColorPrediction" command="SetColorPrediction" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Predict the Reference colouring under the display's opacity map from the colour model (when the proxies carry one and the map differs from the generating one). Off: the stored Reference.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PredictionPassRuns" command="GetPredictionPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the colour prediction pass ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PredictionActive" command="GetPredictionActive" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>1 when the last frame showed a predicted colouring.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PredictionMaxDifference" command="GetPredictionMaxDifference" information_only="1" default_values="-1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Tests: largest difference between the GLSL prediction target and the C++ prediction on the same inputs, from the last CheckRenderTargets frame (-1: none).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PredictionMismatches" command="GetPredictionMismatches" information_only="1" default_values="-1">
+        <SimpleIntInformationHelper />
+        <Documentation>Tests: values of the GLSL prediction more than 1e-3 from the C++ prediction, last CheckRenderTargets frame (-1: none).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="VolumeSynthesisPassRuns" command="GetVolumeSynthesisPassRuns" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
         <Documentation>Times the volume synthesis pass ran.</Documentation>
@@ -153,7 +179,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="LastFramePasses" command="GetLastFramePasses" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
-        <Documentation>Passes run in the last frame, bit i for pass i (0 synthesis, 1 normals, 2 ambient occlusion, 3 lighting, 4 enhancement, 5 composite, 6 volume synthesis).</Documentation>
+        <Documentation>Passes run in the last frame, bit i for pass i (0 synthesis, 1 normals, 2 ambient occlusion, 3 lighting, 4 enhancement, 5 composite, 6 volume synthesis, 7 colour prediction).</Documentation>
       </IntVectorProperty>
       <Property name="ResetPassCounters" command="ResetPassCounters" panel_widget="command_button">
         <Documentation>Reset the pass counters.</Documentation>
@@ -189,9 +215,9 @@
         <BooleanDomain name="bool" />
         <Documentation>Profiling: time each pass between two glFinish calls (serialises the frame; leave off except to profile). The times are in PassTimes.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="7" default_values="0 0 0 0 0 0 0">
+      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="8" default_values="0 0 0 0 0 0 0 0">
         <SimpleDoubleInformationHelper />
-        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis: the stable pass indices; 0 where a pass did not run).</Documentation>
+        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis, colour prediction: the stable pass indices; 0 where a pass did not run).</Documentation>
       </DoubleVectorProperty>
     </RepresentationProxy>
 
@@ -203,6 +229,16 @@
         <ShareProperties subproxy="SurfaceRepresentation">
           <Exception name="Input" />
           <Exception name="Visibility" />
+        </ShareProperties>
+        <!-- The opacity map only: the volume display's ScalarOpacityFunction, the one the
+             colour/opacity editor edits (colour prediction). -->
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Ambient" />
+          <Exception name="Diffuse" />
+          <Exception name="Specular" />
+          <Exception name="SpecularPower" />
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Proxy Image">
@@ -230,6 +266,11 @@
             <Property name="EnhancementPassRuns" />
             <Property name="CompositePassRuns" />
             <Property name="VolumeSynthesisPassRuns" />
+            <Property name="ColorPrediction" />
+            <Property name="PredictionPassRuns" />
+            <Property name="PredictionActive" />
+            <Property name="PredictionMaxDifference" />
+            <Property name="PredictionMismatches" />
             <Property name="PassesRun" />
             <Property name="ShadersCompiled" />
             <Property name="LastFramePasses" />

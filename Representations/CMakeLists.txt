@@ -13,7 +13,8 @@ set(shaders
   ProxyAmbientOcclusion_fs.glsl
   ProxyLighting_fs.glsl
   ProxyEnhancement_fs.glsl
-  ProxyComposite_fs.glsl)
+  ProxyComposite_fs.glsl
+  ProxyColorPrediction_fs.glsl)
 set(sources)
 set(private_headers)
 foreach (shader IN LISTS shaders)
@@ -32,3 +33,6 @@ vtk_module_add_module(ProxyImages::Representations
   SOURCES ${sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesCore)
+# The colour model (GLSL prediction pass: propagation ratios, and the C++ reference of the
+# CheckRenderTargets comparison).
+vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesColorModelCore)

@@ -7,6 +7,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
@@ -18,6 +20,7 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -28,9 +31,12 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "AttenuationPropagation.h"
+#include "ColorModel.h"
 #include "ProxyCamera.h"
 
 #include "ProxyAmbientOcclusion_fs.h"
+#include "ProxyColorPrediction_fs.h"
 #include "ProxyCommon.h"
 #include "ProxyComposite_fs.h"
 #include "ProxyEnhancement_fs.h"
@@ -46,6 +52,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -69,6 +76,23 @@ std::string WithCommon(const char* source)
 {
   std::string s = source;
   vtkShaderProgram::Substitute(s, "//PROXY::Common::Dec", ProxyCommon);
+  return s;
+}
+
+// A shader specialised with compile-time constants (#define NAME VALUE after the version line,
+// which turn the matching `uniform int` switches into constants, see the shaders'
+// PROXY_SPECIALISED blocks). llvmpipe executes both sides of a branch on a uniform (masked
+// SIMD), so a shader whose every feature sits behind a uniform pays for all of them; with
+// constants the compiler drops the paths that are off.
+std::string Specialised(
+  std::string s, const std::vector<std::pair<const char*, int>>& constants)
+{
+  std::string defines = "//VTK::System::Dec\n#define PROXY_SPECIALISED 1\n";
+  for (const auto& c : constants)
+  {
+    defines += std::string("#define ") + c.first + " " + std::to_string(c.second) + "\n";
+  }
+  vtkShaderProgram::Substitute(s, "//VTK::System::Dec", defines, false);
   return s;
 }
 
@@ -260,31 +284,87 @@ public:
   vtkSmartPointer<vtkTextureObject> VolumeColor, VolumeDepth;
   std::unique_ptr<vtkOpenGLQuadHelper> VolumeQuad;
   int ViewW = 0, ViewH = 0;
-  vtkSmartPointer<vtkTextureObject> SynthDepth, SynthSource, Normals[MaxLayers], AO, Diffuse,
-    Specular, Enhance;
+  // View-sized targets (view synthesis and lighting) ...
+  vtkSmartPointer<vtkTextureObject> SynthDepth, SynthSource, SynthIndex, Diffuse, Specular;
+  // ... and proxy-sized ones: normals, AO and enhancement are computed once in proxy space and
+  // looked up through SynthIndex (the proxy pixel of each view pixel and layer).
+  vtkSmartPointer<vtkTextureObject> Normals[MaxLayers], AO, Enhance;
   vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
-  vtkShaderProgram* SynthProgram = nullptr;
+  vtkShaderProgram* SynthProgram = nullptr; // the variant in use
+  std::map<std::vector<int>, vtkShaderProgram*> SynthVariants; // owned by the shader cache
   vtkNew<vtkOpenGLVertexArrayObject> SynthVAO;
   // Two triangles per 2x2 block of proxy pixels, indices of pixels (one vertex per pixel).
   vtkSmartPointer<vtkOpenGLBufferObject> SynthIndices;
   int SynthIndicesW = 0, SynthIndicesH = 0;
   std::unique_ptr<vtkOpenGLQuadHelper> NormalsQuad, AOQuad, LightingQuad, EnhanceQuad,
     CompositeQuad;
+  // The composite specialised per feature set (key: Specialised constants), compiled on first
+  // use of that set.
+  std::map<std::vector<int>, std::unique_ptr<vtkOpenGLQuadHelper>> CompositeVariants;
+  // The lighting pass specialised per camera models, identity, layers and number of lights.
+  std::map<std::vector<int>, std::unique_ptr<vtkOpenGLQuadHelper>> LightingVariants;
   bool WarnedNoSynthesis = false;
 
+  // ---- colour prediction (PredictionPass) ----
+  vtkSmartPointer<vtkPiecewiseFunction> OpacityFunction; // the display's opacity map
+  double PredictionSource = -1.0; // ProxyVersion the model below was read from
+  bool HasModel = false;
+  proxyimages::ColorModel Model;
+  std::vector<float> GenOpacity;   // GenerationOpacityTable
+  double OpacityRange[2] = { 0.0, 1.0 };
+  std::vector<double> Edges;       // IntervalEdges (L + 1)
+  int PropagationMethod = 2;       // ColorModelPropagation (the method the model was trained on)
+  std::vector<float> Attenuation;  // n x L, for the CheckTargets comparison
+  vtkSmartPointer<vtkTextureObject> PredAttenuation, PredModel, Predicted;
+  std::map<std::vector<int>, std::unique_ptr<vtkOpenGLQuadHelper>> PredictionVariants;
+
+  void ReleasePrediction(vtkWindow* win)
+  {
+    for (auto* t : { &this->PredAttenuation, &this->PredModel, &this->Predicted })
+    {
+      if (*t && win)
+      {
+        (*t)->ReleaseGraphicsResources(win);
+      }
+      *t = nullptr;
+    }
+    for (auto& q : this->PredictionVariants)
+    {
+      if (q.second && win)
+      {
+        q.second->ReleaseGraphicsResources(win);
+      }
+    }
+    this->PredictionVariants.clear();
+    this->PredictionSource = -1.0;
+    this->Passes[PredictionPass].Valid = false;
+  }
+
+  // The view-sized targets (the proxy-space ones do not depend on the view size).
   void ReleaseViewTargets()
   {
     this->SynthDepth = nullptr;
     this->SynthSource = nullptr;
+    this->SynthIndex = nullptr;
+    this->Diffuse = this->Specular = nullptr;
+    this->VolumeColor = this->VolumeDepth = nullptr;
+    for (int p : { SynthesisPass, LightingPass, VolumeSynthesisPass, CompositePass })
+    {
+      this->Passes[p].Valid = false;
+    }
+  }
+
+  // The proxy-sized targets (new proxies may have another size).
+  void ReleaseProxyTargets()
+  {
     for (auto& n : this->Normals)
     {
       n = nullptr;
     }
-    this->AO = this->Diffuse = this->Specular = this->Enhance = nullptr;
-    this->VolumeColor = this->VolumeDepth = nullptr;
-    for (auto& p : this->Passes)
+    this->AO = this->Enhance = nullptr;
+    for (int p : { NormalsPass, AmbientOcclusionPass, EnhancementPass })
     {
-      p.Valid = false;
+      this->Passes[p].Valid = false;
     }
   }
 };
@@ -302,6 +382,15 @@ int vtkProxyImageMapper::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
+}
+
+void vtkProxyImageMapper::SetScalarOpacityFunction(vtkPiecewiseFunction* f)
+{
+  if (this->Internals->OpacityFunction != f)
+  {
+    this->Internals->OpacityFunction = f;
+    this->Modified();
+  }
 }
 
 void vtkProxyImageMapper::SetNumberOfLayerColors(int n)
@@ -402,6 +491,7 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
   release(in.ProxyReference);
   release(in.SynthDepth);
   release(in.SynthSource);
+  release(in.SynthIndex);
   for (auto& n : in.Normals)
   {
     release(n);
@@ -432,6 +522,7 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
   }
   in.SynthIndicesW = in.SynthIndicesH = 0;
   in.SynthProgram = nullptr; // owned by the shader cache
+  in.SynthVariants.clear();
   for (auto* q : { &in.NormalsQuad, &in.AOQuad, &in.LightingQuad, &in.EnhanceQuad,
          &in.CompositeQuad, &in.VolumeQuad })
   {
@@ -441,6 +532,18 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
       q->reset();
     }
   }
+  for (auto* variants : { &in.CompositeVariants, &in.LightingVariants })
+  {
+    for (auto& q : *variants)
+    {
+      if (q.second)
+      {
+        q.second->ReleaseGraphicsResources(win);
+      }
+    }
+    variants->clear();
+  }
+  in.ReleasePrediction(win);
   in.Uploaded = nullptr;
   in.ViewW = in.ViewH = 0;
   for (auto& p : in.Passes)
@@ -470,6 +573,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     in.UploadedMTime = input->GetMTime();
     in.ProxyVersion += 1.0;
     in.Valid = false;
+    in.ReleaseProxyTargets();
     int dims[3];
     input->GetDimensions(dims);
     vtkFieldData* fd = input->GetFieldData();
@@ -623,7 +727,9 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   vtkDebugMacro(<< "proxy " << in.Width << "x" << in.Height << " view " << vw << "x" << vh
                 << " at " << vx << "," << vy << " identity " << identity << " view position "
                 << p[0] << " " << p[1] << " " << p[2] << " angle " << vs.ViewAngle);
-  const bool reference = this->Coloring == ColorByReference && in.HasReference;
+  // Proxies without depth layers have nothing to colour by layers: they show their Reference.
+  const bool reference =
+    (this->Coloring == ColorByReference || in.NumLayers == 0) && in.HasReference;
 
   // ---- rotation warning from the radiality histogram ----
   this->WarningAngle = 180.0;
@@ -750,17 +856,41 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     }
     return t.Get();
   };
-
-  auto readySynthProgram = [&]() {
-    if (!in.SynthProgram)
+  // A proxy-sized target (proxy-space passes), bound with a proxy-sized viewport.
+  auto ensureProxy = [&](vtkSmartPointer<vtkTextureObject>& t) {
+    if (!t)
     {
-      in.SynthProgram = renWin->GetShaderCache()->ReadyShaderProgram(
-        WithCommon(ProxySynthesisLayers_vs).c_str(), WithCommon(ProxySynthesisLayers_fs).c_str(),
-        "");
-      if (!in.SynthProgram || !in.SynthProgram->GetCompiled())
+      t = MakeTarget(renWin, in.Width, in.Height);
+    }
+    return t.Get();
+  };
+  auto bindProxyTarget = [&](std::initializer_list<vtkTextureObject*> targets) {
+    bindTarget(targets, false);
+    ostate->vtkglViewport(0, 0, in.Width, in.Height);
+  };
+
+  // The synthesis program specialised for the camera models (view model `vm`: the view's, or 0
+  // for the pinhole map of distortion proxies), distortion and layer count: one variant each,
+  // compiled on first use (the shader cache owns them). Sets in.SynthProgram.
+  auto readySynthProgram = [&](int vm) {
+    const std::vector<std::pair<const char*, int>> constants = { { "PROXY_CAMERAS", 1 },
+      { "uPModel", static_cast<int>(in.ProxySpec.Model) }, { "uVModel", vm },
+      { "uHasDistortion", in.HasDistortion ? 1 : 0 }, { "uNumLayers", in.NumLayers } };
+    std::vector<int> variant;
+    for (const auto& c : constants)
+    {
+      variant.push_back(c.second);
+    }
+    vtkShaderProgram*& cached = in.SynthVariants[variant];
+    if (!cached)
+    {
+      cached = renWin->GetShaderCache()->ReadyShaderProgram(
+        Specialised(WithCommon(ProxySynthesisLayers_vs), constants).c_str(),
+        Specialised(WithCommon(ProxySynthesisLayers_fs), constants).c_str(), "");
+      if (!cached || !cached->GetCompiled())
       {
         vtkErrorMacro("the view synthesis shader failed to compile");
-        in.SynthProgram = nullptr;
+        cached = nullptr;
       }
       else
       {
@@ -769,8 +899,9 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     }
     else
     {
-      renWin->GetShaderCache()->ReadyShaderProgram(in.SynthProgram);
+      renWin->GetShaderCache()->ReadyShaderProgram(cached);
     }
+    in.SynthProgram = cached;
     return in.SynthProgram != nullptr;
   };
   // The layer mesh, drawn with the synthesis program bound and its uniforms set.
@@ -804,6 +935,202 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     in.SynthVAO->Release();
   };
 
+  // ---- colour prediction (proxy space, paper 6.3; self-contained) ----
+  // Runs when the Reference colouring is shown, the proxies carry a colour model and the
+  // display's opacity map differs from the generating one. Its output replaces the stored
+  // Reference for the later passes (volume synthesis, composite). Key: the proxies (and so
+  // the model) and the sampled opacity table.
+  if (in.PredictionSource != in.ProxyVersion)
+  {
+    in.ReleasePrediction(renWin);
+    in.PredictionSource = in.ProxyVersion;
+    in.HasModel = false;
+    vtkFieldData* fd = input->GetFieldData();
+    auto* m = vtkFloatArray::SafeDownCast(fd ? fd->GetAbstractArray("ColorModel") : nullptr);
+    vtkDataArray* shape = fd ? fd->GetArray("ColorModelShape") : nullptr;
+    vtkDataArray* op = fd ? fd->GetArray("GenerationOpacityTable") : nullptr;
+    vtkDataArray* edges = fd ? fd->GetArray("IntervalEdges") : nullptr;
+    vtkDataArray* att = input->GetPointData()->GetArray("Attenuation");
+    double range[2] = { 0.0, 1.0 };
+    if (m && shape && shape->GetNumberOfValues() >= 2 && op && op->GetNumberOfTuples() >= 2 &&
+      edges && att && GetField(fd, "GenerationTableRange", range, 2) && range[1] > range[0])
+    {
+      const int L = static_cast<int>(shape->GetComponent(0, 0));
+      const int K = static_cast<int>(shape->GetComponent(1, 0));
+      std::vector<float> data(m->GetPointer(0), m->GetPointer(0) + m->GetNumberOfValues());
+      if (L >= 1 && att->GetNumberOfComponents() == L && edges->GetNumberOfTuples() == L + 1 &&
+        in.Model.SetPacked(L, K, data))
+      {
+        in.HasModel = true;
+        in.OpacityRange[0] = range[0];
+        in.OpacityRange[1] = range[1];
+        in.GenOpacity.resize(op->GetNumberOfTuples());
+        for (vtkIdType i = 0; i < op->GetNumberOfTuples(); ++i)
+        {
+          in.GenOpacity[i] = static_cast<float>(op->GetComponent(i, 0));
+        }
+        in.Edges.resize(L + 1);
+        for (int i = 0; i <= L; ++i)
+        {
+          in.Edges[i] = edges->GetComponent(i, 0);
+        }
+        in.PropagationMethod = 2;
+        double method = 2.0;
+        if (GetField(fd, "ColorModelPropagation", &method, 1) && method >= 0.0 && method <= 2.0)
+        {
+          in.PropagationMethod = static_cast<int>(method);
+        }
+        const vtkIdType n = att->GetNumberOfTuples();
+        in.Attenuation.resize(static_cast<size_t>(n) * L);
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          for (int k = 0; k < L; ++k)
+          {
+            in.Attenuation[i * L + k] = static_cast<float>(att->GetComponent(i, k));
+          }
+        }
+      }
+    }
+  }
+  std::vector<float> predictionTable;
+  bool predict = false;
+  if (reference && this->ColorPrediction && in.HasModel && in.OpacityFunction &&
+    in.OpacityFunction->GetSize() > 0)
+  {
+    predictionTable.resize(in.GenOpacity.size());
+    in.OpacityFunction->GetTable(in.OpacityRange[0], in.OpacityRange[1],
+      static_cast<int>(predictionTable.size()), predictionTable.data());
+    for (size_t i = 0; i < predictionTable.size() && !predict; ++i)
+    {
+      predict = std::abs(predictionTable[i] - in.GenOpacity[i]) > 1e-6f;
+    }
+  }
+  proxyimages::AttenuationPropagation propagation;
+  if (predict)
+  {
+    propagation.SetMethod(static_cast<proxyimages::PropagationMethod>(in.PropagationMethod));
+    std::string error;
+    if (!propagation.SetMaps(in.Edges, in.OpacityRange[0], in.OpacityRange[1], in.GenOpacity,
+          predictionTable, &error))
+    {
+      vtkErrorMacro("colour prediction: " << error);
+      predict = false;
+    }
+  }
+  if (predict)
+  {
+    const int L = in.Model.Intervals(), K = in.Model.Clusters(), Q = (L + 3) / 4;
+    std::vector<double> key = { in.ProxyVersion, double(in.PropagationMethod) };
+    key.insert(key.end(), predictionTable.begin(), predictionTable.end());
+    const std::vector<std::pair<const char*, int>> constants = { { "PROXY_L", L },
+      { "PROXY_Q", Q }, { "PROXY_K", K }, { "PROXY_METHOD", in.PropagationMethod } };
+    std::vector<int> variant;
+    for (const auto& c : constants)
+    {
+      variant.push_back(c.second);
+    }
+    std::unique_ptr<vtkOpenGLQuadHelper>& quad = in.PredictionVariants[variant];
+    if (runPass(PredictionPass, key) &&
+      makeQuad(quad, Specialised(ProxyColorPrediction_fs, constants)))
+    {
+      if (!in.PredAttenuation)
+      {
+        // W x H x Q, four intervals a texel, zero padded.
+        const size_t n = static_cast<size_t>(in.Width) * in.Height;
+        std::vector<float> buf(4 * n * Q, 0.0f);
+        for (size_t i = 0; i < n; ++i)
+        {
+          for (int k = 0; k < L; ++k)
+          {
+            buf[4 * ((k / 4) * n + i) + k % 4] = in.Attenuation[i * L + k];
+          }
+        }
+        in.PredAttenuation = vtkSmartPointer<vtkTextureObject>::New();
+        in.PredAttenuation->SetContext(renWin);
+        in.PredAttenuation->SetMinificationFilter(vtkTextureObject::Nearest);
+        in.PredAttenuation->SetMagnificationFilter(vtkTextureObject::Nearest);
+        in.PredAttenuation->Create3DFromRaw(in.Width, in.Height, Q, 4, VTK_FLOAT, buf.data());
+        // (4Q + 1) x K texels: a_k, J_k rows R, G, B (zero padded), c_k.
+        const int mw = 4 * Q + 1;
+        std::vector<float> mbuf(4 * static_cast<size_t>(mw) * K, 0.0f);
+        for (int k = 0; k < K; ++k)
+        {
+          float* row = mbuf.data() + 4 * static_cast<size_t>(mw) * k;
+          for (int j = 0; j < L; ++j)
+          {
+            row[j] = in.Model.Centroid(k)[j];
+            for (int r = 0; r < 3; ++r)
+            {
+              row[4 * Q * (r + 1) + j] = in.Model.Jacobian(k)[r * L + j];
+            }
+          }
+          for (int r = 0; r < 3; ++r)
+          {
+            row[16 * Q + r] = in.Model.Colour(k)[r];
+          }
+        }
+        in.PredModel = MakeRaw(renWin, mw, K, mbuf, false);
+      }
+      if (!in.Predicted)
+      {
+        in.Predicted = MakeTarget(renWin, in.Width, in.Height);
+        // Looked up at sub-pixel positions at synthesized views, as the stored Reference.
+        in.Predicted->SetMinificationFilter(vtkTextureObject::Linear);
+        in.Predicted->SetMagnificationFilter(vtkTextureObject::Linear);
+      }
+      std::vector<float> ext(4 * Q, 0.0f), opr(4 * Q, 0.0f);
+      for (int k = 0; k < L; ++k)
+      {
+        ext[k] = static_cast<float>(propagation.ExtinctionRatios()[k]);
+        opr[k] = static_cast<float>(propagation.OpacityRatios()[k]);
+      }
+      bindProxyTarget({ in.Predicted.Get() });
+      vtkShaderProgram* prog = quad->Program;
+      in.PredAttenuation->Activate();
+      in.PredModel->Activate();
+      prog->SetUniformi("uAttenuation", in.PredAttenuation->GetTextureUnit());
+      prog->SetUniformi("uModel", in.PredModel->GetTextureUnit());
+      prog->SetUniform4fv("uExtinction", Q, reinterpret_cast<const float(*)[4]>(ext.data()));
+      prog->SetUniform4fv("uOpacityRatio", Q, reinterpret_cast<const float(*)[4]>(opr.data()));
+      prog->SetUniformf(
+        "uMaxTau", static_cast<float>(proxyimages::AttenuationPropagation::MaxOpticalDepth));
+      quad->Render();
+      in.PredAttenuation->Deactivate();
+      in.PredModel->Deactivate();
+      unbindTarget(1);
+      endPass(PredictionPass);
+    }
+  }
+  else
+  {
+    in.Passes[PredictionPass].Valid = false;
+  }
+  const bool predicted = predict && in.Predicted && in.Passes[PredictionPass].Valid;
+  this->PredictionActive = predicted ? 1 : 0;
+  // What the later passes take as the Reference colouring, and its version for their keys.
+  vtkTextureObject* referenceTex = predicted ? in.Predicted.Get() : in.ProxyReference.Get();
+  const double referenceVersion = predicted ? in.Passes[PredictionPass].Version : 0.0;
+  if (predicted && this->CheckTargets)
+  {
+    // Tests: the float target against the C++ path on the same inputs.
+    const size_t n = static_cast<size_t>(in.Width) * in.Height;
+    std::vector<float> gpu(4 * n), cpu(4 * n);
+    in.Predicted->Activate();
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, gpu.data());
+    in.Predicted->Deactivate();
+    in.Model.Predict(in.Attenuation.data(), n, &propagation, cpu.data(), nullptr);
+    double worst = 0.0;
+    int over = 0;
+    for (size_t i = 0; i < 4 * n; ++i)
+    {
+      const double d = std::isfinite(gpu[i]) ? std::abs(double(gpu[i]) - cpu[i]) : 1e30;
+      worst = std::max(worst, d);
+      over += d > 1e-3 ? 1 : 0;
+    }
+    this->PredictionMaxDifference = worst;
+    this->PredictionMismatches = over;
+  }
+
   // ---- view synthesis (layers) ----
   const bool synthesize = !identity && layers;
   if (!identity && !layers && !in.WarnedNoSynthesis)
@@ -812,18 +1139,23 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     vtkWarningMacro("the view differs from the generating camera, but the proxies have no depth "
                     "layer to synthesize it from (add IsoValues); nothing is drawn");
   }
+  // Whether synthesis carries the proxy pixel of each view pixel and layer (SynthIndex), for the
+  // proxy-space normals, AO and enhancement.
+  const bool wantIndex =
+    layers && (this->Relighting || this->AmbientOcclusion || this->Enhancement);
   if (synthesize)
   {
     std::vector<double> key = { in.ProxyVersion, double(vs.Model), p[0], p[1], p[2], f[0], f[1],
       f[2], u[0], u[1], u[2], vs.ViewAngle, vs.ParallelScale, double(vw), double(vh), range[0],
-      range[1], this->SilhouetteThreshold, reference ? 1.0 : 0.0 };
+      range[1], this->SilhouetteThreshold, reference ? 1.0 : 0.0, wantIndex ? 1.0 : 0.0 };
     if (runPass(SynthesisPass, key))
     {
       this->LastFrameSynthesized = 1;
-      readySynthProgram();
+      readySynthProgram(static_cast<int>(vs.Model));
       vtkTextureObject* depthTarget = ensure(in.SynthDepth);
       vtkTextureObject* sourceTarget = ensure(in.SynthSource);
-      bindTarget({ depthTarget, sourceTarget }, true);
+      vtkTextureObject* indexTarget = ensure(in.SynthIndex);
+      bindTarget({ depthTarget, sourceTarget, indexTarget }, true);
       ostate->vtkglClearColor(-1.0f, -1.0f, -1.0f, -1.0f);
       ostate->vtkglDepthMask(GL_TRUE);
       ostate->vtkglClearDepth(1.0);
@@ -847,23 +1179,27 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         prog->SetUniformf("uFar", static_cast<float>(range[1]));
         const float size[2] = { float(vw), float(vh) };
         prog->SetUniform2f("uViewSize", size);
+        const float proxySize[2] = { float(in.Width), float(in.Height) };
+        prog->SetUniform2f("uProxySize", proxySize);
         SetCameraUniforms(prog, 'P', proxyCam);
         SetCameraUniforms(prog, 'V', viewCam);
         auto draw = [&]() { drawMesh(prog); };
+        const unsigned int indexBuf = wantIndex ? GL_COLOR_ATTACHMENT2 : GL_NONE;
         if (in.NumLayers == 1)
         {
           // One layer is also the front-most surface: one draw writes both targets.
-          unsigned int bufs[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
-          ostate->vtkglDrawBuffers(reference ? 2 : 1, bufs);
+          unsigned int bufs[3] = { GL_COLOR_ATTACHMENT0,
+            reference ? static_cast<unsigned int>(GL_COLOR_ATTACHMENT1) : GL_NONE, indexBuf };
+          ostate->vtkglDrawBuffers(3, bufs);
           prog->SetUniformi("uLayer", 0);
           draw();
         }
-        // Otherwise one draw per layer into its own channel of target 0, each with its own
-        // depth test, and one for the front-most surface.
+        // Otherwise one draw per layer into its own channel of targets 0 and 2, each with its
+        // own depth test, and one for the front-most surface.
         for (int l = 0; in.NumLayers > 1 && l < in.NumLayers; ++l)
         {
-          unsigned int bufs[2] = { GL_COLOR_ATTACHMENT0, GL_NONE };
-          ostate->vtkglDrawBuffers(2, bufs);
+          unsigned int bufs[3] = { GL_COLOR_ATTACHMENT0, GL_NONE, indexBuf };
+          ostate->vtkglDrawBuffers(3, bufs);
           ostate->vtkglColorMask(l == 0, l == 1, l == 2, l == 3);
           ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
           prog->SetUniformi("uLayer", l);
@@ -872,8 +1208,8 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         if (reference && in.NumLayers > 1)
         {
           // The front-most surface carries the proxy pixel it came from (target 1).
-          unsigned int bufs[2] = { GL_NONE, GL_COLOR_ATTACHMENT1 };
-          ostate->vtkglDrawBuffers(2, bufs);
+          unsigned int bufs[3] = { GL_NONE, GL_COLOR_ATTACHMENT1, GL_NONE };
+          ostate->vtkglDrawBuffers(3, bufs);
           ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
           ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
           prog->SetUniformi("uLayer", MaxLayers);
@@ -884,7 +1220,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         ostate->vtkglDisable(GL_DEPTH_TEST);
       }
-      unbindTarget(2);
+      unbindTarget(3);
       endPass(SynthesisPass);
     }
   }
@@ -899,11 +1235,11 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   {
     std::vector<double> key = { in.ProxyVersion, double(vs.Model), p[0], p[1], p[2], f[0], f[1],
       f[2], u[0], u[1], u[2], vs.ViewAngle, vs.ParallelScale, double(vw), double(vh),
-      double(this->VolumeSteps), this->SilhouetteThreshold };
+      double(this->VolumeSteps), this->SilhouetteThreshold, referenceVersion };
     if (runPass(VolumeSynthesisPass, key))
     {
       const double* b = in.VolumeBounds;
-      if (in.HasDistortion && in.PinholeVersion != in.ProxyVersion && readySynthProgram())
+      if (in.HasDistortion && in.PinholeVersion != in.ProxyVersion && readySynthProgram(0))
       {
         // The stored depth undistorted (eq. 3) into the proxy's pinhole image, once per proxy
         // set: the layer mesh drawn with the proxy pinhole camera as the view.
@@ -970,9 +1306,9 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         }
         SetCameraUniforms(prog, 'V', viewCam);
         in.PinholeMap->Activate();
-        in.ProxyReference->Activate();
+        referenceTex->Activate();
         prog->SetUniformi("uPinhole", in.PinholeMap->GetTextureUnit());
-        prog->SetUniformi("uReference", in.ProxyReference->GetTextureUnit());
+        prog->SetUniformi("uReference", referenceTex->GetTextureUnit());
         const float psize[2] = { float(in.Width), float(in.Height) };
         prog->SetUniform2f("uProxySize", psize);
         const float vsize[2] = { float(vw), float(vh) };
@@ -989,7 +1325,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         prog->SetUniformf("uThickness", static_cast<float>(3.0 * diag / this->VolumeSteps));
         in.VolumeQuad->Render();
         in.PinholeMap->Deactivate();
-        in.ProxyReference->Deactivate();
+        referenceTex->Deactivate();
         unbindTarget(2);
       }
       endPass(VolumeSynthesisPass);
@@ -1013,6 +1349,15 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     SetCameraUniforms(prog, 'V', viewCam);
     return prog;
   };
+  // A proxy-space pass: the stored depth layers, the proxy camera (geometry stays unbound).
+  auto proxyScreen = [&](std::unique_ptr<vtkOpenGLQuadHelper>& quad) {
+    vtkShaderProgram* prog = quad->Program;
+    in.ProxyDepth->Activate();
+    prog->SetUniformi("uDepth", in.ProxyDepth->GetTextureUnit());
+    prog->SetUniformi("uNumLayers", in.NumLayers);
+    SetCameraUniforms(prog, 'P', proxyCam);
+    return prog;
+  };
   auto bindNormals = [&](vtkShaderProgram* prog) {
     for (int l = 0; l < MaxLayers; ++l)
     {
@@ -1032,48 +1377,51 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     }
   };
 
-  // ---- normals from depth ----
+  // Normals, AO and enhancement run in proxy space (once per proxy set and setting, whatever
+  // the view); synthesis carries each view pixel's proxy pixel (SynthIndex) to look them up.
   const bool wantLighting = this->Relighting && haveGeometry;
   const bool wantAO = this->AmbientOcclusion && haveGeometry;
   const bool wantEnhance = this->Enhancement && haveGeometry;
   const bool wantNormals = wantLighting || wantAO;
+  const bool haveIndex = identity || (in.SynthIndex && wantIndex);
+
+  // ---- normals from depth (proxy space) ----
   if (wantNormals)
   {
-    std::vector<double> key = { identity ? 1.0 : 0.0, geometryVersion, double(vs.Model),
-      viewCam.PixelsPerPlaneUnit(), double(vw), double(vh) };
+    std::vector<double> key = { in.ProxyVersion };
     if (runPass(NormalsPass, key) && makeQuad(in.NormalsQuad, WithCommon(ProxyNormals_fs)))
     {
-      vtkShaderProgram* prog = fullScreen(in.NormalsQuad);
+      vtkShaderProgram* prog = proxyScreen(in.NormalsQuad);
       for (int l = 0; l < in.NumLayers; ++l)
       {
-        bindTarget({ ensure(in.Normals[l]) }, false);
+        bindProxyTarget({ ensureProxy(in.Normals[l]) });
         prog->SetUniformi("uLayer", l);
         in.NormalsQuad->Render();
         unbindTarget(1);
       }
-      geometry->Deactivate();
+      in.ProxyDepth->Deactivate();
       endPass(NormalsPass);
     }
   }
   const double normalsVersion = in.Passes[NormalsPass].Version;
 
-  // ---- ambient occlusion ----
+  // ---- ambient occlusion (proxy space) ----
   if (wantAO)
   {
-    std::vector<double> key = { normalsVersion, geometryVersion, double(this->AOMethod),
+    std::vector<double> key = { normalsVersion, in.ProxyVersion, double(this->AOMethod),
       this->AORadius, this->AOStrength };
     if (runPass(AmbientOcclusionPass, key) &&
       makeQuad(in.AOQuad, WithCommon(ProxyAmbientOcclusion_fs)))
     {
-      bindTarget({ ensure(in.AO) }, false);
-      vtkShaderProgram* prog = fullScreen(in.AOQuad);
+      bindProxyTarget({ ensureProxy(in.AO) });
+      vtkShaderProgram* prog = proxyScreen(in.AOQuad);
       bindNormals(prog);
       prog->SetUniformi("uMethod", this->AOMethod);
       prog->SetUniformf("uRadius", static_cast<float>(std::max(this->AORadius, 1e-6)));
       prog->SetUniformf("uStrength", static_cast<float>(this->AOStrength));
       in.AOQuad->Render();
       unbindNormals();
-      geometry->Deactivate();
+      in.ProxyDepth->Deactivate();
       unbindTarget(1);
       endPass(AmbientOcclusionPass);
     }
@@ -1083,18 +1431,78 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     in.Passes[AmbientOcclusionPass].Valid = false;
   }
 
-  // ---- lighting ----
-  if (wantLighting)
+  // ---- lighting (view space: the view's lights on the proxy-space normals) ----
+  if (wantLighting && haveIndex)
   {
+    // ParaView's lights as the view uses them: the light kit (key, fill, back and head lights,
+    // camera lights) and the headlight, each a direction towards the light in world
+    // coordinates and an intensity (times the mean of its colour). No light on: a headlight.
+    std::vector<float> lightDir, lightI;
+    vtkLightCollection* lights = ren->GetLights();
+    vtkCollectionSimpleIterator lit;
+    lights->InitTraversal(lit);
+    while (vtkLight* light = lights->GetNextLight(lit))
+    {
+      if (!light->GetSwitch() || lightI.size() >= 8)
+      {
+        continue;
+      }
+      double lp[3], lf[3], c[3];
+      light->GetTransformedPosition(lp);
+      light->GetTransformedFocalPoint(lf);
+      light->GetDiffuseColor(c);
+      glm::dvec3 dir(lp[0] - lf[0], lp[1] - lf[1], lp[2] - lf[2]);
+      const double len = glm::length(dir);
+      if (len <= 0.0)
+      {
+        continue;
+      }
+      dir /= len;
+      lightDir.insert(lightDir.end(), { float(dir.x), float(dir.y), float(dir.z) });
+      lightI.push_back(static_cast<float>(light->GetIntensity() * (c[0] + c[1] + c[2]) / 3.0));
+    }
+    if (lightI.empty())
+    {
+      const glm::dvec3 dir = -viewCam.Forward();
+      lightDir = { float(dir.x), float(dir.y), float(dir.z) };
+      lightI = { 1.0f };
+    }
     std::vector<double> key = { normalsVersion, geometryVersion, this->SpecularPower };
-    if (runPass(LightingPass, key) && makeQuad(in.LightingQuad, WithCommon(ProxyLighting_fs)))
+    key.insert(key.end(), lightDir.begin(), lightDir.end());
+    key.insert(key.end(), lightI.begin(), lightI.end());
+    const std::vector<std::pair<const char*, int>> constants = { { "PROXY_CAMERAS", 1 },
+      { "uPModel", static_cast<int>(in.ProxySpec.Model) }, { "uVModel", int(vs.Model) },
+      { "uIdentity", identity ? 1 : 0 }, { "uNumLayers", in.NumLayers },
+      { "uNumLights", static_cast<int>(lightI.size()) } };
+    std::vector<int> variant;
+    for (const auto& c : constants)
+    {
+      variant.push_back(c.second);
+    }
+    std::unique_ptr<vtkOpenGLQuadHelper>& lightingQuad = in.LightingVariants[variant];
+    if (runPass(LightingPass, key) &&
+      makeQuad(lightingQuad, Specialised(WithCommon(ProxyLighting_fs), constants)))
     {
       bindTarget({ ensure(in.Diffuse), ensure(in.Specular) }, false);
-      vtkShaderProgram* prog = fullScreen(in.LightingQuad);
+      vtkShaderProgram* prog = fullScreen(lightingQuad);
       bindNormals(prog);
+      if (!identity)
+      {
+        in.SynthIndex->Activate();
+        prog->SetUniformi("uIndex", in.SynthIndex->GetTextureUnit());
+      }
+      prog->SetUniformi("uIdentity", identity ? 1 : 0);
       prog->SetUniformf("uSpecularPower", static_cast<float>(this->SpecularPower));
-      in.LightingQuad->Render();
+      const int nl = static_cast<int>(lightI.size());
+      prog->SetUniformi("uNumLights", nl);
+      prog->SetUniform3fv("uLightDir", nl, lightDir.data());
+      prog->SetUniform1fv("uLightIntensity", nl, lightI.data());
+      lightingQuad->Render();
       unbindNormals();
+      if (!identity)
+      {
+        in.SynthIndex->Deactivate();
+      }
       geometry->Deactivate();
       unbindTarget(2);
       endPass(LightingPass);
@@ -1109,20 +1517,20 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     in.Passes[NormalsPass].Valid = false;
   }
 
-  // ---- enhancement ----
+  // ---- enhancement (proxy space) ----
   if (wantEnhance)
   {
-    std::vector<double> key = { geometryVersion, this->EnhancementContrast,
+    std::vector<double> key = { in.ProxyVersion, this->EnhancementContrast,
       this->EnhancementRadius };
     if (runPass(EnhancementPass, key) &&
       makeQuad(in.EnhanceQuad, WithCommon(ProxyEnhancement_fs)))
     {
-      bindTarget({ ensure(in.Enhance) }, false);
-      vtkShaderProgram* prog = fullScreen(in.EnhanceQuad);
+      bindProxyTarget({ ensureProxy(in.Enhance) });
+      vtkShaderProgram* prog = proxyScreen(in.EnhanceQuad);
       prog->SetUniformf("uRadius", static_cast<float>(std::max(this->EnhancementRadius, 1e-6)));
       prog->SetUniformf("uContrast", static_cast<float>(std::max(this->EnhancementContrast, 1e-3)));
       in.EnhanceQuad->Render();
-      geometry->Deactivate();
+      in.ProxyDepth->Deactivate();
       unbindTarget(1);
       endPass(EnhancementPass);
     }
@@ -1136,10 +1544,27 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
 
   // ---- composite (always) ----
   const bool drawable = identity || (synthesize && in.SynthDepth);
-  if (drawable && makeQuad(in.CompositeQuad, ProxyComposite_fs))
+  const bool aoOn = wantAO && haveIndex && in.AO;
+  const bool enhanceOn = wantEnhance && haveIndex && in.Enhance;
+  const bool lightingOn = wantLighting && haveIndex && in.Diffuse;
+  const bool volume = wantVolume && in.VolumeColor;
+  const int compositeLayers = haveGeometry ? in.NumLayers : 0;
+  const std::vector<std::pair<const char*, int>> compositeConstants = { { "uIdentity",
+                                                                          identity ? 1 : 0 },
+    { "uNumLayers", compositeLayers }, { "uColoring", reference ? 1 : 0 },
+    { "uOutput", this->Output }, { "uLighting", lightingOn ? 1 : 0 },
+    { "uAOOn", aoOn ? 1 : 0 }, { "uEnhanceOn", enhanceOn ? 1 : 0 },
+    { "uVolumeOn", volume ? 1 : 0 } };
+  std::vector<int> compositeVariant;
+  for (const auto& c : compositeConstants)
+  {
+    compositeVariant.push_back(c.second);
+  }
+  std::unique_ptr<vtkOpenGLQuadHelper>& compositeQuad = in.CompositeVariants[compositeVariant];
+  if (drawable && makeQuad(compositeQuad, Specialised(ProxyComposite_fs, compositeConstants)))
   {
     runPass(CompositePass, { in.Passes[CompositePass].Version + 1.0 });
-    vtkShaderProgram* prog = in.CompositeQuad->Program;
+    vtkShaderProgram* prog = compositeQuad->Program;
     ostate->vtkglViewport(vx, vy, vw, vh);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglDepthMask(GL_FALSE);
@@ -1164,12 +1589,12 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     };
     bind("uDepth", geometry);
     bind("uSource", identity ? nullptr : in.SynthSource.Get());
-    bind("uReference", in.ProxyReference);
-    bind("uDiffuse", wantLighting ? in.Diffuse.Get() : nullptr);
-    bind("uSpecular", wantLighting ? in.Specular.Get() : nullptr);
-    bind("uAO", wantAO ? in.AO.Get() : nullptr);
-    bind("uEnhance", wantEnhance ? in.Enhance.Get() : nullptr);
-    const bool volume = wantVolume && in.VolumeColor;
+    bind("uIndex", identity || !haveIndex ? nullptr : in.SynthIndex.Get());
+    bind("uReference", referenceTex);
+    bind("uDiffuse", wantLighting && haveIndex ? in.Diffuse.Get() : nullptr);
+    bind("uSpecular", wantLighting && haveIndex ? in.Specular.Get() : nullptr);
+    bind("uAO", aoOn ? in.AO.Get() : nullptr);
+    bind("uEnhance", enhanceOn ? in.Enhance.Get() : nullptr);
     bind("uVolume", volume ? in.VolumeColor.Get() : nullptr);
     prog->SetUniformi("uVolumeOn", volume ? 1 : 0);
     const float psize[2] = { float(in.Width), float(in.Height) };
@@ -1180,9 +1605,9 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     prog->SetUniformi("uOutput", this->Output);
     const float dr[2] = { float(this->DepthEncodingRange[0]), float(this->DepthEncodingRange[1]) };
     prog->SetUniform2f("uDepthRange", dr);
-    prog->SetUniformi("uLighting", wantLighting ? 1 : 0);
-    prog->SetUniformi("uAOOn", wantAO ? 1 : 0);
-    prog->SetUniformi("uEnhanceOn", wantEnhance ? 1 : 0);
+    prog->SetUniformi("uLighting", lightingOn ? 1 : 0);
+    prog->SetUniformi("uAOOn", aoOn ? 1 : 0);
+    prog->SetUniformi("uEnhanceOn", enhanceOn ? 1 : 0);
     prog->SetUniformf("uAmbient", static_cast<float>(this->Ambient));
     prog->SetUniformf("uDiffuseK", static_cast<float>(this->Diffuse));
     prog->SetUniformf("uSpecularK", static_cast<float>(this->Specular));
@@ -1218,7 +1643,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     }
     prog->SetUniform3fv("uLayerColor", MaxLayers, colors);
     prog->SetUniform1fv("uLayerOpacity", MaxLayers, opacities);
-    in.CompositeQuad->Render();
+    compositeQuad->Render();
     for (vtkTextureObject* t : active)
     {
       t->Deactivate();
@@ -1248,6 +1673,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     {
       scan(in.SynthDepth);
       scan(reference ? in.SynthSource.Get() : nullptr);
+      scan(wantIndex ? in.SynthIndex.Get() : nullptr);
     }
     for (int l = 0; wantNormals && l < in.NumLayers; ++l)
     {
@@ -1259,6 +1685,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     scan(wantEnhance ? in.Enhance.Get() : nullptr);
     scan(wantVolume ? in.VolumeColor.Get() : nullptr);
     scan(wantVolume ? in.VolumeDepth.Get() : nullptr);
+    scan(predicted ? in.Predicted.Get() : nullptr);
     this->NonFiniteTargetValues = bad;
   }
   ostate->Pop();

@@ -8,14 +8,24 @@
  * - view synthesis (layers): when the view camera is not the generating camera (or the proxies
  *   come from the volume distortion camera, which is always undistorted), each depth layer is
  *   undistorted (paper eq. 3) and reprojected (eq. 4) as a mesh in a vertex shader;
- * - normals from depth: when relighting or ambient occlusion is on;
- * - ambient occlusion: when AmbientOcclusion is on (anisotropic eq. 5 or Unsharp Mask);
- * - lighting: when Relighting is on (Blinn-Phong, headlight);
- * - enhancement: when Enhancement is on (eq. 11);
+ * - normals from depth: when relighting or ambient occlusion is on (proxy space, once per
+ *   proxy set);
+ * - ambient occlusion: when AmbientOcclusion is on (anisotropic eq. 5 or Unsharp Mask; proxy
+ *   space, once per proxy set and AO setting);
+ * - lighting: when Relighting is on (Blinn-Phong with the view's lights: light kit or
+ *   headlight; view space, on the proxy-space normals);
+ * - enhancement: when Enhancement is on (eq. 11; proxy space);
+ * - colour prediction (paper 6.3): with Reference colouring, a colour model in the field data
+ *   (Color Model filter) and a ScalarOpacityFunction that differs from the generating map
+ *   (GenerationOpacityTable), the Reference is replaced by the prediction of the volume
+ *   rendering under the new map (proxy space, ProxyColorPrediction_fs.glsl);
  * - composite: always, into the view.
  *
- * A pass that is off is not compiled, allocated or run; a pass reruns only when its key
- * changes. GetPassRuns() and GetShadersCompiled() count what happened, for tests.
+ * Synthesis carries each view pixel's proxy pixel per layer, through which the composite and
+ * lighting look up the proxy-space results, so a camera move reruns only synthesis, lighting
+ * and composite. A pass that is off is not compiled, allocated or run; a pass reruns only when
+ * its key changes. Synthesis, lighting and composite are compiled per feature set and camera
+ * models (constants instead of uniform switches: llvmpipe runs both sides of uniform branches). GetPassRuns() and GetShadersCompiled() count what happened, for tests.
  * Up to four depth layers (the first four isovalues) are used.
  */
 #ifndef vtkProxyImageMapper_h
@@ -27,6 +37,7 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
+class vtkPiecewiseFunction;
 class vtkTextActor;
 
 class VTKPROXYIMAGESREPRESENTATIONS_EXPORT vtkProxyImageMapper : public vtkMapper
@@ -48,6 +59,7 @@ public:
     EnhancementPass,
     CompositePass,
     VolumeSynthesisPass,
+    PredictionPass,
     NumberOfPasses
   };
 
@@ -94,7 +106,7 @@ public:
   ///@}
 
   ///@{
-  /// Relighting from depth normals with the headlight, Blinn-Phong.
+  /// Relighting from depth normals with the view's lights (light kit or headlight), Blinn-Phong.
   vtkSetMacro(Relighting, bool);
   vtkGetMacro(Relighting, bool);
   vtkSetMacro(Ambient, double);
@@ -172,6 +184,23 @@ public:
   ///@}
 
   ///@{
+  /// Colour prediction (paper 6.3): the opacity map of the display (ParaView's
+  /// ScalarOpacityFunction, sampled over GenerationTableRange like the generator's tables).
+  /// When it differs from the generating map and the proxies carry a colour model, the
+  /// Reference colouring shows the predicted volume rendering (ColorPrediction on, default).
+  /// With CheckTargets, the next predicting frame also reads the prediction target back and
+  /// compares it with the C++ path (ColorModel::Predict on the same inputs):
+  /// GetPredictionMaxDifference() (-1 before any check) and GetPredictionMismatches() (values
+  /// more than 1e-3 apart). GetPredictionActive(): 1 when the last frame showed a prediction.
+  void SetScalarOpacityFunction(vtkPiecewiseFunction* f);
+  vtkSetMacro(ColorPrediction, bool);
+  vtkGetMacro(ColorPrediction, bool);
+  double GetPredictionMaxDifference() const { return this->PredictionMaxDifference; }
+  int GetPredictionMismatches() const { return this->PredictionMismatches; }
+  int GetPredictionActive() const { return this->PredictionActive; }
+  ///@}
+
+  ///@{
   /// Counters since the last ResetCounters().
   int GetPassRuns(int pass) const;
   int GetPassesRun() const;
@@ -226,6 +255,11 @@ protected:
   int VolumeSteps = 96;
   int Output = OutputColor;
   double DepthEncodingRange[2] = { 0.0, 1.0 };
+
+  bool ColorPrediction = true;
+  double PredictionMaxDifference = -1.0;
+  int PredictionMismatches = -1;
+  int PredictionActive = 0;
 
   int ShadersCompiled = 0;
   bool TimePasses = false;

@@ -55,11 +55,16 @@ int vtkProxyImageRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkMath::UninitializeBounds(this->DataBounds);
-  this->Cache = nullptr;
+  // An empty placeholder where there is no input (the client, or a render server): data delivery
+  // (vtkPVDataDeliveryManager::Deliver) skips a representation whose piece is null, so the client
+  // would not take part in the transfer the server starts (issue 7, client-server).
+  this->Cache = vtkSmartPointer<vtkImageData>::New();
   if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
     vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
-    if (input)
+    // A distributed Proxy Images run leaves the image on rank 0; the other ranks' empty pieces
+    // are not proxy images with missing field data.
+    if (input && input->GetNumberOfPoints() > 0)
     {
       this->Cache = vtkSmartPointer<vtkImageData>::New();
       this->Cache->ShallowCopy(input);
@@ -155,6 +160,12 @@ void vtkProxyImageRepresentation::SetSilhouetteThreshold(double v) { this->Mappe
 void vtkProxyImageRepresentation::SetVolumeSynthesis(int v) { this->Mapper->SetVolumeSynthesis(v != 0); }
 void vtkProxyImageRepresentation::SetVolumeSteps(int v) { this->Mapper->SetVolumeSteps(v); }
 int vtkProxyImageRepresentation::GetVolumeSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::VolumeSynthesisPass); }
+int vtkProxyImageRepresentation::GetPredictionPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::PredictionPass); }
+int vtkProxyImageRepresentation::GetPredictionActive() { return this->Mapper->GetPredictionActive(); }
+double vtkProxyImageRepresentation::GetPredictionMaxDifference() { return this->Mapper->GetPredictionMaxDifference(); }
+int vtkProxyImageRepresentation::GetPredictionMismatches() { return this->Mapper->GetPredictionMismatches(); }
+void vtkProxyImageRepresentation::SetScalarOpacityFunction(vtkPiecewiseFunction* f) { this->Mapper->SetScalarOpacityFunction(f); }
+void vtkProxyImageRepresentation::SetColorPrediction(int v) { this->Mapper->SetColorPrediction(v != 0); }
 void vtkProxyImageRepresentation::SetOutput(int v) { this->Mapper->SetOutput(v); }
 void vtkProxyImageRepresentation::SetDepthEncodingRange(double lo, double hi) { this->Mapper->SetDepthEncodingRange(lo, hi); }
 int vtkProxyImageRepresentation::GetSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SynthesisPass); }

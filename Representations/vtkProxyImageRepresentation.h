@@ -19,6 +19,7 @@
 
 class vtkActor;
 class vtkImageData;
+class vtkPiecewiseFunction;
 class vtkProxyImageMapper;
 class vtkTextActor;
 
@@ -61,6 +62,10 @@ public:
   void SetCheckRenderTargets(int v);
   void SetOutput(int v);
   void SetDepthEncodingRange(double lo, double hi);
+  /// Colour prediction (paper 6.3): the display's opacity map (ParaView's ScalarOpacityFunction,
+  /// shared with the volume representation) and the switch.
+  void SetScalarOpacityFunction(vtkPiecewiseFunction* f);
+  void SetColorPrediction(int v);
   ///@}
 
   ///@{
@@ -72,13 +77,17 @@ public:
   int GetEnhancementPassRuns();
   int GetCompositePassRuns();
   int GetVolumeSynthesisPassRuns();
+  int GetPredictionPassRuns();
+  int GetPredictionActive();
+  double GetPredictionMaxDifference();
+  int GetPredictionMismatches();
   int GetPassesRun();
   int GetShadersCompiled();
   int GetLastFramePasses();
   void ResetPassCounters();
   /// Profiling (TimePasses): milliseconds of each pass in the last frame, in pass order.
   void SetTimePasses(int v);
-  double* GetPassTimes() VTK_SIZEHINT(7);
+  double* GetPassTimes() VTK_SIZEHINT(8);
   /// Radiality histogram (18 bins of 5 degrees) and the rotation it predicts trouble past.
   double* GetRadialityHistogram() VTK_SIZEHINT(18);
   double GetWarningAngle();
@@ -103,7 +112,7 @@ protected:
   vtkProxyImageMapper* Mapper;
   vtkActor* Actor;
   double DataBounds[6];
-  double PassTimes[7] = {};
+  double PassTimes[8] = {}; // vtkProxyImageMapper::NumberOfPasses
   double Radiality[18] = {};
   vtkTextActor* WarningText;
 

@@ -1,6 +1,12 @@
 //VTK::System::Dec
 //=========================================================================
-// Proxy ambient occlusion, one channel per layer.
+// Proxy ambient occlusion, one channel per layer, in proxy space (the paper's proxy AO works
+// on the proxy image): run over the stored depth layers once per proxy set and AO setting, not
+// per view. View synthesis carries each view pixel's proxy pixel, and the composite looks the
+// AO factor up there, so a camera move does not rerun this pass. Points are the world hits on
+// the proxy rays, expressed in the proxy camera frame; kernel samples are placed through the
+// proxy's pinhole projection (for volume distortion proxies an approximation: it only chooses
+// which neighbours are sampled, their positions are exact).
 // uMethod 0, anisotropic (paper eq. 5): the kernel is the disk of radius R (world units) in the
 //   tangent plane of the surface point, seen in the image: an ellipse whose short axis follows
 //   the projected normal. Each sample of the disk looks up the layer's depth under it; the
@@ -39,27 +45,39 @@ float depthAt(ivec2 p, int layer)
   return texelFetch(uDepth, p, 0)[layer];
 }
 
+// World-frame normal (normals pass) in the proxy camera frame.
 vec3 normalAt(ivec2 p, int layer)
 {
-  if (layer == 0) return texelFetch(uNormals0, p, 0).xyz;
-  if (layer == 1) return texelFetch(uNormals1, p, 0).xyz;
-  if (layer == 2) return texelFetch(uNormals2, p, 0).xyz;
-  return texelFetch(uNormals3, p, 0).xyz;
+  vec3 n;
+  if (layer == 0) n = texelFetch(uNormals0, p, 0).xyz;
+  else if (layer == 1) n = texelFetch(uNormals1, p, 0).xyz;
+  else if (layer == 2) n = texelFetch(uNormals2, p, 0).xyz;
+  else n = texelFetch(uNormals3, p, 0).xyz;
+  return vec3(dot(n, uPRight), dot(n, uPUp), dot(n, uPFwd));
 }
 
-// Camera-frame point to view pixel.
+// Proxy camera frame point (x right, y up, z forward) of proxy pixel px at ray distance t.
+vec3 proxyPoint(vec2 px, float t)
+{
+  vec3 origin, dir;
+  proxyRay(px, origin, dir);
+  vec3 v = origin + t * dir - uPPos;
+  return vec3(dot(v, uPRight), dot(v, uPUp), dot(v, uPFwd));
+}
+
+// Proxy camera frame point to proxy pixel (pinhole or orthographic projection).
 vec2 cameraToPixel(vec3 c)
 {
-  if (uVModel == 1)
+  if (uPModel == 1)
   {
-    return c.xy * uVScale + uVPole;
+    return c.xy * uPScale + uPPole;
   }
-  return c.xy / max(c.z, 1e-20) * uVScale + uVPole;
+  return c.xy / max(c.z, 1e-20) * uPScale + uPPole;
 }
 
 float anisotropicAO(ivec2 p, int layer, float t)
 {
-  vec3 x = viewCameraPoint(vec2(p) + vec2(0.5), t);
+  vec3 x = proxyPoint(vec2(p) + vec2(0.5), t);
   vec3 n = normalAt(p, layer);
   vec3 a = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
   vec3 t1 = normalize(cross(n, a));
@@ -80,7 +98,7 @@ float anisotropicAO(ivec2 p, int layer, float t)
       {
         continue;
       }
-      vec3 y = viewCameraPoint(vec2(sp) + vec2(0.5), ts);
+      vec3 y = proxyPoint(vec2(sp) + vec2(0.5), ts);
       vec3 v = y - x;
       float h = dot(v, n);
       float dist = length(v);
@@ -95,8 +113,8 @@ float anisotropicAO(ivec2 p, int layer, float t)
 
 float unsharpMaskAO(ivec2 p, int layer, float t)
 {
-  vec3 x = viewCameraPoint(vec2(p) + vec2(0.5), t);
-  float rpx = uVModel == 1 ? uRadius * uVScale : uRadius * uVScale / max(x.z, 1e-6);
+  vec3 x = proxyPoint(vec2(p) + vec2(0.5), t);
+  float rpx = uPModel == 1 ? uRadius * uPScale : uRadius * uPScale / max(x.z, 1e-6);
   rpx = clamp(rpx, 1.0, 64.0);
   float sigma = 0.5 * rpx;
   float sum = 0.0;
@@ -113,7 +131,7 @@ float unsharpMaskAO(ivec2 p, int layer, float t)
       {
         continue;
       }
-      float zs = viewCameraPoint(vec2(sp) + vec2(0.5), ts).z;
+      float zs = proxyPoint(vec2(sp) + vec2(0.5), ts).z;
       float w = exp(-0.5 * rr * rr / (sigma * sigma));
       sum += w * zs;
       wsum += w;

@@ -15,7 +15,12 @@
 // continuous, pixel (i, j) has its centre at (i + 0.5, j + 0.5), row 0 at the bottom.
 // This file is spliced into a pass where it says //PROXY::Common::Dec.
 //=========================================================================
+// The camera models: compile-time constants where the mapper specialises a pass for them
+// (PROXY_CAMERAS), else uniforms.
+#ifndef PROXY_CAMERAS
 uniform int uPModel;
+uniform int uVModel;
+#endif
 uniform vec3 uPPos;
 uniform vec3 uPRight;
 uniform vec3 uPUp;
@@ -25,7 +30,6 @@ uniform vec2 uPPole;   // image centre in pixels
 uniform float uPK;     // DistortionStrength
 uniform float uPZ0;    // DistortionNearDepth
 
-uniform int uVModel;
 uniform vec3 uVPos;
 uniform vec3 uVRight;
 uniform vec3 uVUp;

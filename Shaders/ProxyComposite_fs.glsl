@@ -18,21 +18,26 @@ in vec2 texCoord; // full-screen quad, 0..1 over the target
 uniform sampler2D uDepth;     // ray distance of layers 0..3 at each pixel (view or proxy)
 uniform sampler2D uSource;    // synthesized: proxy pixel (xy) of the front surface, valid in w
 uniform sampler2D uReference; // proxy Reference (premultiplied RGBA)
-uniform sampler2D uDiffuse;
+uniform sampler2D uDiffuse;   // view space (lighting pass)
 uniform sampler2D uSpecular;
-uniform sampler2D uAO;
-uniform sampler2D uEnhance;
+uniform sampler2D uAO;        // proxy space (AO per layer at each proxy pixel)
+uniform sampler2D uEnhance;   // proxy space (E of the front surface at each proxy pixel)
 uniform sampler2D uVolume;    // volume synthesis: the ray-marched Reference colour
-uniform int uVolumeOn;
+uniform sampler2D uIndex;     // synthesized: proxy pixel index (j * width + i) of layers 0..3
 uniform vec2 uProxySize;
+uniform vec2 uDepthRange;
+// The feature switches: compile-time constants in a specialised variant (the mapper defines
+// them, one variant per feature set; llvmpipe would otherwise run every branch), else uniforms.
+#ifndef PROXY_SPECIALISED
+uniform int uVolumeOn;
 uniform int uIdentity;   // 1: the view is the generating camera, pixels map one to one
 uniform int uNumLayers;
 uniform int uColoring;
 uniform int uOutput;
-uniform vec2 uDepthRange;
 uniform int uLighting;
 uniform int uAOOn;
 uniform int uEnhanceOn;
+#endif
 uniform float uAmbient;
 uniform float uDiffuseK;
 uniform float uSpecularK;
@@ -40,9 +45,32 @@ uniform float uEnhanceStrength;
 uniform vec3 uLayerColor[4];
 uniform float uLayerOpacity[4];
 
+// The proxy pixel that layer l at view pixel p came from (the pixel itself at the generating
+// camera); x < 0 where there is none.
+ivec2 sourcePixel(int l, ivec2 p)
+{
+  if (uIdentity != 0)
+  {
+    return p;
+  }
+  float k = texelFetch(uIndex, p, 0)[l];
+  if (k < 0.0)
+  {
+    return ivec2(-1);
+  }
+  // Float maths (integer division is scalar in llvmpipe): exact for indices below 2^24.
+  float j = floor((k + 0.5) / uProxySize.x);
+  return ivec2(int(k - j * uProxySize.x + 0.5), int(j));
+}
+
 float shade(int l, ivec2 p, out float spec)
 {
-  float ao = uAOOn != 0 ? texelFetch(uAO, p, 0)[l] : 1.0;
+  float ao = 1.0;
+  if (uAOOn != 0)
+  {
+    ivec2 s = sourcePixel(l, p);
+    ao = s.x >= 0 ? texelFetch(uAO, s, 0)[l] : 1.0;
+  }
   spec = 0.0;
   if (uLighting == 0)
   {
@@ -142,7 +170,8 @@ void main()
   }
   if (uEnhanceOn != 0 && result.a > 0.0)
   {
-    vec4 e = texelFetch(uEnhance, p, 0);
+    ivec2 s = n > 0 ? sourcePixel(order[0], p) : ivec2(-1);
+    vec4 e = s.x >= 0 ? texelFetch(uEnhance, s, 0) : vec4(0.0);
     if (e.w > 0.0)
     {
       result.rgb = clamp(result.rgb + uEnhanceStrength * e.x * result.a, vec3(0.0), vec3(result.a));

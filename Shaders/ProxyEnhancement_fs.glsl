@@ -4,6 +4,8 @@
 // dD = G * D - D (Gaussian of radius R world units projected to pixels) normalised by R,
 // E = sign(dD) |dD / R|^gamma, clamped to [-1, 1]. The composite pass adds lambda * E to the
 // colour: brighter where a surface stands in front of its surroundings, darker behind them.
+// In proxy space, like the AO: run over the stored front depth once per proxy set and setting;
+// the composite looks E up at the proxy pixel that view synthesis carried to each view pixel.
 // Output: E in x, 1 in w where there is a front surface.
 //=========================================================================
 //PROXY::Common::Dec
@@ -18,6 +20,14 @@ uniform float uContrast; // gamma
 
 const int NDIR = 8;
 const int NRING = 3;
+
+// Proxy camera depth of the hit at proxy pixel px, ray distance t.
+float proxyZ(vec2 px, float t)
+{
+  vec3 origin, dir;
+  proxyRay(px, origin, dir);
+  return dot(origin + t * dir - uPPos, uPFwd);
+}
 
 float frontZ(ivec2 p, out bool hit)
 {
@@ -37,7 +47,7 @@ float frontZ(ivec2 p, out bool hit)
     }
   }
   hit = best >= 0.0;
-  return hit ? viewCameraPoint(vec2(p) + vec2(0.5), best).z : 0.0;
+  return hit ? proxyZ(vec2(p) + vec2(0.5), best) : 0.0;
 }
 
 void main()
@@ -50,7 +60,7 @@ void main()
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  float rpx = uVModel == 1 ? uRadius * uVScale : uRadius * uVScale / max(z, 1e-6);
+  float rpx = uPModel == 1 ? uRadius * uPScale : uRadius * uPScale / max(z, 1e-6);
   rpx = clamp(rpx, 1.0, 64.0);
   float sigma = 0.5 * rpx;
   float sum = 0.0;

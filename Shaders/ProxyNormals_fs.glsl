@@ -1,17 +1,21 @@
 //VTK::System::Dec
 //=========================================================================
-// Normals from depth (paper section 5), one draw per layer, in the view camera frame
-// (x right, y up, z forward). The tangents come from differences of the reconstructed points
-// with the neighbours; at each axis the side with the smaller depth change is taken (one-sided
-// differences), so normals do not explode across silhouettes (as pycinema's ShaderPhong does).
-// Output: normal (facing the viewer) in xyz, 1 in w where the layer has a hit, else 0.
+// Normals from depth (paper section 5), in proxy space: one draw per layer over the proxy
+// image, once per proxy set (they do not depend on the view). Each proxy pixel's hit is the
+// world point on its own ray (proxyRay, so volume distortion proxies are exact too); the
+// tangents come from differences with the neighbours, at each axis the side with the smaller
+// depth change (one-sided differences), so normals do not explode across silhouettes (as
+// pycinema's ShaderPhong does). View synthesis carries the proxy pixel of every view pixel
+// (its source index), and the lighting pass looks the normal up there.
+// Output: the world-frame normal (facing the proxy camera) in xyz, 1 in w where the layer has
+// a hit, else 0.
 //=========================================================================
 //PROXY::Common::Dec
 //VTK::Output::Dec
 
 in vec2 texCoord; // full-screen quad, 0..1 over the target
 
-uniform sampler2D uDepth; // RGBA32F: ray distance of layers 0..3 at each view pixel, -1 no hit
+uniform sampler2D uDepth; // RGBA32F: proxy Depth of layers 0..3, -1 no hit
 uniform int uLayer;
 
 float depthAt(ivec2 p)
@@ -22,6 +26,13 @@ float depthAt(ivec2 p)
     return -1.0;
   }
   return texelFetch(uDepth, p, 0)[uLayer];
+}
+
+vec3 worldPoint(vec2 px, float t)
+{
+  vec3 origin, dir;
+  proxyRay(px, origin, dir);
+  return origin + t * dir;
 }
 
 // One-sided tangent along `axis`: the neighbour with the smaller |depth change| that has a hit.
@@ -38,11 +49,11 @@ bool tangent(ivec2 p, ivec2 axis, float t, vec3 x, out vec3 tan)
   vec2 c = vec2(p) + vec2(0.5);
   if (hp && (!hm || abs(tp - t) <= abs(tm - t)))
   {
-    tan = viewCameraPoint(c + vec2(axis), tp) - x;
+    tan = worldPoint(c + vec2(axis), tp) - x;
   }
   else
   {
-    tan = x - viewCameraPoint(c - vec2(axis), tm);
+    tan = x - worldPoint(c - vec2(axis), tm);
   }
   return true;
 }
@@ -56,23 +67,16 @@ void main()
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  vec3 x = viewCameraPoint(vec2(p) + vec2(0.5), t);
+  vec3 origin, dir;
+  proxyRay(vec2(p) + vec2(0.5), origin, dir);
+  vec3 x = origin + t * dir;
   vec3 tx, ty;
   bool okx = tangent(p, ivec2(1, 0), t, x, tx);
   bool oky = tangent(p, ivec2(0, 1), t, x, ty);
-  vec3 n;
-  if (okx && oky)
-  {
-    n = cross(ty, tx);
-  }
-  else
-  {
-    n = -x; // an isolated pixel: face the viewer
-  }
+  vec3 n = okx && oky ? cross(ty, tx) : -dir; // an isolated pixel: face the camera
   float len = length(n);
-  n = len > 0.0 ? n / len : vec3(0.0, 0.0, -1.0);
-  vec3 toEye = uVModel == 1 ? vec3(0.0, 0.0, -1.0) : -normalize(x);
-  if (dot(n, toEye) < 0.0)
+  n = len > 0.0 ? n / len : -dir;
+  if (dot(n, dir) > 0.0)
   {
     n = -n;
   }

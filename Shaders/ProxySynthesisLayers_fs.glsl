@@ -5,13 +5,16 @@
 // come exactly from vDepths / vWeights, see the vertex stage). Writes the view-camera ray
 // distance of the layer (output 0, one channel per layer through the colour mask; layer 0 alone
 // writes -1, no hit, into the other channels) and the proxy pixel it came from (output 1) so
-// that the Reference image can be carried along.
+// that the Reference image can be carried along (output 1, front-most surface), and per layer
+// the index j * width + i of the nearest proxy pixel (output 2, one channel per layer like
+// output 0): the proxy-space normals, AO and enhancement are looked up there.
 //=========================================================================
 //PROXY::Common::Dec
 //VTK::Output::Dec
 
 uniform float uSilhouette; // largest depth slope (depth change per pixel footprint) kept
 uniform int uLayer;
+uniform vec2 uProxySize;
 
 in vec3 vWorld;
 in vec2 vSource;
@@ -44,4 +47,7 @@ void main()
   float tv = uVModel == 1 ? dot(v, uVFwd) : length(v);
   gl_FragData[0] = uLayer == 0 ? vec4(tv, -1.0, -1.0, -1.0) : vec4(tv);
   gl_FragData[1] = vec4(vSource, tv, 1.0);
+  vec2 src = clamp(floor(vSource), vec2(0.0), uProxySize - vec2(1.0));
+  float index = src.y * uProxySize.x + src.x;
+  gl_FragData[2] = uLayer == 0 ? vec4(index, -1.0, -1.0, -1.0) : vec4(index);
 }

@@ -18,9 +18,11 @@
 
 uniform sampler2D uDepth;      // RGBA32F: Depth of layers 0..3, -1 where no hit
 uniform sampler2D uDistortion; // RGBA32F: Distortion of layers 0..3 (volume distortion camera)
-uniform int uHasDistortion;
 uniform int uLayer;            // 0..3: that layer; 4: the front-most hit of all layers
+#ifndef PROXY_SPECIALISED      // constants of the variant (camera models too, PROXY_CAMERAS)
+uniform int uHasDistortion;
 uniform int uNumLayers;
+#endif
 uniform float uNear;
 uniform float uFar;
 uniform float uFallbackDepth;  // where a vertex without a hit is put (it is clipped anyway)

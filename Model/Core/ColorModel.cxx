@@ -10,6 +10,9 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace proxyimages
 {
@@ -322,6 +325,19 @@ void ColorModel::BuildIndex()
     std::copy(this->Centroid(k), this->Centroid(k) + this->L, cent.begin() + k * this->L);
   }
   this->Index.Build(cent.data(), this->K, this->L);
+  const int P = NearestCentroid::PaddedSize(this->L), FS = 4 * P + 4;
+  this->Fast.assign(static_cast<std::size_t>(this->K) * FS, 0.0f);
+  for (int k = 0; k < this->K; ++k)
+  {
+    float* f = this->Fast.data() + static_cast<std::size_t>(k) * FS;
+    std::copy(this->Centroid(k), this->Centroid(k) + this->L, f);
+    for (int r = 0; r < 3; ++r)
+    {
+      std::copy(this->Jacobian(k) + r * this->L, this->Jacobian(k) + (r + 1) * this->L,
+        f + (r + 1) * P);
+      f[4 * P + r] = this->Colour(k)[r];
+    }
+  }
 }
 
 bool ColorModel::SetPacked(int nIntervals, int nClusters, const std::vector<float>& data, std::string* error)
@@ -359,11 +375,28 @@ bool ColorModel::SetPacked(int nIntervals, int nClusters, const std::vector<floa
 void ColorModel::PredictPixel(
   const float* ap, float rgba[4], bool* clamped, long long* evaluations, bool pruned) const
 {
+  const int P = NearestCentroid::PaddedSize(this->L);
+  float small[64];
+  std::vector<float> large;
+  float* q = small;
+  if (P > 64)
+  {
+    large.resize(P);
+    q = large.data();
+  }
   float A = 0.0f;
   for (int k = 0; k < this->L; ++k)
   {
+    q[k] = ap[k];
     A += ap[k];
   }
+  std::fill(q + this->L, q + P, 0.0f);
+  this->PredictPadded(q, A, rgba, clamped, evaluations, pruned);
+}
+
+void ColorModel::PredictPadded(const float* ap, float A, float rgba[4], bool* clamped,
+  long long* evaluations, bool pruned) const
+{
   if (clamped)
   {
     *clamped = false;
@@ -373,19 +406,45 @@ void ColorModel::PredictPixel(
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
     return;
   }
-  const int l = pruned ? this->Index.Find(ap, nullptr, evaluations) : this->Index.FindByScan(ap);
-  const float* a0 = this->Centroid(l);
-  const float* c0 = this->Colour(l);
-  const float* J = this->Jacobian(l);
+  const int l = pruned ? this->Index.FindPadded(ap, nullptr, evaluations)
+                       : this->Index.FindByScanPadded(ap);
+  const int P = this->Index.Stride();
+  const float* f = this->Fast.data() + static_cast<std::size_t>(l) * (4 * P + 4);
+  const float *a0 = f, *J0 = f + P, *J1 = f + 2 * P, *J2 = f + 3 * P, *c0 = f + 4 * P;
+  // c_r = c_k,r + sum_j J_r,j (a'_j - a_k,j), accumulated in 4 lanes (as the GLSL pass does).
+  float lanes[3][4];
+#if defined(__SSE2__)
+  __m128 r0 = _mm_setzero_ps(), r1 = _mm_setzero_ps(), r2 = _mm_setzero_ps();
+  for (int d = 0; d < P; d += 4)
+  {
+    const __m128 e = _mm_sub_ps(_mm_loadu_ps(ap + d), _mm_loadu_ps(a0 + d));
+    r0 = _mm_add_ps(r0, _mm_mul_ps(_mm_loadu_ps(J0 + d), e));
+    r1 = _mm_add_ps(r1, _mm_mul_ps(_mm_loadu_ps(J1 + d), e));
+    r2 = _mm_add_ps(r2, _mm_mul_ps(_mm_loadu_ps(J2 + d), e));
+  }
+  _mm_storeu_ps(lanes[0], r0);
+  _mm_storeu_ps(lanes[1], r1);
+  _mm_storeu_ps(lanes[2], r2);
+#else
+  for (auto& row : lanes)
+  {
+    row[0] = row[1] = row[2] = row[3] = 0.0f;
+  }
+  for (int d = 0; d < P; d += 4)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      const float e = ap[d + j] - a0[d + j];
+      lanes[0][j] += J0[d + j] * e;
+      lanes[1][j] += J1[d + j] * e;
+      lanes[2][j] += J2[d + j] * e;
+    }
+  }
+#endif
   bool cl = false;
   for (int r = 0; r < 3; ++r)
   {
-    float c = c0[r];
-    const float* Jr = J + r * this->L;
-    for (int k = 0; k < this->L; ++k)
-    {
-      c += Jr[k] * (ap[k] - a0[k]);
-    }
+    float c = c0[r] + ((lanes[r][0] + lanes[r][1]) + (lanes[r][2] + lanes[r][3]));
     if (c < 0.0f || c > 1.0f || !std::isfinite(c))
     {
       cl = true;
@@ -401,30 +460,87 @@ void ColorModel::PredictPixel(
 }
 
 void ColorModel::Predict(const float* attenuation, std::size_t n,
-  const AttenuationPropagation* propagation, float* rgba, PredictionStats* stats, bool pruned) const
+  const AttenuationPropagation* propagation, float* rgba, PredictionStats* stats, bool pruned,
+  bool parallel) const
 {
   const auto t0 = Clock::now();
   const bool identity = !propagation || propagation->IsIdentity();
-  const int chunks = ParallelChunks(n, 2048);
+  const int Ln = this->L;
+  const int P = NearestCentroid::PaddedSize(Ln);
+  // The mixed propagation (the default) inline in float: one log1p, one expm1 a pixel.
+  const bool mixed = !identity && propagation->GetMethod() == PropagationMethod::Mixed &&
+    propagation->Intervals() == Ln;
+  std::vector<float> s(P, 0.0f);
+  if (mixed)
+  {
+    for (int k = 0; k < Ln; ++k)
+    {
+      s[k] = static_cast<float>(propagation->ExtinctionRatios()[k]);
+    }
+  }
+  const float maxTau = static_cast<float>(AttenuationPropagation::MaxOpticalDepth);
+  const int chunks = parallel ? ParallelChunks(n, 2048) : 1;
   std::vector<long long> bg(chunks, 0), cl(chunks, 0), ev(chunks, 0);
   ParallelFor(n, chunks, [&](int ch, std::size_t b, std::size_t e) {
-    std::vector<float> ap(this->L);
+    std::vector<float> ap(P, 0.0f);
+    long long nbg = 0, ncl = 0, nev = 0;
     for (std::size_t i = b; i < e; ++i)
     {
-      const float* a = attenuation + i * this->L;
-      if (!identity)
+      const float* a = attenuation + i * Ln;
+      float* out = rgba + 4 * i;
+      float A = 0.0f;
+      if (identity)
       {
-        propagation->Propagate(a, ap.data());
-        a = ap.data();
+        for (int k = 0; k < Ln; ++k)
+        {
+          ap[k] = a[k];
+          A += a[k];
+        }
+      }
+      else
+      {
+        // A and S = sum s_k a_k in one pass (a_k >= 0 clamped into ap first).
+        float A0 = 0.0f, S = 0.0f;
+        for (int k = 0; k < Ln; ++k)
+        {
+          const float v = a[k] > 0.0f ? a[k] : 0.0f;
+          ap[k] = v;
+          A0 += v;
+          S += s[k] * v;
+        }
+        if (!(A0 > 0.0f))
+        {
+          out[0] = out[1] = out[2] = out[3] = 0.0f;
+          ++nbg;
+          continue;
+        }
+        if (mixed)
+        {
+          const float tau = std::min(maxTau, -std::log1p(-std::min(A0, 1.0f)));
+          const float f = S > 0.0f ? -std::expm1(-tau * S / A0) / S : 0.0f;
+          for (int k = 0; k < Ln; ++k)
+          {
+            ap[k] = s[k] * ap[k] * f;
+            A += ap[k];
+          }
+        }
+        else
+        {
+          propagation->Propagate(a, ap.data());
+          for (int k = 0; k < Ln; ++k)
+          {
+            A += ap[k];
+          }
+        }
       }
       bool c = false;
-      this->PredictPixel(a, rgba + 4 * i, &c, &ev[ch], pruned);
-      if (rgba[4 * i + 3] == 0.0f)
-      {
-        ++bg[ch];
-      }
-      cl[ch] += c ? 1 : 0;
+      this->PredictPadded(ap.data(), A, out, &c, &nev, pruned);
+      nbg += out[3] == 0.0f ? 1 : 0;
+      ncl += c ? 1 : 0;
     }
+    bg[ch] = nbg;
+    cl[ch] = ncl;
+    ev[ch] = nev;
   });
   if (stats)
   {

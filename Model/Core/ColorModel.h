@@ -90,8 +90,10 @@ public:
   /// generating map is `attenuation` (L floats each): a' = propagation(a), k = nearest centroid
   /// of a', c = c_k + J_k (a' - a_k), alpha = sum a'. Colours are clamped to [0, 1] and the
   /// clamped pixels counted. `propagation` may be null (a' = a).
+  /// `parallel` false runs on the calling thread (a caller that spreads row blocks over its
+  /// own threads, e.g. vtkSMPTools in Predict Colors); true splits [0, n) over std::threads.
   void Predict(const float* attenuation, std::size_t n, const AttenuationPropagation* propagation,
-    float* rgba, PredictionStats* stats, bool pruned = true) const;
+    float* rgba, PredictionStats* stats, bool pruned = true, bool parallel = true) const;
 
   /// One pixel (the executable specification of the GLSL pass; no clamping count).
   void PredictPixel(const float* aPrime, float rgba[4], bool* clamped = nullptr,
@@ -113,9 +115,15 @@ public:
 
 private:
   void BuildIndex();
+  /// PredictPixel on a zero-padded a' (Search().Stride() floats) whose sum is A.
+  void PredictPadded(const float* ap, float A, float rgba[4], bool* clamped,
+    long long* evaluations, bool pruned) const;
   int L = 0, K = 0;
   std::vector<float> Data;
   NearestCentroid Index;
+  /// Prediction layout, per cluster 4P+4 floats (P = L padded to a multiple of 4, zeros in the
+  /// padding): a_k, J_k rows R, G, B, then c_k RGB and 0. Contiguous for 4-lane loops.
+  std::vector<float> Fast;
 };
 
 } // namespace proxyimages

@@ -4,16 +4,45 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace proxyimages
 {
+
+float NearestCentroid::Distance2(const float* a, const float* c, int stride)
+{
+#if defined(__SSE2__)
+  __m128 acc = _mm_setzero_ps();
+  for (int d = 0; d < stride; d += 4)
+  {
+    const __m128 e = _mm_sub_ps(_mm_loadu_ps(a + d), _mm_loadu_ps(c + d));
+    acc = _mm_add_ps(acc, _mm_mul_ps(e, e));
+  }
+  alignas(16) float l[4];
+  _mm_store_ps(l, acc);
+#else
+  float l[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  for (int d = 0; d < stride; d += 4)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      const float e = a[d + j] - c[d + j];
+      l[j] += e * e;
+    }
+  }
+#endif
+  return (l[0] + l[1]) + (l[2] + l[3]);
+}
 
 void NearestCentroid::Build(
   const float* centroids, int k, int dim, const std::vector<double>& weights)
 {
   this->K = std::max(0, k);
   this->Dim = std::max(0, dim);
-  this->U.assign(this->Dim, 0.0f);
+  this->Pad = PaddedSize(this->Dim);
+  this->U.assign(this->Pad, 0.0f);
   this->Sorted.clear();
   this->Proj.clear();
   this->Original.clear();
@@ -105,50 +134,81 @@ void NearestCentroid::Build(
   std::iota(this->Original.begin(), this->Original.end(), 0);
   std::stable_sort(this->Original.begin(), this->Original.end(),
     [&proj](int a, int b) { return proj[a] < proj[b]; });
-  this->Sorted.resize(static_cast<std::size_t>(k) * dim);
+  this->Sorted.assign(static_cast<std::size_t>(k) * this->Pad, 0.0f);
   this->Proj.resize(k);
   for (int s = 0; s < k; ++s)
   {
     const int c = this->Original[s];
     this->Proj[s] = proj[c];
-    std::copy(centroids + c * dim, centroids + (c + 1) * dim, this->Sorted.begin() + s * dim);
+    std::copy(centroids + c * dim, centroids + (c + 1) * dim,
+      this->Sorted.begin() + static_cast<std::size_t>(s) * this->Pad);
   }
+}
+
+namespace
+{
+// A query copied into a zero-padded buffer (on the stack up to 64 intervals).
+struct PaddedQuery
+{
+  float Small[64];
+  std::vector<float> Large;
+  const float* Data;
+  PaddedQuery(const float* a, int dim, int pad)
+  {
+    float* q = Small;
+    if (pad > 64)
+    {
+      Large.assign(pad, 0.0f);
+      q = Large.data();
+    }
+    std::copy(a, a + dim, q);
+    std::fill(q + dim, q + pad, 0.0f);
+    Data = q;
+  }
+};
 }
 
 int NearestCentroid::Find(const float* a, float* dist2, long long* evaluations) const
 {
-  const int k = this->K, dim = this->Dim;
+  const PaddedQuery q(a, this->Dim, this->Pad);
+  return this->FindPadded(q.Data, dist2, evaluations);
+}
+
+int NearestCentroid::FindByScan(const float* a, float* dist2) const
+{
+  const PaddedQuery q(a, this->Dim, this->Pad);
+  return this->FindByScanPadded(q.Data, dist2);
+}
+
+int NearestCentroid::FindPadded(const float* a, float* dist2, long long* evaluations) const
+{
+  const int k = this->K, pad = this->Pad;
   if (k == 0)
   {
     return -1;
   }
-  float q = 0.0f;
-  for (int d = 0; d < dim; ++d)
+  float ql[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  for (int d = 0; d < pad; d += 4)
   {
-    q += this->U[d] * a[d];
+    for (int j = 0; j < 4; ++j)
+    {
+      ql[j] += this->U[d + j] * a[d + j];
+    }
   }
+  const float q = (ql[0] + ql[1]) + (ql[2] + ql[3]);
   // Rounding of the projections: the bound (q - p)^2 <= |a - c|^2 is exact in real numbers;
   // a small slack keeps the pruning from dropping a centroid that float rounding put at the
   // boundary.
   const float slack = 1e-6f;
-  int hi = static_cast<int>(std::lower_bound(this->Proj.begin(), this->Proj.end(), q) - this->Proj.begin());
+  const float* proj = this->Proj.data();
+  int hi = static_cast<int>(std::lower_bound(proj, proj + k, q) - proj);
   int lo = hi - 1;
   float best = std::numeric_limits<float>::infinity();
   int bestIndex = -1;
   long long evals = 0;
   auto consider = [&](int s) {
     ++evals;
-    const float* c = this->Sorted.data() + static_cast<std::size_t>(s) * dim;
-    float d2 = 0.0f;
-    for (int d = 0; d < dim; ++d)
-    {
-      const float e = a[d] - c[d];
-      d2 += e * e;
-      if (d2 > best)
-      {
-        return;
-      }
-    }
+    const float d2 = Distance2(a, this->Sorted.data() + static_cast<std::size_t>(s) * pad, pad);
     const int orig = this->Original[s];
     if (d2 < best || (d2 == best && orig < bestIndex))
     {
@@ -161,7 +221,7 @@ int NearestCentroid::Find(const float* a, float* dist2, long long* evaluations) 
     bool progressed = false;
     if (hi < k)
     {
-      const float g = this->Proj[hi] - q;
+      const float g = proj[hi] - q;
       if (g * g <= best + slack)
       {
         consider(hi++);
@@ -174,7 +234,7 @@ int NearestCentroid::Find(const float* a, float* dist2, long long* evaluations) 
     }
     if (lo >= 0)
     {
-      const float g = q - this->Proj[lo];
+      const float g = q - proj[lo];
       if (g * g <= best + slack)
       {
         consider(lo--);
@@ -201,19 +261,14 @@ int NearestCentroid::Find(const float* a, float* dist2, long long* evaluations) 
   return bestIndex;
 }
 
-int NearestCentroid::FindByScan(const float* a, float* dist2) const
+int NearestCentroid::FindByScanPadded(const float* a, float* dist2) const
 {
   float best = std::numeric_limits<float>::infinity();
   int bestIndex = -1;
   for (int s = 0; s < this->K; ++s)
   {
-    const float* c = this->Sorted.data() + static_cast<std::size_t>(s) * this->Dim;
-    float d2 = 0.0f;
-    for (int d = 0; d < this->Dim; ++d)
-    {
-      const float e = a[d] - c[d];
-      d2 += e * e;
-    }
+    const float d2 =
+      Distance2(a, this->Sorted.data() + static_cast<std::size_t>(s) * this->Pad, this->Pad);
     const int orig = this->Original[s];
     if (d2 < best || (d2 == best && orig < bestIndex))
     {

@@ -40,7 +40,54 @@ def parse_args():
     p.add_argument("--doc", default=None)
     p.add_argument("--size", type=int, default=512)
     p.add_argument("--frames", type=int, default=5)
+    p.add_argument("--speed", action="store_true",
+                   help="speed only: MNI152, K = 24 and 48 on 3 training images, prediction "
+                        "(best of --repeats) against ParaView's volume-rendered frame, same run")
+    p.add_argument("--repeats", type=int, default=7)
     return p.parse_args()
+
+
+def speed(args, ns):
+    """Prediction alone (K = 24 / 48, L = 16) against ParaView's volume-rendered frame of the same
+    view in one run, and the K = 24 / 48 fit on 3 training images."""
+    import colour_model_testing as cmt
+    volume = "MNI152"
+    src, rng, cam = cmt.make_volume(volume)
+    gens = {t: cmt.generate(src, volume, t, rng, cam, args.size) for t in (0.0, 0.5, 1.0)}
+    out = {}
+    newmap = cmt.opacity_function(volume, 0.75, rng)
+    vr = volume_frame_time(src, cam, args.size, volume, rng, args.frames)
+    for K in (24, 48):
+        model = ns["ColorModel"](Input=[gens[t] for t in (0.0, 0.5, 1.0)], NumberOfClusters=K)
+        t0 = time.perf_counter()
+        model.UpdatePipeline()
+        fit_wall = time.perf_counter() - t0
+        p = ns["PredictColors"](Input=model, ScalarOpacityFunction=newmap)
+        times = []
+        for i in range(args.repeats):
+            p.PrunedSearch = i % 2  # toggles force a re-execution; only pruned runs count
+            p.UpdatePipeline()
+            if i % 2 == 1:
+                times.append(field(p, "PredictionSeconds"))
+        p.PrunedSearch = 0
+        p.UpdatePipeline()
+        scan = field(p, "PredictionSeconds")
+        out[K] = dict(fit=field(model, "ColorModelFitSeconds"), fit_wall=fit_wall,
+                      predict=min(times), predict_median=statistics.median(times), scan=scan)
+        pvs.Delete(p)
+        pvs.Delete(model)
+    vr2 = volume_frame_time(src, cam, args.size, volume, rng, args.frames)
+    vr = min(vr, vr2)
+    lines = ["| K | fit, 3 x %d^2 (s) | predict pruned, best (ms) | median (ms) | full scan (ms) | "
+             "volume frame (ms) | ratio |" % args.size, "|---|---|---|---|---|---|---|"]
+    for K, r in out.items():
+        lines.append("| %d | %.3f | %.1f | %.1f | %.1f | %.1f | 1/%.0f |" % (
+            K, r["fit"], 1e3 * r["predict"], 1e3 * r["predict_median"], 1e3 * r["scan"], 1e3 * vr,
+            vr / r["predict"]))
+    text = "\n".join(lines)
+    print(text, flush=True)
+    with open(os.path.join(args.out, "color_model_speed.md"), "w") as f:
+        f.write(text + "\n")
 
 
 def volume_frame_time(src, cam, size, volume, rng, frames):
@@ -96,6 +143,9 @@ def main():
     ColorModel = ns["ColorModel"]
     pvs._DisableFirstRenderCameraReset()
     os.makedirs(args.out, exist_ok=True)
+    if args.speed:
+        speed(args, ns)
+        return
     rows, extra = [], []
     sets = {1: [0.0], 2: [0.0, 1.0], 3: [0.0, 0.5, 1.0]}
     unseen = [0.25, 0.75]

@@ -4,7 +4,10 @@ Asserts, through the representation's information-only counters:
 - nothing on: only the composite runs and only its shader is compiled;
 - AO off means no AO pass (and no AO shader compiled);
 - unchanged camera: no view synthesis;
-- a rotation reruns synthesis and every pass on, once;
+- a rotation reruns synthesis, lighting and the composite, once each; normals, AO and enhancement
+  are computed in proxy space (they do not depend on the view) and do not rerun;
+- changing the light (the light kit's key light, or the light kit off: a headlight) changes the
+  image and reruns lighting + composite only (not AO, normals or synthesis);
 - SpecularPower change: lighting + composite only (not AO, normals or synthesis);
 - AORadius change: AO + composite only;
 - EnhancementStrength change: composite only; EnhancementContrast: enhancement + composite;
@@ -62,8 +65,11 @@ delta = frame()
 T.check(ran(delta) == ["NormalsPassRuns", "LightingPassRuns", "CompositePassRuns"],
         "relighting on: normals, lighting, composite (%s)" % ran(delta))
 T.check(delta["AmbientOcclusionPassRuns"] == 0, "AO off: no AO pass")
-T.check(delta["ShadersCompiled"] == 2, "AO off: only the normals and lighting shaders were compiled "
-        "(%d)" % delta["ShadersCompiled"])
+# The composite, lighting and synthesis shaders are specialised per feature set (compile-time
+# constants, llvmpipe runs both sides of a uniform branch), so turning a feature on also compiles
+# one composite variant for the new set: normals + lighting + that variant, and no AO shader.
+T.check(delta["ShadersCompiled"] == 3, "AO off: only the normals and lighting shaders (and the "
+        "composite variant) were compiled (%d)" % delta["ShadersCompiled"])
 T.check(delta["SynthesisPassRuns"] == 0, "unchanged camera: no view synthesis")
 
 # AO on: the AO pass runs, normals are reused (their inputs did not change).
@@ -71,7 +77,7 @@ d.AmbientOcclusion = 1
 delta = frame()
 T.check(ran(delta) == ["AmbientOcclusionPassRuns", "CompositePassRuns"],
         "AO on: AO and composite only, normals reused (%s)" % ran(delta))
-T.check(delta["ShadersCompiled"] == 1, "AO on: one more shader compiled")
+T.check(delta["ShadersCompiled"] == 2, "AO on: the AO shader and a composite variant compiled")
 
 d.Enhancement = 1
 delta = frame()
@@ -103,14 +109,49 @@ delta = frame()
 T.check(ran(delta) == ["EnhancementPassRuns", "CompositePassRuns"],
         "EnhancementContrast change: enhancement and composite (%s)" % ran(delta))
 
-# Rotation: synthesis and every pass on run once; no new shader beyond the synthesis one.
+# Rotation: synthesis, lighting and composite run once; normals, AO and enhancement live in proxy
+# space (computed once per proxy set and setting) and are looked up through the proxy pixel that
+# synthesis carries, so they do not rerun. No new shader beyond the synthesis one.
 R.set_camera(view, R.rotate_about(pos, centre, up, 20.0), centre, up)
 delta = frame()
-T.check(ran(delta) == R.PASS_COUNTERS, "rotation: every pass runs (%s)" % ran(delta))
-T.check(all(delta[n] == 1 for n in R.PASS_COUNTERS), "rotation: each pass runs once")
-T.check(delta["ShadersCompiled"] == 1, "rotation: only the synthesis shader is new")
+T.check(ran(delta) == ["SynthesisPassRuns", "LightingPassRuns", "CompositePassRuns"],
+        "rotation: synthesis, lighting and composite run (%s)" % ran(delta))
+T.check(all(delta[n] == 1 for n in ran(delta)), "rotation: each pass runs once")
+# New: the synthesis shader, and the synthesized-view variants of lighting and composite.
+T.check(delta["ShadersCompiled"] == 3, "rotation: only the synthesis shader (and the view "
+        "variants of lighting and composite) is new (%d)" % delta["ShadersCompiled"])
 delta = frame()
 T.check(ran(delta) == ["CompositePassRuns"], "rotated view unchanged: composite only (%s)" % ran(delta))
+
+# The light: ParaView's light kit key light moved, then the headlight instead of the kit. The
+# image changes, lighting + composite rerun, AO, normals and synthesis do not.
+import numpy as np  # noqa: E402
+
+
+def grab():
+    """The view's colour (renders: with nothing changed, the composite only)."""
+    return T.capture_view(view)
+
+
+before_light = grab()
+frame()
+view.KeyLightElevation = -30.0
+view.KeyLightAzimuth = 40.0
+delta = frame()
+T.check(ran(delta) == ["LightingPassRuns", "CompositePassRuns"],
+        "key light moved: lighting and composite only (%s)" % ran(delta))
+after_light = grab()
+diff = np.abs(after_light - before_light).mean()
+T.check(diff > 0.5, "key light moved: the image changes (mean |diff| %.2f)" % diff)
+view.UseLight = 0  # the light kit off: a headlight (ParaView 5.11 has no LightSwitch)
+delta = frame()
+T.check(ran(delta) == ["LightingPassRuns", "CompositePassRuns"],
+        "headlight instead of the light kit: lighting and composite only (%s)" % ran(delta))
+head = grab()
+diff = np.abs(head - after_light).mean()
+T.check(diff > 0.5, "headlight: the image changes (mean |diff| %.2f)" % diff)
+delta = frame()
+T.check(ran(delta) == ["CompositePassRuns"], "lights unchanged: composite only (%s)" % ran(delta))
 
 # Turning AO off: the AO pass stops running.
 d.AmbientOcclusion = 0
