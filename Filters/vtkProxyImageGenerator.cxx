@@ -10,7 +10,9 @@
 #include "TransferTables.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -176,7 +178,11 @@ vtkMTimeType vtkProxyImageGenerator::GetMTime()
 //------------------------------------------------------------------------------
 int vtkProxyImageGenerator::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // vtkDataObject, not vtkImageData: under MPI a serial source (a TrivialProducer) gives the ranks
+  // without data a bare vtkDataObject, and the executive would then not run the filter there,
+  // leaving rank 0 alone in the collectives. RequestData checks the type itself (the proxy's
+  // InputDataType domain still offers it image data only).
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
   return 1;
 }
 
@@ -307,7 +313,8 @@ bool vtkProxyImageGenerator::ValidateParameters()
 int vtkProxyImageGenerator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
+  vtkImageData* input = vtkImageData::SafeDownCast(inputObject);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   if (!output)
   {
@@ -318,16 +325,6 @@ int vtkProxyImageGenerator::RequestData(
   this->NumberOfNonFiniteVoxels = 0;
   this->NumberOfSamples = 0;
   this->TraversalSeconds = 0.0;
-  if (!input)
-  {
-    vtkErrorMacro("Proxy Images needs a vtkImageData volume as input.");
-    return 0;
-  }
-  if (!this->ValidateParameters())
-  {
-    return 0;
-  }
-
   // ---- Distributed execution (pvbatch / pvserver with MPI, Documentation/scale-out.md) -----
   // Each rank traces the part of every ray inside the cells it owns; rank 0 composes. Every rank
   // must reach the same collective calls, so local failures are agreed on, not returned early.
@@ -338,6 +335,30 @@ int vtkProxyImageGenerator::RequestData(
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
     : 1;
   const bool distributed = IsDistributedRequest(controller, requestedPieces);
+  // Distributed: a rank whose source has no data (no input, or a bare vtkDataObject from a serial
+  // source that holds the volume on rank 0 only) takes part as an empty piece; any other
+  // non-image input fails on all ranks together (AgreeOnPieces).
+  vtkNew<vtkImageData> emptyPiece;
+  bool inputTypeOk = input != nullptr;
+  if (!input && distributed)
+  {
+    inputTypeOk = !inputObject || !inputObject->IsA("vtkDataSet") ||
+      vtkDataSet::SafeDownCast(inputObject)->GetNumberOfPoints() == 0;
+    if (!inputTypeOk)
+    {
+      vtkErrorMacro("Proxy Images needs a vtkImageData volume as input.");
+    }
+    input = emptyPiece;
+  }
+  if (!input)
+  {
+    vtkErrorMacro("Proxy Images needs a vtkImageData volume as input.");
+    return 0;
+  }
+  if (!this->ValidateParameters())
+  {
+    return 0;
+  }
   bool localEmpty = false;
   if (distributed)
   {
@@ -407,7 +428,7 @@ int vtkProxyImageGenerator::RequestData(
     }
     return true;
   };
-  bool localOk = localEmpty || checkInput();
+  bool localOk = inputTypeOk && (localEmpty || checkInput());
   if (!distributed && !localOk)
   {
     return 0;
@@ -890,7 +911,16 @@ int vtkProxyImageGenerator::RequestData(
       totalSamples += s;
     }
     this->UpdateProgress(0.1 + 0.9 * (c + 1) / chunks);
-    if (!distributed && this->GetAbortExecute()) // ranks must not leave the collectives
+    int abort = this->GetAbortExecute() ? 1 : 0;
+    if (distributed)
+    {
+      // Collective abort: every rank leaves after the same chunk, before the gather, so no rank
+      // is left waiting (one small reduction per chunk, 40 per image at most).
+      int any = 0;
+      controller->AllReduce(&abort, &any, 1, vtkCommunicator::MAX_OP);
+      abort = any;
+    }
+    if (abort)
     {
       vtkWarningMacro("Proxy generation aborted; the output is empty.");
       output->Initialize();

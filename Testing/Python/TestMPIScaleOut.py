@@ -87,6 +87,14 @@ for name, build in sc.cases():
     multi, reordered = field["ComposedPixelCounts"]
     if name == "analytic_inside" and not reordered > 0:
         failures.append("%s: no pixel composed out of rank order (%d multi-piece)" % (name, multi))
+    if name in ("analytic_Perspective", "mnipvti_Perspective") and nranks >= 3 and \
+            not (0 < reordered < multi):
+        # Mixed order in one image: some pixels compose in rank order, others out of it.
+        failures.append("%s: %d of %d multi-piece pixels out of rank order; expected some in "
+                        "order and some not" % (name, reordered, multi))
+    if name.startswith("mnirank0"):
+        if not (pixels[0] > 0 and np.all(pixels[1:] == 0)):
+            failures.append("%s: only rank 0 holds data, yet pixels per rank are %s" % (name, pixels))
     if name == "wavelet_empty" and not np.any(pixels == 0):
         failures.append("%s: no empty piece (pixels per rank %s)" % (name, pixels))
     if name.startswith(("mnipvti", "analytic_P", "analytic_O", "analytic_V")) and not np.all(pixels > 0):
@@ -97,6 +105,39 @@ for name, build in sc.cases():
             failures.append("%s: ranks other than 0 own cells %s" % (name, owned))
     rows.append((name, diffs, pixels, field["PieceBytesSent"], multi, reordered))
     Delete(gen)
+
+# AbortExecute on rank 0 (where the script runs) is collective: all ranks leave after the same
+# chunk, before the gather; rank 0's output is empty, and the next run (a new filter) still
+# matches serial, so no rank was left in a collective or out of step.
+print("case abort", flush=True)
+gen = sc.analytic("Perspective")
+vtk_gen = gen.GetClientSideObject()
+seen = []
+
+
+def abort_at_30_percent(obj, event):
+    if obj.GetProgress() >= 0.3 and not obj.GetAbortExecute() and not seen:
+        seen.append(obj.GetProgress())
+        obj.SetAbortExecute(1)
+
+
+tag = vtk_gen.AddObserver("ProgressEvent", abort_at_30_percent)
+gen.UpdatePipeline()
+vtk_gen.RemoveObserver(tag)
+aborted = servermanager.Fetch(gen, 0)
+if aborted.GetNumberOfPoints() != 0 or not seen or not seen[0] < 0.9:
+    failures.append("abort: rank 0 output has %d points after aborting at progress %s"
+                    % (aborted.GetNumberOfPoints(), seen))
+Delete(gen)
+gen = sc.analytic("Perspective")
+_, arrays, _ = sc.arrays_of(gen, distributed=True)
+ref = np.load(os.path.join(sc.ref_dir(), "analytic_Perspective.npz"))
+d = max(float(np.max(np.abs(arrays[k].astype(np.float64) - ref["point_" + k])))
+        for k in arrays if k not in ("Depth",))
+if not d <= 1e-5:
+    failures.append("abort: the run after an aborted one differs from serial by %.3g" % d)
+print("abort: stopped at progress %.2f on all ranks; next run max diff %.1e" % (seen[0], d))
+Delete(gen)
 
 print("ranks: %d" % nranks)
 print("| case | max diff per array | pixels per rank | bytes sent per rank | multi-piece px | reordered px |")

@@ -118,10 +118,11 @@ def wavelet(model, camera="oblique"):
     return gen
 
 
-def cases(include_rank0=False):
-    # include_rank0: MNI152 in a TrivialProducer, which holds the data on rank 0 only. Off: the
-    # other ranks' producer outputs a bare vtkDataObject, the pipeline refuses to run the
-    # generator there, and rank 0 waits in the collectives (Documentation/scale-out.md).
+def cases(include_rank0=True):
+    # include_rank0: MNI152 in a TrivialProducer, which holds the data on rank 0 only: the other
+    # ranks' producer outputs a bare vtkDataObject; the generator accepts it there as an empty
+    # piece, so rank 0 owns (and traces) the whole volume and the others take part in the
+    # collectives with nothing to contribute (Documentation/scale-out.md).
     out = []
     for m in MODELS:
         out.append(("analytic_" + m, lambda m=m: analytic(m)))

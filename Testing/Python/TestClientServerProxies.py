@@ -1,0 +1,247 @@
+"""Client-server proxy generation (issue 7): a pvpython client connects to its own
+`mpiexec -np 2 pvserver` on a free loopback port; the server ray-casts a distributed volume (the
+Wavelet source, split into 2 pieces) and only the proxy image reaches the client, where the Proxy
+Image representation renders it.
+
+Loopback only: ParaView 5.11's pvserver has no bind-address option (`--hostname` only changes the
+name it reports; vtkServerSocket binds INADDR_ANY). So the test first moves itself into a new
+network namespace that has only the loopback interface (unshare(CLONE_NEWNET), as root), and the
+server it starts inherits it: nothing outside this machine can reach the port. Where that is not
+allowed, it says so and runs in the host namespace (the port is still random and short-lived).
+
+Asserts:
+- the server runs distributed (PiecePixels has one record per server rank, both contribute);
+- the bytes delivered to the client (fetched proxies, and the representation's delivered data)
+  are far below the volume's bytes (delivered * 10 < volume), logged;
+- the fetched proxies equal a serial (builtin session) run: |diff| <= 1e-5, depth 1e-4, same hits;
+- the client renders them with the Proxy Image representation: a non-empty picture that matches
+  the builtin session's rendering of the serial proxies (PSNR >= 40 dB).
+The server is always stopped: try/finally kills its whole process group (start_new_session),
+and waits for it; ctest gives the test a 300 s timeout and pvserver its own --timeout.
+"""
+import ctypes
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import proxyimages_testing as pt  # noqa: E402
+import representation_testing as rt  # noqa: E402
+
+CLONE_NEWNET = 0x40000000
+
+
+def private_network():
+    """Moves this process into a network namespace with only 'lo' (up). True on success."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        if libc.unshare(CLONE_NEWNET) != 0:
+            print("note: unshare(CLONE_NEWNET) failed (errno %d); staying in the host network "
+                  "namespace" % ctypes.get_errno())
+            return False
+    except (OSError, AttributeError) as e:
+        print("note: no unshare (%s); staying in the host network namespace" % e)
+        return False
+    r = subprocess.run(["ip", "link", "set", "lo", "up"], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError("new network namespace, but could not bring lo up: " + r.stderr)
+    links = subprocess.run(["ip", "-o", "link"], capture_output=True, text=True).stdout
+    print("network namespace: private, interfaces: %s"
+          % ", ".join(re.findall(r"^\d+: (\S+?):", links, re.M)))
+    return True
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def which(name):
+    for d in os.environ.get("PATH", "").split(os.pathsep):
+        p = os.path.join(d, name)
+        if os.access(p, os.X_OK):
+            return p
+    raise RuntimeError("%s not found on PATH" % name)
+
+
+def start_server(port, log_path, started):
+    """Starts pvserver; `started` (a list) gets the process at once, so that the caller stops it
+    even when waiting for it fails."""
+    cmd = [which("mpiexec"), "--allow-run-as-root", "--oversubscribe", "-np", "2",
+           which("pvserver"), "--server-port=%d" % port, "--force-offscreen-rendering",
+           "--timeout=5"]
+    print("starting:", " ".join(cmd), flush=True)
+    # pvpython is an MPI singleton: its OMPI_/PMIX_ variables would make mpiexec a child of it.
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+    log = open(log_path, "w")
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                            env=env)
+    started.append(proc)
+    log.close()
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if proc.poll() is not None:
+            raise RuntimeError("pvserver exited (%s) before listening:\n%s"
+                               % (proc.returncode, open(log_path).read()))
+        text = open(log_path).read()
+        if re.search(r"Accepting connection\(s\): \S+:%d" % port, text):
+            return proc
+        time.sleep(0.2)
+    raise RuntimeError("pvserver did not listen within 120 s:\n" + open(log_path).read())
+
+
+def stop_server(proc):
+    if proc is None or proc.poll() is not None:
+        return
+    for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            proc.wait(wait)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+def listen_addresses(port):
+    r = subprocess.run(["ss", "-ltnH", "sport = :%d" % port], capture_output=True, text=True)
+    return sorted(set(line.split()[3] for line in r.stdout.splitlines() if line.strip()))
+
+
+W, H = 64, 56
+CAM = dict(pos=(110.0, -80.0, 150.0), fp=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0), angle=40.0)
+
+
+def build(ns):
+    """The pipeline, the same in both sessions: Wavelet 128^3 -> Proxy Images."""
+    Wavelet, ProxyImages = ns["Wavelet"], ns["ProxyImages"]
+    src = Wavelet(WholeExtent=[-64, 63, -64, 63, -64, 63])
+    gen = ProxyImages(Input=src, ImageSize=[W, H], IsoValues=[150.0, 220.0], NumberOfIntervals=10,
+                      ScalarOpacityUnitDistance=8.0)
+    gen.CameraModel = "Perspective"
+    gen.CameraPosition = list(CAM["pos"])
+    gen.CameraFocalPoint = list(CAM["fp"])
+    gen.CameraViewUp = list(CAM["up"])
+    gen.CameraViewAngle = CAM["angle"]
+    return src, gen
+
+
+def arrays(data):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    w, h, _ = data.GetDimensions()
+    pd = data.GetPointData()
+    out = {}
+    for i in range(pd.GetNumberOfArrays()):
+        a = pd.GetArray(i)
+        out[a.GetName()] = vtk_to_numpy(a).reshape(h, w, a.GetNumberOfComponents()).copy()
+    return out
+
+
+def render(gen):
+    from paraview.simple import Render
+
+    view = rt.make_view(W, H)
+    rt.set_camera(view, CAM["pos"], CAM["fp"], CAM["up"], angle=CAM["angle"])
+    d = rt.show_proxy(gen, view)
+    Render(view)
+    return view, d, pt.capture_view(view)
+
+
+def main():
+    signal.signal(signal.SIGTERM, lambda *a: sys.exit(143))
+    private = private_network()
+    from paraview import servermanager
+    from paraview.simple import Connect, Disconnect, LoadPlugin, GetSettingsProxy
+
+    ns = {}
+    exec("from paraview.simple import *", ns)
+    plugin = pt.env_path("PROXYIMAGES_PLUGIN")
+    port = free_port()
+    log_path = os.path.join(pt.output_dir(), "TestClientServerProxies-pvserver.log")
+    started = []
+    try:
+        proc = start_server(port, log_path, started)
+        addrs = listen_addresses(port)
+        print("pvserver listens on %s (%s network namespace)"
+              % (", ".join(addrs) or "?", "private loopback-only" if private else "host"))
+        Connect("localhost", port)
+        rt.setup(ns)  # local plugin (remote=False) and no first-render camera reset
+        LoadPlugin(plugin, remote=True, ns=ns)
+        n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+        pt.check(n_server == 2, "connected to a pvserver with %d ranks" % n_server)
+        GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 100000.0  # render here
+        src, gen = build(ns)
+        gen.UpdatePipeline()
+        info = src.GetDataInformation()
+        volume_bytes = info.GetMemorySize() * 1024.0  # all server ranks, ghost layers included
+        print("volume: %d points, 4 B each = %d B; data information (2 ranks, ghosts) %.0f B"
+              % (info.GetNumberOfPoints(), 4 * 128 ** 3, volume_bytes))
+        volume_bytes = min(volume_bytes, 4.0 * 128 ** 3)
+        proxy_info_bytes = gen.GetDataInformation().GetMemorySize() * 1024.0
+        fetched = servermanager.Fetch(gen)
+        cs = arrays(fetched)
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        pieces = vtk_to_numpy(fetched.GetFieldData().GetArray("PiecePixels"))
+        pt.check(len(pieces) == 2 and np.all(pieces > 0),
+                 "generation ran on both server ranks (pixels per rank %s)" % pieces.tolist())
+        fetched_bytes = sum(a.nbytes for a in cs.values())
+        fetched_kib = fetched.GetActualMemorySize()
+        view, disp, cs_image = render(gen)
+        rep_bytes = disp.GetRepresentedDataInformation().GetMemorySize() * 1024.0
+        print("bytes: volume on the server %.0f; delivered to the client: fetched arrays %d "
+              "(vtkImageData %d KiB), representation's data %.0f; proxy data information %.0f; "
+              "ratio volume / delivered %.1f"
+              % (volume_bytes, fetched_bytes, fetched_kib, rep_bytes, proxy_info_bytes,
+                 volume_bytes / max(fetched_bytes, 1)))
+        pt.check(fetched.GetNumberOfPoints() == W * H,
+                 "the client got the image once (%d points)" % fetched.GetNumberOfPoints())
+        pt.check(fetched_bytes * 10 < volume_bytes and rep_bytes * 10 < volume_bytes,
+                 "delivered << volume (%d and %.0f B vs %.0f B)"
+                 % (fetched_bytes, rep_bytes, volume_bytes))
+        lit = int(np.sum(cs_image.max(axis=2) > 0))
+        pt.check(lit > 0.1 * W * H, "the client rendered the delivered proxies (%d of %d pixels lit)"
+                 % (lit, W * H))
+        Disconnect()
+    finally:
+        for proc in started:
+            stop_server(proc)
+            print("pvserver stopped (exit code %s)" % proc.returncode, flush=True)
+
+    # Serial reference in a builtin session.
+    Connect()
+    rt.setup(ns)
+    src, gen = build(ns)
+    gen.UpdatePipeline()
+    serial = arrays(servermanager.Fetch(gen))
+    pt.check(sorted(serial) == sorted(cs), "same arrays %s" % sorted(cs))
+    for k in sorted(serial):
+        a, b = cs[k].astype(np.float64), serial[k].astype(np.float64)
+        if k in ("Depth", "Distortion"):
+            pt.check(np.array_equal(a >= 0, b >= 0), "%s: same pixels hit" % k)
+            both = (a >= 0) & (b >= 0)
+            d = float(np.max(np.abs(a[both] - b[both]))) if np.any(both) else 0.0
+            tol = 1e-4 if k == "Depth" else 1e-5
+        else:
+            d = float(np.max(np.abs(a - b)))
+            tol = 1e-5
+        pt.check(d <= tol, "%s: max |client-server - serial| = %.2e <= %g" % (k, d, tol))
+    _, _, serial_image = render(gen)
+    p = pt.psnr(cs_image, serial_image)
+    pt.check(p >= 40.0, "client rendering vs serial rendering: PSNR %.1f dB >= 40" % p)
+    print("OK")
+
+
+main()
