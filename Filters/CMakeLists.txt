@@ -1,6 +1,7 @@
 set(classes
   vtkProxyAnalyticVolume
-  vtkProxyImageGenerator)
+  vtkProxyImageGenerator
+  vtkProxyThreading)
 
 vtk_module_add_module(ProxyImages::Filters
   CLASSES ${classes}

@@ -1,4 +1,5 @@
 #include "vtkProxyImageGenerator.h"
+#include "vtkProxyThreading.h"
 
 #include "IntervalBinning.h"
 #include "ProxyCamera.h"
@@ -26,7 +27,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkSMP.h" // for VTK_SMP_ENABLE_STDTHREAD
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -49,24 +49,6 @@ using namespace proxyimages;
 
 /// Size of the tabulated transfer functions.
 constexpr int TableSize = 4096;
-
-/// The vtkSMPTools backend of the traversal. Debian's ParaView 5.11 builds VTK with Sequential
-/// as the default backend (STDThread is built too), so vtkSMPTools::For would use one core.
-/// Unless the user chose a backend with VTK_SMP_BACKEND_IN_USE, or the default is already
-/// parallel, the traversal runs on STDThread.
-std::string TraversalBackend()
-{
-  const std::string current = vtkSMPTools::GetBackend();
-  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-#if VTK_SMP_ENABLE_STDTHREAD
-  if (current == "Sequential" && !(chosen && *chosen))
-  {
-    return "STDThread";
-  }
-#endif
-  (void)chosen;
-  return current;
-}
 
 /// Copies any numeric array (one component) into floats and counts non-finite values.
 template <typename T>
@@ -892,7 +874,7 @@ int vtkProxyImageGenerator::RequestData(
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   const int chunks = std::min(H, 40);
-  const std::string backend = TraversalBackend();
+  const std::string backend = vtkProxyThreading::GetParallelBackend();
   long long totalSamples = 0;
   for (int c = 0; c < chunks; ++c)
   {

@@ -1,4 +1,5 @@
 #include "vtkProxyPredictColors.h"
+#include "vtkProxyThreading.h"
 
 #include "AttenuationPropagation.h"
 #include "ColorModel.h"
@@ -15,7 +16,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkSMP.h" // for VTK_SMP_ENABLE_STDTHREAD
 #include "vtkSMPTools.h"
 
 #include <atomic>
@@ -28,26 +28,6 @@ vtkStandardNewMacro(vtkProxyPredictColors);
 vtkCxxSetObjectMacro(vtkProxyPredictColors, ScalarOpacityFunction, vtkPiecewiseFunction);
 
 using namespace proxyimages;
-
-namespace
-{
-/// The vtkSMPTools backend of the prediction, as in the generator: Debian's ParaView 5.11 builds
-/// VTK with Sequential as the default (STDThread is built too), so unless the user chose a
-/// backend (VTK_SMP_BACKEND_IN_USE) or the default is already parallel, run on STDThread.
-std::string PredictionBackend()
-{
-  const std::string current = vtkSMPTools::GetBackend();
-  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-#if VTK_SMP_ENABLE_STDTHREAD
-  if (current == "Sequential" && !(chosen && *chosen))
-  {
-    return "STDThread";
-  }
-#endif
-  (void)chosen;
-  return current;
-}
-}
 
 vtkProxyPredictColors::vtkProxyPredictColors()
 {
@@ -182,7 +162,7 @@ int vtkProxyPredictColors::RequestData(
   float* out = predicted->GetPointer(0);
   const bool pruned = this->PrunedSearch != 0;
   const auto t0 = std::chrono::steady_clock::now();
-  vtkSMPTools::LocalScope(vtkSMPTools::Config(PredictionBackend()), [&]() {
+  vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkProxyThreading::GetParallelBackend()), [&]() {
     vtkSMPTools::For(0, rows, 8, [&](vtkIdType r0, vtkIdType r1) {
       const vtkIdType b = r0 * rowLength, e = std::min(n, r1 * rowLength);
       ColorModel::PredictionStats s;
