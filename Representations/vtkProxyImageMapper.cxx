@@ -23,6 +23,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
@@ -52,6 +53,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -293,9 +295,27 @@ public:
   vtkShaderProgram* SynthProgram = nullptr; // the variant in use
   std::map<std::vector<int>, vtkShaderProgram*> SynthVariants; // owned by the shader cache
   vtkNew<vtkOpenGLVertexArrayObject> SynthVAO;
-  // Two triangles per 2x2 block of proxy pixels, indices of pixels (one vertex per pixel).
-  vtkSmartPointer<vtkOpenGLBufferObject> SynthIndices;
-  int SynthIndicesW = 0, SynthIndicesH = 0;
+  // The layer meshes (0..3: a depth layer, MaxLayers: the front-most hit), built on the CPU once
+  // per proxy set and silhouette threshold: the world position of every proxy pixel (eq. 3 and
+  // 4 in double precision, so the vertex stage is one projection) and the indices of the
+  // triangles (two per 2x2 block of pixels) whose three pixels hit and whose depth range is
+  // within the silhouette threshold. Background and silhouette triangles are not in the index
+  // buffer, so they cost nothing in llvmpipe's single-threaded vertex and setup stage.
+  struct LayerMesh
+  {
+    double Version = -1.0;
+    double Threshold = 0.0;
+    vtkSmartPointer<vtkOpenGLBufferObject> Positions, Indices;
+    int Count = 0;
+    glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 }; // world box of the kept triangles' vertices (empty: Lo > Hi)
+  };
+  LayerMesh Meshes[MaxLayers + 1];
+  // The view pixels that the last synthesis can have covered (x0, y0, x1, y1, exclusive): the
+  // view box of the meshes drawn. The lighting and composite passes are scissored to it, so the
+  // background around the proxies costs nothing there.
+  int SynthRect[4] = { 0, 0, 0, 0 };
+  bool LightingCleared = false; // the lighting targets were cleared since they were made
+  std::vector<float> DepthCPU, DistortionCPU; // the uploaded RGBA Depth and Distortion
   std::unique_ptr<vtkOpenGLQuadHelper> NormalsQuad, AOQuad, LightingQuad, EnhanceQuad,
     CompositeQuad;
   // The composite specialised per feature set (key: Specialised constants), compiled on first
@@ -515,12 +535,19 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
     in.FBO = nullptr;
   }
   in.SynthVAO->ReleaseGraphicsResources();
-  if (in.SynthIndices)
+  for (auto& mesh : in.Meshes)
   {
-    in.SynthIndices->ReleaseGraphicsResources();
-    in.SynthIndices = nullptr;
+    for (auto* b : { &mesh.Positions, &mesh.Indices })
+    {
+      if (*b)
+      {
+        (*b)->ReleaseGraphicsResources();
+        *b = nullptr;
+      }
+    }
+    mesh.Version = -1.0;
+    mesh.Count = 0;
   }
-  in.SynthIndicesW = in.SynthIndicesH = 0;
   in.SynthProgram = nullptr; // owned by the shader cache
   in.SynthVariants.clear();
   for (auto* q : { &in.NormalsQuad, &in.AOQuad, &in.LightingQuad, &in.EnhanceQuad,
@@ -627,6 +654,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
       }
     };
     fill(depth, in.NumLayers, -1.0f);
+    in.DepthCPU = buf;
     in.ProxyDepth = MakeRaw(renWin, dims[0], dims[1], buf, false);
     this->RadialityAngles = Radiality(
       depth, in.NumLayers, dims[0], dims[1], ProxyCamera(s), this->SilhouetteThreshold);
@@ -637,6 +665,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         1.0 / static_cast<double>(this->RadialityAngles.size());
     }
     fill(in.HasDistortion ? dist : nullptr, in.NumLayers, 0.0f);
+    in.DistortionCPU = buf;
     in.ProxyDistortion = MakeRaw(renWin, dims[0], dims[1], buf, false);
     fill(in.HasReference ? ref : nullptr, 4, 0.0f);
     in.ProxyReference = MakeRaw(renWin, dims[0], dims[1], buf, true);
@@ -904,34 +933,131 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     in.SynthProgram = cached;
     return in.SynthProgram != nullptr;
   };
-  // The layer mesh, drawn with the synthesis program bound and its uniforms set.
-  auto drawMesh = [&](vtkShaderProgram* prog) {
-    in.SynthVAO->Bind();
-    if (!in.SynthIndices || in.SynthIndicesW != in.Width || in.SynthIndicesH != in.Height)
+  // The mesh of layer `layer` (0..3, or MaxLayers for the front-most hit), drawn with the
+  // synthesis program bound and its uniforms set; built on first use per proxy set and
+  // silhouette threshold (see LayerMesh).
+  auto drawMesh = [&](vtkShaderProgram* prog, int layer) {
+    vtkInternals::LayerMesh& mesh = in.Meshes[layer];
+    if (mesh.Version != in.ProxyVersion || mesh.Threshold != this->SilhouetteThreshold ||
+      !mesh.Positions || !mesh.Indices)
     {
-      std::vector<unsigned int> idx;
-      idx.reserve(6 * static_cast<size_t>(in.Width - 1) * (in.Height - 1));
-      for (int j = 0; j + 1 < in.Height; ++j)
+      const int w = in.Width, h = in.Height;
+      const size_t n = static_cast<size_t>(w) * h;
+      std::vector<float> t(n, -1.0f);
+      std::vector<float> dist(n, 0.0f);
+      for (size_t k = 0; k < n; ++k)
       {
-        for (int i = 0; i + 1 < in.Width; ++i)
+        if (layer < MaxLayers)
         {
-          const unsigned int a = static_cast<unsigned int>(j * in.Width + i);
-          const unsigned int w = static_cast<unsigned int>(in.Width);
-          idx.insert(idx.end(), { a, a + 1, a + w + 1, a, a + w + 1, a + w });
+          t[k] = in.DepthCPU[4 * k + layer];
+          dist[k] = in.DistortionCPU[4 * k + layer];
+          continue;
+        }
+        for (int l = 0; l < in.NumLayers; ++l)
+        {
+          const float d = in.DepthCPU[4 * k + l];
+          if (d >= 0.0f && (t[k] < 0.0f || d < t[k]))
+          {
+            t[k] = d;
+            dist[k] = in.DistortionCPU[4 * k + l];
+          }
         }
       }
-      in.SynthIndices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-      in.SynthIndices->SetType(vtkOpenGLBufferObject::ElementArrayBuffer);
-      in.SynthIndices->Upload(idx, vtkOpenGLBufferObject::ElementArrayBuffer);
-      in.SynthIndicesW = in.Width;
-      in.SynthIndicesH = in.Height;
+      // World positions (the former vertex stage: eq. 3, the camera depth, eq. 4).
+      const double fallback = glm::length(in.ProxySpec.FocalPoint - in.ProxySpec.Position);
+      std::vector<float> xyz(3 * n);
+      vtkSMPTools::For(0, h, [&](int j0, int j1) {
+        for (int j = j0; j < j1; ++j)
+        {
+          for (int i = 0; i < w; ++i)
+          {
+            const size_t k = static_cast<size_t>(j) * w + i;
+            const bool hit = t[k] >= 0.0f;
+            const glm::dvec2 q(i + 0.5, j + 0.5);
+            const double z = proxyCam.CameraDepth(q, hit ? t[k] : fallback);
+            const glm::dvec2 pp = (hit && in.HasDistortion) ? proxyCam.Undistort(q, dist[k]) : q;
+            const glm::dvec3 x = proxyCam.UnprojectPinhole(pp, z);
+            xyz[3 * k] = static_cast<float>(x.x);
+            xyz[3 * k + 1] = static_cast<float>(x.y);
+            xyz[3 * k + 2] = static_cast<float>(x.z);
+          }
+        }
+      });
+      // Triangles kept: three hits, depth range within uSilhouette footprints of the nearest.
+      const bool ortho = in.ProxySpec.Model == CameraModelType::Orthographic;
+      const double scale = proxyCam.PixelsPerPlaneUnit();
+      const double thr = this->SilhouetteThreshold;
+      auto keep = [&](size_t a, size_t b, size_t c) {
+        const double ta = t[a], tb = t[b], tc = t[c];
+        if (ta < 0.0 || tb < 0.0 || tc < 0.0)
+        {
+          return false;
+        }
+        const double tmin = std::min(ta, std::min(tb, tc));
+        const double tmax = std::max(ta, std::max(tb, tc));
+        const double footprint = ortho ? 1.0 / scale : std::max(tmin, 1e-6) / scale;
+        return tmax - tmin <= thr * footprint;
+      };
+      std::vector<unsigned int> idx;
+      idx.reserve(n);
+      for (int j = 0; j + 1 < h; ++j)
+      {
+        for (int i = 0; i + 1 < w; ++i)
+        {
+          const unsigned int a = static_cast<unsigned int>(j * w + i);
+          const unsigned int ww = static_cast<unsigned int>(w);
+          if (keep(a, a + 1, a + ww + 1))
+          {
+            idx.insert(idx.end(), { a, a + 1, a + ww + 1 });
+          }
+          if (keep(a, a + ww + 1, a + ww))
+          {
+            idx.insert(idx.end(), { a, a + ww + 1, a + ww });
+          }
+        }
+      }
+      mesh.Count = static_cast<int>(idx.size());
+      mesh.Lo = glm::dvec3(std::numeric_limits<double>::max());
+      mesh.Hi = glm::dvec3(-std::numeric_limits<double>::max());
+      for (unsigned int k : idx)
+      {
+        const glm::dvec3 x(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
+        mesh.Lo = glm::min(mesh.Lo, x);
+        mesh.Hi = glm::max(mesh.Hi, x);
+      }
+      if (idx.empty())
+      {
+        idx.push_back(0); // a buffer must not be empty; Count stays 0
+      }
+      mesh.Positions = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      mesh.Positions->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+      mesh.Positions->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer);
+      mesh.Indices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      mesh.Indices->SetType(vtkOpenGLBufferObject::ElementArrayBuffer);
+      mesh.Indices->Upload(idx, vtkOpenGLBufferObject::ElementArrayBuffer);
+      mesh.Version = in.ProxyVersion;
+      mesh.Threshold = this->SilhouetteThreshold;
     }
-    in.SynthIndices->Bind();
-    glEnable(GL_CLIP_DISTANCE0);
-    (void)prog;
-    glDrawElements(GL_TRIANGLES, 6 * (in.Width - 1) * (in.Height - 1), GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_CLIP_DISTANCE0);
-    in.SynthIndices->Release();
+    if (mesh.Count == 0)
+    {
+      return;
+    }
+    in.SynthVAO->Bind();
+    const GLint loc = static_cast<GLint>(prog->FindAttributeArray("aWorld"));
+    mesh.Positions->Bind();
+    if (loc >= 0)
+    {
+      glEnableVertexAttribArray(static_cast<GLuint>(loc));
+      glVertexAttribPointer(static_cast<GLuint>(loc), 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    mesh.Indices->Bind();
+    glDrawElements(GL_TRIANGLES, mesh.Count, GL_UNSIGNED_INT, nullptr);
+    if (loc >= 0)
+    {
+      glDisableVertexAttribArray(static_cast<GLuint>(loc));
+    }
+    mesh.Indices->Release();
+    mesh.Positions->Release();
     in.SynthVAO->Release();
   };
 
@@ -1183,7 +1309,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         prog->SetUniform2f("uProxySize", proxySize);
         SetCameraUniforms(prog, 'P', proxyCam);
         SetCameraUniforms(prog, 'V', viewCam);
-        auto draw = [&]() { drawMesh(prog); };
+        auto draw = [&](int layer) { drawMesh(prog, layer); };
         const unsigned int indexBuf = wantIndex ? GL_COLOR_ATTACHMENT2 : GL_NONE;
         if (in.NumLayers == 1)
         {
@@ -1192,7 +1318,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
             reference ? static_cast<unsigned int>(GL_COLOR_ATTACHMENT1) : GL_NONE, indexBuf };
           ostate->vtkglDrawBuffers(3, bufs);
           prog->SetUniformi("uLayer", 0);
-          draw();
+          draw(0);
         }
         // Otherwise one draw per layer into its own channel of targets 0 and 2, each with its
         // own depth test, and one for the front-most surface.
@@ -1203,7 +1329,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
           ostate->vtkglColorMask(l == 0, l == 1, l == 2, l == 3);
           ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
           prog->SetUniformi("uLayer", l);
-          draw();
+          draw(l);
         }
         if (reference && in.NumLayers > 1)
         {
@@ -1213,12 +1339,61 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
           ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
           ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
           prog->SetUniformi("uLayer", MaxLayers);
-          draw();
+          draw(MaxLayers);
         }
         in.ProxyDepth->Deactivate();
         in.ProxyDistortion->Deactivate();
         ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         ostate->vtkglDisable(GL_DEPTH_TEST);
+        // The view box of the meshes drawn: the corners of their world boxes projected (the
+        // whole view when a corner is behind the eye).
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        bool whole = false, any = false;
+        for (int l = 0; l <= MaxLayers; ++l)
+        {
+          const vtkInternals::LayerMesh& mesh = in.Meshes[l];
+          const bool drawn = in.NumLayers == 1 ? l == 0 : (l < in.NumLayers || l == MaxLayers);
+          if (!drawn || mesh.Version != in.ProxyVersion || mesh.Count == 0)
+          {
+            continue;
+          }
+          any = true;
+          for (int c = 0; c < 8; ++c)
+          {
+            const glm::dvec3 x((c & 1) ? mesh.Hi.x : mesh.Lo.x, (c & 2) ? mesh.Hi.y : mesh.Lo.y,
+              (c & 4) ? mesh.Hi.z : mesh.Lo.z);
+            glm::dvec2 px;
+            double z;
+            if (!viewCam.ProjectPinhole(x, px, z))
+            {
+              whole = true;
+              continue;
+            }
+            x0 = std::min(x0, px.x);
+            y0 = std::min(y0, px.y);
+            x1 = std::max(x1, px.x);
+            y1 = std::max(y1, px.y);
+          }
+        }
+        if (whole)
+        {
+          x0 = y0 = 0.0;
+          x1 = vw;
+          y1 = vh;
+        }
+        auto clampTo = [](double v, int hi) {
+          return static_cast<int>(std::max(0.0, std::min(static_cast<double>(hi), v)));
+        };
+        in.SynthRect[0] = any ? clampTo(std::floor(x0) - 2.0, vw) : 0;
+        in.SynthRect[1] = any ? clampTo(std::floor(y0) - 2.0, vh) : 0;
+        in.SynthRect[2] = any ? clampTo(std::ceil(x1) + 2.0, vw) : 0;
+        in.SynthRect[3] = any ? clampTo(std::ceil(y1) + 2.0, vh) : 0;
+      }
+      else
+      {
+        in.SynthRect[0] = in.SynthRect[1] = 0;
+        in.SynthRect[2] = vw;
+        in.SynthRect[3] = vh;
       }
       unbindTarget(3);
       endPass(SynthesisPass);
@@ -1284,10 +1459,11 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
         prog->SetUniformf("uFallbackDepth", static_cast<float>(dc));
         const float psize[2] = { float(in.Width), float(in.Height) };
         prog->SetUniform2f("uViewSize", psize);
+        prog->SetUniform2f("uProxySize", psize);
         SetCameraUniforms(prog, 'P', proxyCam);
         SetCameraUniforms(prog, 'V', proxyCam);
         prog->SetUniformi("uVModel", 0); // the pinhole of the distortion camera
-        drawMesh(prog);
+        drawMesh(prog, MaxLayers);
         in.ProxyDepth->Deactivate();
         in.ProxyDistortion->Deactivate();
         ostate->vtkglDisable(GL_DEPTH_TEST);
@@ -1483,7 +1659,24 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     if (runPass(LightingPass, key) &&
       makeQuad(lightingQuad, Specialised(WithCommon(ProxyLighting_fs), constants)))
     {
+      if (!in.Diffuse || !in.Specular)
+      {
+        in.LightingCleared = false;
+      }
       bindTarget({ ensure(in.Diffuse), ensure(in.Specular) }, false);
+      if (!in.LightingCleared)
+      {
+        // Outside the synthesis box the targets are not written (and not read): zero them once.
+        ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+        in.LightingCleared = true;
+      }
+      if (!identity)
+      {
+        const int* r = in.SynthRect;
+        ostate->vtkglEnable(GL_SCISSOR_TEST);
+        ostate->vtkglScissor(r[0], r[1], std::max(0, r[2] - r[0]), std::max(0, r[3] - r[1]));
+      }
       vtkShaderProgram* prog = fullScreen(lightingQuad);
       bindNormals(prog);
       if (!identity)
@@ -1498,6 +1691,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
       prog->SetUniform3fv("uLightDir", nl, lightDir.data());
       prog->SetUniform1fv("uLightIntensity", nl, lightI.data());
       lightingQuad->Render();
+      ostate->vtkglDisable(GL_SCISSOR_TEST);
       unbindNormals();
       if (!identity)
       {
@@ -1566,6 +1760,25 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     runPass(CompositePass, { in.Passes[CompositePass].Version + 1.0 });
     vtkShaderProgram* prog = compositeQuad->Program;
     ostate->vtkglViewport(vx, vy, vw, vh);
+    if (synthesize && this->Output == OutputColor && !volume)
+    {
+      // Nothing outside the synthesis box: the composite adds nothing there (blending ONE,
+      // ONE_MINUS_SRC_ALPHA with zero), so it is scissored to the box (within the view's own
+      // scissor box when there is one).
+      const int* r = in.SynthRect;
+      int x0 = vx + r[0], y0 = vy + r[1], x1 = vx + r[2], y1 = vy + r[3];
+      if (ostate->GetEnumState(GL_SCISSOR_TEST))
+      {
+        int box[4];
+        ostate->vtkglGetIntegerv(GL_SCISSOR_BOX, box);
+        x0 = std::max(x0, box[0]);
+        y0 = std::max(y0, box[1]);
+        x1 = std::min(x1, box[0] + box[2]);
+        y1 = std::min(y1, box[1] + box[3]);
+      }
+      ostate->vtkglEnable(GL_SCISSOR_TEST);
+      ostate->vtkglScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+    }
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

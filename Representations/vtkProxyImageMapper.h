@@ -7,7 +7,9 @@
  *
  * - view synthesis (layers): when the view camera is not the generating camera (or the proxies
  *   come from the volume distortion camera, which is always undistorted), each depth layer is
- *   undistorted (paper eq. 3) and reprojected (eq. 4) as a mesh in a vertex shader;
+ *   undistorted (paper eq. 3) and reprojected (eq. 4) as a mesh: world points and the kept
+ *   (non-silhouette, all-hit) triangles are built on the CPU once per proxy set, the vertex
+ *   shader projects them; lighting and composite are scissored to the meshes' view box;
  * - normals from depth: when relighting or ambient occlusion is on (proxy space, once per
  *   proxy set);
  * - ambient occlusion: when AmbientOcclusion is on (anisotropic eq. 5 or Unsharp Mask; proxy
