@@ -21,6 +21,8 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri
   # data download (pip) and unpacking
   python3-pip unzip ca-certificates pkg-config
+  # the client-server test runs pvserver in a loopback-only network namespace (ip, unshare)
+  iproute2 util-linux
   # plots and colour maps in benchmarks and documentation pictures
   python3-matplotlib
 )

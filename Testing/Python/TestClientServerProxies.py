@@ -176,7 +176,15 @@ def main():
         addrs = listen_addresses(port)
         print("pvserver listens on %s (%s network namespace)"
               % (", ".join(addrs) or "?", "private loopback-only" if private else "host"))
-        Connect("localhost", port)
+        # 'localhost' as users type it; a machine without /etc/hosts (a bare chroot) cannot
+        # resolve it, and then the loopback address is used.
+        try:
+            socket.gethostbyname("localhost")
+            host = "localhost"
+        except OSError:
+            host = "127.0.0.1"
+        print("connecting to %s:%d" % (host, port))
+        Connect(host, port)
         rt.setup(ns)  # local plugin (remote=False) and no first-render camera reset
         LoadPlugin(plugin, remote=True, ns=ns)
         n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()

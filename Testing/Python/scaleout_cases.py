@@ -21,20 +21,52 @@ def ref_dir():
 
 
 def write_mni_pvti():
-    """MNI152 as a .pvti of 4 pieces (serial writer); returns its path."""
-    from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+    """MNI152 as a .pvti of 4 real pieces (slabs along z that share their boundary planes, as
+    VTK's structured pieces do); returns its path. Each piece is written by vtkXMLImageDataWriter
+    in "binary" mode (base64 inside each DataArray): files with an AppendedData section, raw or
+    base64, cannot be read by ParaView 5.11's XML reader with the libexpat1 of current Debian
+    bookworm (2.5.0-1+deb12u2: "not well-formed (invalid token)")."""
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
+    try:
+        from vtkmodules.vtkImagingCore import vtkExtractVOI as Extract
+    except ImportError:
+        from vtkmodules.vtkFiltersCore import vtkExtractVOI as Extract
+    image = pt.read_mni152()
+    ext = image.GetExtent()
+    name = image.GetPointData().GetScalars().GetName()
+    type_name = {2: "Int8", 3: "UInt8", 4: "Int16", 5: "UInt16", 6: "Int32", 7: "UInt32",
+                 10: "Float32", 11: "Float64"}[image.GetPointData().GetScalars().GetDataType()]
     path = os.path.join(ref_dir(), PVTI_NAME)
-    w = vtkXMLPImageDataWriter()
-    w.SetInputData(pt.read_mni152())
-    w.SetFileName(path)
-    w.SetNumberOfPieces(4)
-    w.SetStartPiece(0)
-    w.SetEndPiece(3)
-    w.SetDataModeToAppended()
-    w.EncodeAppendedDataOff()
-    if not w.Write():
-        raise RuntimeError("could not write " + path)
+    stem = os.path.splitext(PVTI_NAME)[0]
+    n = 4
+    cuts = [ext[4] + round((ext[5] - ext[4]) * k / n) for k in range(n + 1)]
+    pieces = []
+    for k in range(n):
+        sub = [ext[0], ext[1], ext[2], ext[3], cuts[k], cuts[k + 1]]
+        voi = Extract()
+        voi.SetInputData(image)
+        voi.SetVOI(*sub)
+        voi.Update()
+        piece_name = "%s_%d.vti" % (stem, k)
+        w = vtkXMLImageDataWriter()
+        w.SetInputData(voi.GetOutput())
+        w.SetFileName(os.path.join(ref_dir(), piece_name))
+        w.SetDataModeToBinary()  # base64 inside each DataArray: no AppendedData section
+        if not w.Write():
+            raise RuntimeError("could not write " + piece_name)
+        pieces.append((sub, piece_name))
+    o, sp = image.GetOrigin(), image.GetSpacing()
+    with open(path, "w") as f:
+        f.write('<?xml version="1.0"?>\n<VTKFile type="PImageData" version="0.1" byte_order="LittleEndian" '
+                'header_type="UInt32">\n')
+        f.write('  <PImageData WholeExtent="%s" GhostLevel="0" Origin="%s" Spacing="%s">\n' % (
+            " ".join(map(str, ext)), " ".join(map(repr, o)), " ".join(map(repr, sp))))
+        f.write('    <PPointData Scalars="%s">\n      <PDataArray type="%s" Name="%s"/>\n'
+                '    </PPointData>\n' % (name, type_name, name))
+        for sub, piece_name in pieces:
+            f.write('    <Piece Extent="%s" Source="%s"/>\n' % (" ".join(map(str, sub)), piece_name))
+        f.write("  </PImageData>\n</VTKFile>\n")
     return path
 
 
