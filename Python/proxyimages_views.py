@@ -114,3 +114,20 @@ def compare_images(a, b):
     r = oiio.ImageBufAlgo.compare(bufs[0], bufs[1], 1.0, 1.0)
     return {"psnr": float(r.PSNR), "rms": float(r.rms_error), "mean": float(r.meanerror),
             "max": float(r.maxerror)}
+
+
+def write_figure(fig, path, dpi=100):
+    """Writes a matplotlib figure as an image file through OpenImageIO (the project writes every
+    ordinary image with OpenImageIO): the figure is rendered with the Agg canvas to RGBA pixels."""
+    import OpenImageIO as oiio
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    fig.set_dpi(dpi)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    rgba = np.ascontiguousarray(np.asarray(canvas.buffer_rgba(), dtype=np.uint8))  # top row first
+    h, w, c = rgba.shape
+    buf = oiio.ImageBuf(oiio.ImageSpec(w, h, c, "uint8"))
+    buf.set_pixels(oiio.ROI(), rgba)
+    if not buf.write(str(path)):
+        raise RuntimeError("OpenImageIO could not write %s: %s" % (path, buf.geterror()))
+    return path

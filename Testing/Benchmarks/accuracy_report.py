@@ -23,6 +23,16 @@ import math
 import os
 import sys
 
+
+def _views():
+    """Python/proxyimages_views.py (OpenImageIO image files), imported on first use."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    path = os.path.join(here, "..", "..", "Python")
+    if path not in sys.path:
+        sys.path.insert(0, path)
+    import proxyimages_views
+    return proxyimages_views
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.abspath(os.path.join(HERE, "..", ".."))
 DEFAULT_TABLE = os.path.join(SOURCE, "Documentation", "accuracy-vs-time", "points.csv")
@@ -366,7 +376,7 @@ def plot_fronts(rows, images, prefix="accuracy"):
             "frame time" if key == "time" else "proxy bytes"))
         fig.tight_layout()
         path = os.path.join(images, "%s-pareto-%s.png" % (prefix, key))
-        fig.savefig(path, dpi=90)
+        _views().write_figure(fig, path, dpi=90)
         plt.close(fig)
         files[key] = path
     return files

@@ -28,6 +28,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Python"))
 
 import paraview.simple as pvs  # noqa: E402
 
@@ -230,7 +231,8 @@ def main():
         axes[0].legend(fontsize=6)
         fig.suptitle("Colour model: error against time (%dx%d, L=16)" % (args.size, args.size))
         fig.tight_layout()
-        fig.savefig(os.path.join(args.doc, "colour-model-accuracy.png"), dpi=110)
+        import proxyimages_views as views
+        views.write_figure(fig, os.path.join(args.doc, "colour-model-accuracy.png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -72,9 +72,8 @@ print("PSNR prediction vs generator Reference (new map, generating view): %.2f d
 top = np.concatenate([stored, pred, truth], axis=1)
 bottom = np.concatenate([stored_r, pred_r, vr_r], axis=1)
 img = np.concatenate([bottom, top], axis=0)[::-1] / 255.0  # row 0 at the bottom -> top
-import matplotlib  # noqa: E402
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Python"))
+import proxyimages_views as views  # noqa: E402  (OpenImageIO image files)
 out = os.path.join(args.doc, "images", "representation-prediction.png")
-plt.imsave(out, np.clip(img, 0.0, 1.0))
+views.write_png(out, np.clip(img, 0.0, 1.0)[::-1, :, :3])  # write_png takes row 0 at the bottom
 print("wrote", out)
