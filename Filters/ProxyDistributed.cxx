@@ -250,7 +250,7 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
   dv.Mine = dv.Owned[dv.Rank];
   const double minSpacing = std::min(
     std::fabs(dv.Spacing[0]), std::min(std::fabs(dv.Spacing[1]), std::fabs(dv.Spacing[2])));
-  const double ds = sampleDistance > 0.0 ? sampleDistance : 0.5 * minSpacing;
+  const double ds = EffectiveSampleDistance(sampleDistance, dv.Spacing);
   dv.GhostLevels = GhostLevelsForSampling(ds, minSpacing);
   for (int r = 0; r < N; ++r)
   {

@@ -220,7 +220,7 @@ int vtkProxyImageGenerator::RequestUpdateExtent(
   }
   const double minSpacing =
     std::min(std::fabs(spacing[0]), std::min(std::fabs(spacing[1]), std::fabs(spacing[2])));
-  const double ds = this->SampleDistance > 0.0 ? this->SampleDistance : 0.5 * minSpacing;
+  const double ds = proxyimages::EffectiveSampleDistance(this->SampleDistance, spacing);
   const int ghosts = std::max(requestedGhosts, proxyimages::GhostLevelsForSampling(ds, minSpacing));
   // The executive splits the whole extent by piece (vtkExtentTranslator, with the ghost layers)
   // for producers that can make sub-extents, and marks the ghost cells; the generator finds its
@@ -607,8 +607,7 @@ int vtkProxyImageGenerator::RequestData(
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
 
-  double minSpacing = std::min(std::fabs(spacing[0]), std::min(std::fabs(spacing[1]), std::fabs(spacing[2])));
-  const double ds = this->SampleDistance > 0.0 ? this->SampleDistance : 0.5 * minSpacing;
+  const double ds = EffectiveSampleDistance(this->SampleDistance, spacing);
   if (diagonal / ds > 1e6)
   {
     vtkErrorMacro("SampleDistance " << ds << " would take more than a million samples across the "

@@ -142,6 +142,15 @@ bool ResolveOwnership(const std::vector<CellBox>& nonGhost, const std::vector<Ce
   return false;
 }
 
+double EffectiveSampleDistance(double requested, const double spacing[3])
+{
+  if (requested > 0.0)
+  {
+    return requested;
+  }
+  return 0.5 * std::min(std::fabs(spacing[0]), std::min(std::fabs(spacing[1]), std::fabs(spacing[2])));
+}
+
 int GhostLevelsForSampling(double sampleDistance, double minSpacing)
 {
   if (!(sampleDistance > 0.0) || !(minSpacing > 0.0))

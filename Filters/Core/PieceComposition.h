@@ -51,6 +51,10 @@ struct CellBox
 bool ResolveOwnership(const std::vector<CellBox>& nonGhost, const std::vector<CellBox>& full,
   const CellBox& whole, std::vector<CellBox>& owned, std::string* why);
 
+/// The sample distance a traversal uses: `requested` when positive, else half the smallest
+/// spacing. Every rank and every pipeline pass must agree on it (ghost levels depend on it).
+double EffectiveSampleDistance(double requested, const double spacing[3]);
+
 /// Ghost layers a piece needs so that the sample after its last owned one, and the trilinear
 /// stencils of both, lie in its data: ceil(ds / smallest spacing), at least 1.
 int GhostLevelsForSampling(double sampleDistance, double minSpacing);

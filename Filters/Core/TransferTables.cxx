@@ -12,7 +12,6 @@ void TransferTables::Set(double lo, double hi, const std::vector<float>& opacity
   this->Lo_ = lo;
   this->Hi_ = hi;
   this->UnitDistance = unitDistance;
-  this->SampleDistance = sampleDistance;
   const std::size_t n = std::max<std::size_t>(2, opacity.size());
   this->Opacity_.assign(n, 0.0f);
   this->Alpha_.assign(n, 0.0f);

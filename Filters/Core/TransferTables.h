@@ -60,7 +60,7 @@ private:
   }
 
   double Lo_ = 0.0, Hi_ = 1.0, Scale = 1.0;
-  double UnitDistance = 1.0, SampleDistance = 1.0;
+  double UnitDistance = 1.0;
   std::vector<float> Opacity_, Alpha_, Rgb_;
   /// NonZero_[i] = number of entries before i whose opacity or alpha is non-zero.
   std::vector<int> NonZero_;
