@@ -29,6 +29,7 @@
 #include "vtkStringArray.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkRenderbuffer.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -288,6 +289,7 @@ public:
   int ViewW = 0, ViewH = 0;
   // View-sized targets (view synthesis and lighting) ...
   vtkSmartPointer<vtkTextureObject> SynthDepth, SynthSource, SynthIndex, Diffuse, Specular;
+  vtkSmartPointer<vtkRenderbuffer> ViewDepthBuffer; ///< depth of view-sized passes
   // ... and proxy-sized ones: normals, AO and enhancement are computed once in proxy space and
   // looked up through SynthIndex (the proxy pixel of each view pixel and layer).
   vtkSmartPointer<vtkTextureObject> Normals[MaxLayers], AO, Enhance;
@@ -363,6 +365,7 @@ public:
   // The view-sized targets (the proxy-space ones do not depend on the view size).
   void ReleaseViewTargets()
   {
+    this->ViewDepthBuffer = nullptr;
     this->SynthDepth = nullptr;
     this->SynthSource = nullptr;
     this->SynthIndex = nullptr;
@@ -510,6 +513,11 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
   release(in.ProxyDistortion);
   release(in.ProxyReference);
   release(in.SynthDepth);
+  if (in.ViewDepthBuffer)
+  {
+    in.ViewDepthBuffer->ReleaseGraphicsResources(win);
+    in.ViewDepthBuffer = nullptr;
+  }
   release(in.SynthSource);
   release(in.SynthIndex);
   for (auto& n : in.Normals)
@@ -866,7 +874,16 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     }
     if (depth)
     {
-      in.FBO->AddDepthAttachment();
+      // A depth buffer of the view's size, kept with the view targets. The FBO is shared with
+      // proxy-sized passes, so a depth buffer it made itself would take the size of whatever
+      // colour target was attached to it first.
+      if (!in.ViewDepthBuffer)
+      {
+        in.ViewDepthBuffer = vtkSmartPointer<vtkRenderbuffer>::New();
+        in.ViewDepthBuffer->SetContext(renWin);
+        in.ViewDepthBuffer->CreateDepthAttachment(vw, vh);
+      }
+      in.FBO->AddDepthAttachment(in.ViewDepthBuffer);
     }
     in.FBO->ActivateDrawBuffers(static_cast<unsigned int>(targets.size()));
     ostate->vtkglViewport(0, 0, vw, vh);
