@@ -35,4 +35,5 @@ vtk_module_add_module(ProxyImages::Representations
 vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesCore)
 # The colour model (GLSL prediction pass: propagation ratios, and the C++ reference of the
 # CheckRenderTargets comparison).
-vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesColorModelCore)
+vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesColorModelCore
+  ProxyImagesModelFieldData)

@@ -29,6 +29,7 @@
 #include "vtkStringArray.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "ProxyModelFieldData.h"
 #include "vtkRenderbuffer.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -1088,50 +1089,54 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     in.ReleasePrediction(renWin);
     in.PredictionSource = in.ProxyVersion;
     in.HasModel = false;
+    // The same reader and checks as Predict Colors (Model/ProxyModelFieldData): the model's
+    // interval edges must be the proxies' own.
     vtkFieldData* fd = input->GetFieldData();
-    auto* m = vtkFloatArray::SafeDownCast(fd ? fd->GetAbstractArray("ColorModel") : nullptr);
-    vtkDataArray* shape = fd ? fd->GetArray("ColorModelShape") : nullptr;
-    vtkDataArray* op = fd ? fd->GetArray("GenerationOpacityTable") : nullptr;
-    vtkDataArray* edges = fd ? fd->GetArray("IntervalEdges") : nullptr;
-    vtkDataArray* att = input->GetPointData()->GetArray("Attenuation");
-    double range[2] = { 0.0, 1.0 };
-    if (m && shape && shape->GetNumberOfValues() >= 2 && op && op->GetNumberOfTuples() >= 2 &&
-      edges && att && GetField(fd, "GenerationTableRange", range, 2) && range[1] > range[0])
+    proxyimages::modeldata::GenerationMaps maps;
+    std::vector<double> modelEdges;
+    std::string error;
+    const float* att = nullptr;
+    if (fd && fd->GetAbstractArray("ColorModel"))
     {
-      const int L = static_cast<int>(shape->GetComponent(0, 0));
-      const int K = static_cast<int>(shape->GetComponent(1, 0));
-      std::vector<float> data(m->GetPointer(0), m->GetPointer(0) + m->GetNumberOfValues());
-      if (L >= 1 && att->GetNumberOfComponents() == L && edges->GetNumberOfTuples() == L + 1 &&
-        in.Model.SetPacked(L, K, data))
+      bool ok = proxyimages::modeldata::ReadGenerationMaps(fd, maps, error) &&
+        proxyimages::modeldata::ReadModel(fd, in.Model, modelEdges, error);
+      if (ok && modelEdges.size() != maps.Edges.size())
+      {
+        ok = false;
+        error = "the colour model was fitted on other intervals than these proxies'";
+      }
+      for (std::size_t i = 0; ok && i < modelEdges.size(); ++i)
+      {
+        if (std::fabs(modelEdges[i] - maps.Edges[i]) >
+          1e-6 * std::max(1.0, std::fabs(maps.Edges[i])))
+        {
+          ok = false;
+          error = "the colour model was fitted on other intervals than these proxies'";
+        }
+      }
+      const int L = static_cast<int>(maps.Edges.size()) - 1;
+      if (ok)
+      {
+        att = proxyimages::modeldata::Attenuation(input, L, error);
+      }
+      if (!att)
+      {
+        vtkWarningMacro("Colour prediction is off for these proxies: " << error << ".");
+      }
+      else
       {
         in.HasModel = true;
-        in.OpacityRange[0] = range[0];
-        in.OpacityRange[1] = range[1];
-        in.GenOpacity.resize(op->GetNumberOfTuples());
-        for (vtkIdType i = 0; i < op->GetNumberOfTuples(); ++i)
-        {
-          in.GenOpacity[i] = static_cast<float>(op->GetComponent(i, 0));
-        }
-        in.Edges.resize(L + 1);
-        for (int i = 0; i <= L; ++i)
-        {
-          in.Edges[i] = edges->GetComponent(i, 0);
-        }
+        in.OpacityRange[0] = maps.Range[0];
+        in.OpacityRange[1] = maps.Range[1];
+        in.GenOpacity = maps.Opacity;
+        in.Edges = maps.Edges;
         in.PropagationMethod = 2;
         double method = 2.0;
         if (GetField(fd, "ColorModelPropagation", &method, 1) && method >= 0.0 && method <= 2.0)
         {
           in.PropagationMethod = static_cast<int>(method);
         }
-        const vtkIdType n = att->GetNumberOfTuples();
-        in.Attenuation.resize(static_cast<size_t>(n) * L);
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          for (int k = 0; k < L; ++k)
-          {
-            in.Attenuation[i * L + k] = static_cast<float>(att->GetComponent(i, k));
-          }
-        }
+        in.Attenuation.assign(att, att + static_cast<size_t>(input->GetNumberOfPoints()) * L);
       }
     }
   }
