@@ -27,6 +27,8 @@ find_package(glm QUIET)
 add_subdirectory(Filters/Core)
 # VTK-free colour-model maths (k-means, per-cluster linear model, attenuation propagation).
 add_subdirectory(Model/Core)
+# The GLSL pass library (VTK-free, OpenGL 3.3 core via libepoxy) and its proxy-set import.
+add_subdirectory(Rendering)
 
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

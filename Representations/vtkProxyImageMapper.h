@@ -2,6 +2,11 @@
  * @class   vtkProxyImageMapper
  * @brief   Draws a proxy image data set through a small graph of GLSL passes.
  *
+ * A thin adapter: the view (camera, clipping range, lights, ParaView's framebuffer and tile),
+ * the display's properties and maps go in, and the pass library (Rendering/Core,
+ * proxyimages::render::ProxyRenderer, shared with the headless proxyimages-render) runs the
+ * graph. This class holds no pass logic.
+ *
  * The input is a proxy image data set (Documentation/architecture.md). Each frame runs only the
  * passes that the display calls for, each pass keyed on the inputs it depends on:
  *
@@ -41,6 +46,14 @@
 
 class vtkPiecewiseFunction;
 class vtkTextActor;
+namespace proxyimages
+{
+class ProxyCamera;
+namespace render
+{
+struct FrameSettings;
+}
+}
 
 class VTKPROXYIMAGESREPRESENTATIONS_EXPORT vtkProxyImageMapper : public vtkMapper
 {
@@ -244,6 +257,10 @@ protected:
   /// The colour and opacity of each depth layer for this frame (LayerColors, display maps,
   /// generating map; see SetLayerColor).
   void ResolveLayerAppearance(float colors[][3], float* opacities);
+  /// The pass library's settings from the display's properties (and its maps).
+  void MakeSettings(proxyimages::render::FrameSettings& settings);
+  /// The radiality histogram, warning angle and the warning text for this view.
+  void UpdateRotationWarning(const proxyimages::ProxyCamera& viewCamera, int viewWidth);
 
   int Coloring = ColorByLayers;
   bool Relighting = false;

@@ -14,7 +14,7 @@ PACKAGES=(
   libpython3-dev libtheora-dev libtiff-dev libx11-dev zlib1g-dev libdouble-conversion-dev
   libutfcpp-dev python3-mpi4py python3-numpy libboost-dev libxt-dev libgl-dev
   # maths, images, headless GL
-  libglm-dev libopenexr-dev libopenimageio-dev libegl-dev
+  libglm-dev libopenexr-dev libopenimageio-dev libegl-dev libepoxy-dev
   # EXR bundle tools (exrheader, oiiotool) and OpenImageIO for pvpython (PNG views, metrics)
   openexr openimageio-tools python3-openimageio
   # running GL tests without a display

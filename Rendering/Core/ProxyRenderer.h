@@ -25,14 +25,14 @@ namespace render
 /// synthesis, normals, ambient occlusion, lighting, enhancement, composite.
 enum PassId : int
 {
-  SynthesisPass = 0,
-  NormalsPass,
-  AmbientOcclusionPass,
-  LightingPass,
-  EnhancementPass,
-  CompositePass,
-  VolumeSynthesisPass,
-  PredictionPass,
+  PassSynthesis = 0,
+  PassNormals,
+  PassAmbientOcclusion,
+  PassLighting,
+  PassEnhancement,
+  PassComposite,
+  PassVolumeSynthesis,
+  PassPrediction,
   NumberOfPasses
 };
 
@@ -71,6 +71,9 @@ public:
 
   /// Frees every GL object (the context must be current). The next frame rebuilds what it needs.
   void ReleaseGraphics();
+  /// Forgets every GL object without deleting it (its context is gone or not current); the
+  /// next frame rebuilds what it needs.
+  void Abandon();
 
   ///@{
   /// Counters since the last ResetCounters(): runs per pass, shader programs compiled.

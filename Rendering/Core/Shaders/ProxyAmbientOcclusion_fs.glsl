@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Proxy ambient occlusion, one channel per layer, in proxy space (the paper's proxy AO works
 // on the proxy image): run over the stored depth layers once per proxy set and AO setting, not
@@ -18,7 +18,7 @@
 // Output: AO factor in [0, 1] per layer (1 = open, no occlusion), 1 where there is no hit.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 in vec2 texCoord; // full-screen quad, 0..1 over the target
 

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Colour prediction (paper section 6.3) in proxy space: the volume rendering under the display's
 // opacity map, predicted from the stored attenuation and the cluster colour model. The GLSL twin
@@ -11,7 +11,7 @@
 // (x + y) + (z + w), the order of the CPU's SSE loops. The mapper specialises the shader with
 // PROXY_L (intervals), PROXY_Q = ceil(L / 4), PROXY_K (clusters) and PROXY_METHOD.
 //=========================================================================
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 in vec2 texCoord;
 

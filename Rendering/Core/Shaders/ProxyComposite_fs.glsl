@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Final composite, drawn into the view over what is already there (premultiplied colour,
 // blending ONE, ONE_MINUS_SRC_ALPHA).
@@ -12,7 +12,7 @@
 //   (0 = no hit; else 1 + round((t - lo) / (hi - lo) * (2^24 - 2))), blending off: a readable
 //   channel for tests of the synthesized geometry.
 //=========================================================================
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 in vec2 texCoord; // full-screen quad, 0..1 over the target
 

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Depth-aware enhancement (paper eq. 11), on the front-most surface: the depth difference
 // dD = G * D - D (Gaussian of radius R world units projected to pixels) normalised by R,
@@ -9,7 +9,7 @@
 // Output: E in x, 1 in w where there is a front surface.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 in vec2 texCoord; // full-screen quad, 0..1 over the target
 

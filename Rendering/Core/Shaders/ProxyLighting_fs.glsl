@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Relighting (paper section 5): Blinn-Phong with the view's lights, per view pixel. The normals
 // were made once in proxy space (world frame, normals pass); view synthesis carried each view
@@ -10,7 +10,7 @@
 // the composite pass combines them with Ambient, Diffuse, Specular and the layer colours.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 in vec2 texCoord; // full-screen quad, 0..1 over the target
 

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Normals from depth (paper section 5), in proxy space: one draw per layer over the proxy
 // image, once per proxy set (they do not depend on the view). Each proxy pixel's hit is the
@@ -11,7 +11,7 @@
 // a hit, else 0.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 in vec2 texCoord; // full-screen quad, 0..1 over the target
 

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Layer-based view synthesis, fragment stage. The silhouette triangles (a missing hit, or a
 // depth range wider than the silhouette threshold) are not in the mesh (the mapper leaves them
@@ -11,7 +11,7 @@
 // there.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 uniform int uLayer;
 uniform vec2 uProxySize;

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Layer-based view synthesis, vertex stage (paper section 4.3). One draw per depth layer: the
 // layer is a mesh with one vertex per proxy pixel and up to two triangles per 2x2 block of

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Volumetric view synthesis (paper 4.3.1), the back face of the shell, fragment stage: a
 // fragment is the hit of its view ray where it lies inside the volume bounds and is nearer than
@@ -6,7 +6,7 @@
 // nearest of it and the columns. It takes the Reference colour at its proxy pixel.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 uniform sampler2D uSource;    // layer synthesis: xy proxy pixel, z view ray distance, w > 0 hit
 uniform sampler2D uReference; // proxy Reference (premultiplied RGBA, linear filtering)

@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Volumetric view synthesis (paper 4.3.1), the back face of the shell (see
 // ProxySynthesisVolume_vs.glsl), vertex stage: the front-most layer mesh pushed back by

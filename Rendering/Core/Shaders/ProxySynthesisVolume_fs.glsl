@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Volumetric view synthesis (paper 4.3.1), fragment stage of the columns (see
 // ProxySynthesisVolume_vs.glsl): the first point of this pixel's view ray inside the column and
@@ -10,7 +10,7 @@
 // column's proxy pixel, as the ray march's hit did. Output: premultiplied RGBA.
 //=========================================================================
 //PROXY::Common::Dec
-//VTK::Output::Dec
+//PROXY::Output::Dec
 
 uniform sampler2D uSource;    // layer synthesis: xy proxy pixel, z view ray distance, w > 0 hit
 uniform sampler2D uReference; // proxy Reference (premultiplied RGBA)

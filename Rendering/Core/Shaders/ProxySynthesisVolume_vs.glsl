@@ -1,4 +1,4 @@
-//VTK::System::Dec
+//PROXY::System::Dec
 //=========================================================================
 // Volumetric view synthesis of the Reference colouring (paper section 4.3.1), vertex stage.
 // A view ray's hit is the first point, inside the volume bounds, of the proxies' front-most

@@ -1,0 +1,157 @@
+/**
+ * What the passes of one frame share: the inputs (proxies, view, settings), what the frame
+ * decided from them (identity, colouring, which effects), the GL resources that outlive the
+ * frame (targets, uploaded proxies, meshes), and what earlier passes of the frame left for the
+ * later ones (boxes, the Reference source). Owned by ProxyRenderer; passes get a reference.
+ */
+#ifndef ProxyImages_FrameContext_h
+#define ProxyImages_FrameContext_h
+
+#include "AttenuationPropagation.h"
+#include "FrameInputs.h"
+#include "GLObjects.h"
+#include "ProxyCamera.h"
+#include "ProxyRenderer.h"
+#include "ProxySet.h"
+#include "ShaderLibrary.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace proxyimages
+{
+namespace render
+{
+class PassGraph;
+
+/// A layer mesh on the GPU (see LayerSurface), built once per proxy set and threshold.
+struct MeshBuffers
+{
+  double Version = -1.0;
+  double Threshold = 0.0;
+  gl::Buffer Positions, Indices;
+  int Count = 0;
+  glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };
+};
+
+/// The volume synthesis shell's columns and back face on the GPU (see ShellColumns).
+struct ShellBuffers
+{
+  double Version = -1.0, Threshold = 0.0, Thickness = 0.0;
+  int Layer = -1;
+  gl::Buffer Columns, ColumnIndices, BackPositions;
+  int ColumnCount = 0;
+  glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };
+};
+
+/// GL objects that outlive a frame.
+struct FrameResources
+{
+  gl::Framebuffer FBO;
+  gl::VertexArray QuadVAO, MeshVAO;
+  // The proxies as uploaded (per ProxySet::Version).
+  double UploadedVersion = -1.0;
+  gl::Texture ProxyDepth, ProxyReference;
+  // View-sized targets (dropped when the view size changes).
+  int ViewW = 0, ViewH = 0;
+  gl::Texture SynthDepth, SynthSource, SynthIndex, Diffuse, Specular, VolumeColor;
+  gl::DepthBuffer ViewDepth;
+  bool LightingCleared = false;
+  // Proxy-sized targets (dropped with new proxies).
+  gl::Texture Normals[MaxLayers], AO, Enhance;
+  gl::Texture PredAttenuation, PredModel, Predicted;
+  MeshBuffers Meshes[MaxLayers + 1];
+  ShellBuffers Shell;
+
+  void ReleaseViewTargets();
+  void ReleaseProxyTargets();
+  /// The target `t` of the view's size (or the proxies' when `proxySized`), made on first use.
+  gl::Texture& Ensure(gl::Texture& t, int w, int h);
+};
+
+/// Colour prediction's CPU state: the display's map compared with the generating map, and its
+/// propagation, redone only when the map (its key) or the proxies change.
+struct PredictionState
+{
+  double MapKey[2] = { -1.0, -1.0 };
+  bool MapDiffers = false;
+  std::vector<float> Table;
+  AttenuationPropagation Propagation;
+};
+
+struct FrameContext
+{
+  FrameContext(const ProxySet& p, const FrameView& v, const FrameSettings& s, FrameStats& st,
+    FrameResources& r, ShaderLibrary& sh, const PassGraph& g)
+    : Proxies(p)
+    , View(v)
+    , Settings(s)
+    , Stats(st)
+    , ProxyCam(p.Camera)
+    , ViewCam(v.Camera)
+    , Resources(r)
+    , Shaders(sh)
+    , Graph(g)
+  {
+  }
+  const ProxySet& Proxies;
+  const FrameView& View;
+  const FrameSettings& Settings;
+  FrameStats& Stats;
+  const ProxyCamera ProxyCam, ViewCam;
+  FrameResources& Resources;
+  ShaderLibrary& Shaders;
+  const PassGraph& Graph;
+
+  // Decided before the passes run.
+  int VW = 0, VH = 0;
+  bool Identity = false;  ///< the view is the generating camera (never for volume distortion)
+  bool Layers = false;    ///< the proxies have depth layers
+  bool Reference = false; ///< Reference colouring
+  bool Synthesize = false;
+  bool WantIndex = false; ///< synthesis carries the proxy pixel per layer (proxy-space effects)
+  bool WantVolume = false;
+  bool Predict = false; ///< the display's opacity map differs and there is a model
+  const PredictionState* Prediction = nullptr;
+
+  // Left by earlier passes.
+  bool Predicted = false;
+  int SynthRect[4] = { 0, 0, 0, 0 };  ///< view box of the synthesis meshes
+  int VolumeRect[4] = { 0, 0, 0, 0 }; ///< ... and of the volume synthesis shell
+  std::vector<float> LightDirections, LightIntensities; ///< at most 8; none: a headlight
+  /// The host's scissor box when its scissor test was on as the frame began (ParaView's tile).
+  bool HostScissor = false;
+  int HostScissorBox[4] = { 0, 0, 0, 0 };
+
+  /// The Reference the later passes take (the prediction when it ran) and its version.
+  const gl::Texture& ReferenceTexture() const
+  {
+    return this->Predicted ? this->Resources.Predicted : this->Resources.ProxyReference;
+  }
+  double ReferenceVersion() const;
+  /// The depth layers as seen from the view: the proxies' own at the generating camera, the
+  /// synthesis output otherwise.
+  const gl::Texture& Geometry() const
+  {
+    return this->Identity ? this->Resources.ProxyDepth : this->Resources.SynthDepth;
+  }
+  bool HaveGeometry() const { return this->Layers && static_cast<bool>(this->Geometry()); }
+  double GeometryVersion() const;
+  bool HaveIndex() const
+  {
+    return this->Identity || (this->WantIndex && static_cast<bool>(this->Resources.SynthIndex));
+  }
+
+  /// Binds the pass FBO with `colors` (null: no target) at the view's (or proxies') size with
+  /// the plain state every pass starts from (no blending, no scissor, all channels).
+  void BindTargets(std::initializer_list<const gl::Texture*> colors, bool depth, bool proxySized);
+  /// Sets the camera uniforms of `which` ('P' proxy, 'V' view).
+  static void SetCamera(gl::Program& p, char which, const ProxyCamera& cam);
+  /// Draws the full-screen quad with `p` in use.
+  void DrawQuad();
+};
+} // namespace render
+} // namespace proxyimages
+
+#endif

@@ -1,0 +1,408 @@
+#include "ProxyGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace proxyimages
+{
+namespace render
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// The depth and distortion of `layer` (or the front-most hit) at every pixel.
+void LayerDepths(const ProxySet& s, int layer, std::vector<float>& t, std::vector<float>& dist)
+{
+  const size_t n = static_cast<size_t>(s.Width) * s.Height;
+  t.assign(n, -1.0f);
+  dist.assign(n, 0.0f);
+  for (size_t k = 0; k < n; ++k)
+  {
+    if (layer < MaxLayers)
+    {
+      t[k] = s.Depth[4 * k + layer];
+      dist[k] = s.Distortion[4 * k + layer];
+      continue;
+    }
+    for (int l = 0; l < s.NumLayers; ++l)
+    {
+      const float d = s.Depth[4 * k + l];
+      if (d >= 0.0f && (t[k] < 0.0f || d < t[k]))
+      {
+        t[k] = d;
+        dist[k] = s.Distortion[4 * k + l];
+      }
+    }
+  }
+}
+
+void KeptTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
+  double threshold, std::vector<unsigned int>& idx)
+{
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  const double scale = cam.PixelsPerPlaneUnit();
+  auto keep = [&](size_t a, size_t b, size_t c) {
+    const double ta = t[a], tb = t[b], tc = t[c];
+    if (ta < 0.0 || tb < 0.0 || tc < 0.0)
+    {
+      return false;
+    }
+    const double tmin = std::min(ta, std::min(tb, tc));
+    const double tmax = std::max(ta, std::max(tb, tc));
+    const double footprint = ortho ? 1.0 / scale : std::max(tmin, 1e-6) / scale;
+    return tmax - tmin <= threshold * footprint;
+  };
+  idx.clear();
+  idx.reserve(static_cast<size_t>(w) * h);
+  const unsigned int ww = static_cast<unsigned int>(w);
+  for (int j = 0; j + 1 < h; ++j)
+  {
+    for (int i = 0; i + 1 < w; ++i)
+    {
+      const unsigned int a = static_cast<unsigned int>(j * w + i);
+      if (keep(a, a + 1, a + ww + 1))
+      {
+        idx.insert(idx.end(), { a, a + 1, a + ww + 1 });
+      }
+      if (keep(a, a + ww + 1, a + ww))
+      {
+        idx.insert(idx.end(), { a, a + ww + 1, a + ww });
+      }
+    }
+  }
+}
+} // namespace
+
+LayerSurface BuildLayerSurface(
+  const ProxySet& s, const ProxyCamera& cam, int layer, double threshold)
+{
+  LayerSurface out;
+  const int w = s.Width, h = s.Height;
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<float> dist;
+  LayerDepths(s, layer, out.T, dist);
+  const double fallback = glm::length(s.Camera.FocalPoint - s.Camera.Position);
+  out.Xyz.resize(3 * n);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const size_t k = static_cast<size_t>(j) * w + i;
+      const bool hit = out.T[k] >= 0.0f;
+      const glm::dvec2 q(i + 0.5, j + 0.5);
+      const double z = cam.CameraDepth(q, hit ? out.T[k] : fallback);
+      const glm::dvec2 pp = (hit && s.HasDistortion) ? cam.Undistort(q, dist[k]) : q;
+      const glm::dvec3 x = cam.UnprojectPinhole(pp, z);
+      out.Xyz[3 * k] = static_cast<float>(x.x);
+      out.Xyz[3 * k + 1] = static_cast<float>(x.y);
+      out.Xyz[3 * k + 2] = static_cast<float>(x.z);
+    }
+  }
+  KeptTriangles(cam, w, h, out.T, threshold, out.Indices);
+  out.Lo = glm::dvec3(std::numeric_limits<double>::max());
+  out.Hi = glm::dvec3(-std::numeric_limits<double>::max());
+  for (unsigned int k : out.Indices)
+  {
+    const glm::dvec3 x(out.Xyz[3 * k], out.Xyz[3 * k + 1], out.Xyz[3 * k + 2]);
+    out.Lo = glm::min(out.Lo, x);
+    out.Hi = glm::max(out.Hi, x);
+  }
+  return out;
+}
+
+std::vector<double> RadialityAngles(const ProxySet& s, const ProxyCamera& cam, double threshold)
+{
+  std::vector<double> angles;
+  if (s.NumLayers < 1)
+  {
+    return angles;
+  }
+  const int w = s.Width, h = s.Height;
+  std::vector<double> t(static_cast<size_t>(w) * h, -1.0);
+  for (size_t i = 0; i < t.size(); ++i)
+  {
+    for (int l = 0; l < s.NumLayers; ++l)
+    {
+      const double v = s.Depth[4 * i + l];
+      if (v >= 0.0 && (t[i] < 0.0 || v < t[i]))
+      {
+        t[i] = v;
+      }
+    }
+  }
+  auto at = [&](int i, int j) { return (i < 0 || j < 0 || i >= w || j >= h) ? -1.0 : t[j * w + i]; };
+  auto point = [&](int i, int j) {
+    const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+    return r.Origin + at(i, j) * r.Direction;
+  };
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double ti = at(i, j);
+      if (ti < 0.0)
+      {
+        continue;
+      }
+      const double footprint = (ortho ? 1.0 : ti) / cam.PixelsPerPlaneUnit();
+      const glm::dvec3 x = point(i, j);
+      glm::dvec3 tan[2];
+      bool ok = true;
+      for (int axis = 0; axis < 2 && ok; ++axis)
+      {
+        const int di = axis == 0 ? 1 : 0, dj = axis == 0 ? 0 : 1;
+        const double tp = at(i + di, j + dj), tm = at(i - di, j - dj);
+        const bool usePlus = tp >= 0.0 && (tm < 0.0 || std::abs(tp - ti) <= std::abs(tm - ti));
+        const double tn = usePlus ? tp : tm;
+        if (tn < 0.0 || std::abs(tn - ti) > threshold * footprint)
+        {
+          ok = false;
+          break;
+        }
+        tan[axis] = usePlus ? point(i + di, j + dj) - x : x - point(i - di, j - dj);
+      }
+      double angle = 90.0;
+      if (ok)
+      {
+        const glm::dvec3 nrm = glm::cross(tan[0], tan[1]);
+        const double len = glm::length(nrm);
+        const glm::dvec3 d = cam.PixelRay(i + 0.5, j + 0.5).Direction;
+        if (len > 0.0)
+        {
+          angle = std::acos(std::min(1.0, std::abs(glm::dot(nrm, d)) / len)) * 180.0 / Pi;
+        }
+      }
+      angles.push_back(angle);
+    }
+  }
+  std::sort(angles.begin(), angles.end());
+  return angles;
+}
+
+double PredictedRotationError(const std::vector<double>& a, double degrees)
+{
+  if (a.empty() || degrees <= 0.0)
+  {
+    return 0.0;
+  }
+  const auto it = std::upper_bound(a.begin(), a.end(), 90.0 - degrees);
+  return static_cast<double>(a.end() - it) / static_cast<double>(a.size());
+}
+
+namespace
+{
+glm::dvec3 PushedBack(const ProxyCamera& cam, const float* x, double thickness)
+{
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  const glm::dvec3 p(x[0], x[1], x[2]);
+  return p + thickness * (ortho ? cam.Forward() : glm::normalize(p - cam.Spec().Position));
+}
+
+// Whether the corners of pixel `pp`'s column (from `dist` back by `thickness`) are all inside
+// `b`.
+bool ColumnInside(const ProxyCamera& cam, const glm::dvec2& pp, double dist, double thickness,
+  const double b[6])
+{
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  const glm::dvec3 eye = cam.Spec().Position;
+  for (int c = 0; c < 8; ++c)
+  {
+    const glm::dvec2 q =
+      (pp + glm::dvec2((c & 1) ? 0.5 : -0.5, (c & 2) ? 0.5 : -0.5) - cam.Pole()) /
+      cam.PixelsPerPlaneUnit();
+    const double d = dist + ((c & 4) ? thickness : 0.0);
+    const glm::dvec3 side = q.x * cam.Right() + q.y * cam.Up();
+    const glm::dvec3 y =
+      ortho ? eye + d * cam.Forward() + side : eye + d * glm::normalize(cam.Forward() + side);
+    if (!(y.x >= b[0] && y.x <= b[1] && y.y >= b[2] && y.y <= b[3] && y.z >= b[4] && y.z <= b[5]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+ShellColumns BuildShellColumns(const ProxyCamera& cam, const LayerSurface& front, int w, int h,
+  double thickness, const double b[6])
+{
+  ShellColumns shell;
+  const size_t n = static_cast<size_t>(w) * h;
+  const auto& idx = front.Indices;
+  // The triangles kept per 2x2 block (bit 0: (a, a + 1, a + w + 1), bit 1: (a, a + w + 1,
+  // a + w)). A pixel is inside the mesh when the eight triangles of its four blocks are kept.
+  std::vector<unsigned char> kept(n, 0);
+  for (size_t q = 0; q + 2 < idx.size(); q += 3)
+  {
+    kept[idx[q]] |= idx[q + 1] == idx[q] + 1 ? 1 : 2;
+  }
+  auto full = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i + 1 < w && j + 1 < h && kept[static_cast<size_t>(j) * w + i] == 3;
+  };
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  const glm::dvec3 eye = cam.Spec().Position;
+  shell.Lo = glm::dvec3(std::numeric_limits<double>::max());
+  shell.Hi = glm::dvec3(-std::numeric_limits<double>::max());
+  double far = 0.0;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const size_t k = static_cast<size_t>(j) * w + i;
+      if (front.T[k] < 0.0f)
+      {
+        continue;
+      }
+      const glm::dvec3 x(front.Xyz[3 * k], front.Xyz[3 * k + 1], front.Xyz[3 * k + 2]);
+      const glm::dvec3 y = PushedBack(cam, &front.Xyz[3 * k], thickness);
+      shell.Lo = glm::min(shell.Lo, glm::min(x, y));
+      shell.Hi = glm::max(shell.Hi, glm::max(x, y));
+      const double dist = ortho ? glm::dot(x - eye, cam.Forward()) : glm::length(x - eye);
+      far = std::max(far, dist + thickness);
+      if (full(i - 1, j - 1) && full(i, j - 1) && full(i - 1, j) && full(i, j))
+      {
+        continue;
+      }
+      glm::dvec2 pp;
+      double z;
+      if (!cam.ProjectPinhole(x, pp, z))
+      {
+        continue;
+      }
+      const bool inside = ColumnInside(cam, pp, dist, thickness, b);
+      const float index = inside ? static_cast<float>(k) : -1.0f - static_cast<float>(k);
+      const unsigned int v0 = static_cast<unsigned int>(shell.Vertices.size() / 4);
+      for (int c = 0; c < 4; ++c)
+      {
+        shell.Vertices.insert(shell.Vertices.end(),
+          { static_cast<float>(pp.x), static_cast<float>(pp.y), static_cast<float>(dist), index });
+      }
+      shell.Indices.insert(shell.Indices.end(), { v0, v0 + 1, v0 + 2, v0, v0 + 2, v0 + 3 });
+    }
+  }
+  // The columns reach half a texel beyond their points.
+  const double texel = (ortho ? 1.0 : far) / cam.PixelsPerPlaneUnit();
+  shell.Lo -= glm::dvec3(texel);
+  shell.Hi += glm::dvec3(texel);
+  shell.Count = static_cast<int>(shell.Indices.size() / 6);
+  return shell;
+}
+
+std::vector<float> BuildShellBack(
+  const ProxyCamera& cam, const LayerSurface& front, double thickness)
+{
+  const size_t n = front.T.size();
+  std::vector<float> back(4 * n);
+  for (size_t k = 0; k < n; ++k)
+  {
+    const glm::dvec3 x = front.T[k] >= 0.0f
+      ? PushedBack(cam, &front.Xyz[3 * k], thickness)
+      : glm::dvec3(front.Xyz[3 * k], front.Xyz[3 * k + 1], front.Xyz[3 * k + 2]);
+    back[4 * k] = static_cast<float>(x.x);
+    back[4 * k + 1] = static_cast<float>(x.y);
+    back[4 * k + 2] = static_cast<float>(x.z);
+    back[4 * k + 3] = static_cast<float>(k);
+  }
+  return back;
+}
+
+namespace
+{
+double Diagonal(const double b[6])
+{
+  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+double HalfDiagonal(const ProxyCamera& c)
+{
+  if (c.Spec().Model == CameraModelType::Orthographic)
+  {
+    return 0.0;
+  }
+  const int w = c.Spec().Width, h = c.Spec().Height;
+  double r = 0.0;
+  for (int k = 0; k < 4; ++k)
+  {
+    r = std::max(r, glm::length(glm::dvec2((k & 1) ? w : 0, (k & 2) ? h : 0) - c.Pole()));
+  }
+  return std::atan(r / c.PixelsPerPlaneUnit());
+}
+
+double Angle(const glm::dvec3& x, const glm::dvec3& y)
+{
+  return std::acos(std::max(-1.0, std::min(1.0, glm::dot(x, y))));
+}
+
+// The half angle of the cone about the ray from `c` to the bounds' centre that holds the
+// bounds' sphere (pi when the camera is inside it), and that ray.
+double Cone(const ProxyCamera& c, const double b[6], glm::dvec3& axis)
+{
+  if (c.Spec().Model == CameraModelType::Orthographic)
+  {
+    axis = c.Forward();
+    return 0.0;
+  }
+  const glm::dvec3 centre(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+  const glm::dvec3 v = centre - c.Spec().Position;
+  const double dist = glm::length(v);
+  const double diag = Diagonal(b);
+  axis = dist > 0.0 ? v / dist : c.Forward();
+  return dist > 0.5 * diag ? std::asin(0.5 * diag / dist) : Pi;
+}
+} // namespace
+
+double ShellThickness(const double b[6], int steps)
+{
+  return 3.0 * Diagonal(b) / steps;
+}
+
+bool BackFaceReachable(const ProxyCamera& view, const ProxyCamera& proxy, const double b[6])
+{
+  const double byFields =
+    Angle(view.Forward(), proxy.Forward()) + HalfDiagonal(view) + HalfDiagonal(proxy);
+  glm::dvec3 viewAxis, proxyAxis;
+  const double bySphere = Cone(view, b, viewAxis) + Cone(proxy, b, proxyAxis) +
+    Angle(viewAxis, proxyAxis);
+  return std::min(byFields, bySphere) > 0.5 * Pi - 1e-3;
+}
+
+bool GrowViewBox(const ProxyCamera& view, const glm::dvec3& lo, const glm::dvec3& hi, int rect[4])
+{
+  if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z)
+  {
+    return false;
+  }
+  const int vw = view.Spec().Width, vh = view.Spec().Height;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int c = 0; c < 8; ++c)
+  {
+    const glm::dvec3 x((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+    glm::dvec2 px;
+    double z;
+    if (!view.ProjectPinhole(x, px, z))
+    {
+      rect[0] = rect[1] = 0;
+      rect[2] = vw;
+      rect[3] = vh;
+      return true;
+    }
+    x0 = std::min(x0, px.x);
+    y0 = std::min(y0, px.y);
+    x1 = std::max(x1, px.x);
+    y1 = std::max(y1, px.y);
+  }
+  auto clampTo = [](double v, int top) {
+    return static_cast<int>(std::max(0.0, std::min(static_cast<double>(top), v)));
+  };
+  rect[0] = std::min(rect[0], clampTo(std::floor(x0) - 2.0, vw));
+  rect[1] = std::min(rect[1], clampTo(std::floor(y0) - 2.0, vh));
+  rect[2] = std::max(rect[2], clampTo(std::ceil(x1) + 2.0, vw));
+  rect[3] = std::max(rect[3], clampTo(std::ceil(y1) + 2.0, vh));
+  return true;
+}
+} // namespace render
+} // namespace proxyimages
