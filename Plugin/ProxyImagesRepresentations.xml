@@ -219,8 +219,12 @@
         <SimpleIntInformationHelper />
         <Documentation>1 when the last frame showed the rotation warning.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="CheckRenderTargets" command="SetCheckRenderTargets" number_of_elements="1" default_values="0" panel_visibility="never">
-        <Documentation>Tests: the next frame reads back its float render targets and counts NaN/Inf values (NonFiniteTargetValues).</Documentation>
+      <Property name="CheckRenderTargets" command="CheckRenderTargets" panel_visibility="never">
+        <Documentation>Tests (a command, InvokeCommand): the next frame reads back its float render targets and counts NaN/Inf values (NonFiniteTargetValues); each check done bumps TargetChecks.</Documentation>
+      </Property>
+      <IntVectorProperty name="TargetChecks" command="GetTargetChecks" information_only="1" default_values="0" panel_visibility="never">
+        <SimpleIntInformationHelper />
+        <Documentation>Tests: render-target checks done so far (a fresh NonFiniteTargetValues comes with a new count).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NonFiniteTargetValues" command="GetNonFiniteTargetValues" information_only="1" default_values="-1">
         <SimpleIntInformationHelper />
@@ -272,37 +276,42 @@
             <Property name="SilhouetteThreshold" />
             <Property name="VolumeSynthesis" />
             <Property name="VolumeSteps" />
-            <Property name="ProxyOutput" />
-            <Property name="DepthEncodingRange" />
-            <Property name="SynthesisPassRuns" />
-            <Property name="NormalsPassRuns" />
-            <Property name="AmbientOcclusionPassRuns" />
-            <Property name="LightingPassRuns" />
-            <Property name="EnhancementPassRuns" />
-            <Property name="CompositePassRuns" />
-            <Property name="VolumeSynthesisPassRuns" />
             <Property name="ColorPrediction" />
-            <Property name="PredictionPassRuns" />
-            <Property name="PredictionActive" />
-            <Property name="PredictionMaxDifference" />
-            <Property name="PredictionMismatches" />
-            <Property name="PassesRun" />
-            <Property name="ShadersCompiled" />
-            <Property name="LastFramePasses" />
-            <Property name="ResetPassCounters" />
-            <Property name="TimePasses" />
             <Property name="RotationErrorThreshold" />
-            <Property name="RadialityHistogram" />
-            <Property name="WarningAngle" />
-            <Property name="ViewRotation" />
-            <Property name="RotationWarningShown" />
-            <Property name="CheckRenderTargets" />
-            <Property name="NonFiniteTargetValues" />
-            <Property name="PassTimes" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                 property="Representation" value="Proxy Image" />
             </Hints>
+          </PropertyGroup>
+          <!-- Test hooks, pass counters and profiling: scripts and tests read them; the panel
+               never shows them. -->
+          <PropertyGroup label="Proxy Image Diagnostics">
+            <Property name="ProxyOutput" panel_visibility="never" />
+            <Property name="DepthEncodingRange" panel_visibility="never" />
+            <Property name="SynthesisPassRuns" panel_visibility="never" />
+            <Property name="NormalsPassRuns" panel_visibility="never" />
+            <Property name="AmbientOcclusionPassRuns" panel_visibility="never" />
+            <Property name="LightingPassRuns" panel_visibility="never" />
+            <Property name="EnhancementPassRuns" panel_visibility="never" />
+            <Property name="CompositePassRuns" panel_visibility="never" />
+            <Property name="VolumeSynthesisPassRuns" panel_visibility="never" />
+            <Property name="PredictionPassRuns" panel_visibility="never" />
+            <Property name="PassesRun" panel_visibility="never" />
+            <Property name="ShadersCompiled" panel_visibility="never" />
+            <Property name="LastFramePasses" panel_visibility="never" />
+            <Property name="ResetPassCounters" panel_visibility="never" />
+            <Property name="PredictionActive" panel_visibility="never" />
+            <Property name="PredictionMaxDifference" panel_visibility="never" />
+            <Property name="PredictionMismatches" panel_visibility="never" />
+            <Property name="CheckRenderTargets" panel_visibility="never" />
+            <Property name="NonFiniteTargetValues" panel_visibility="never" />
+            <Property name="TargetChecks" panel_visibility="never" />
+            <Property name="TimePasses" panel_visibility="never" />
+            <Property name="PassTimes" panel_visibility="never" />
+            <Property name="RadialityHistogram" panel_visibility="never" />
+            <Property name="WarningAngle" panel_visibility="never" />
+            <Property name="ViewRotation" panel_visibility="never" />
+            <Property name="RotationWarningShown" panel_visibility="never" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

@@ -482,6 +482,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
     // One-shot: the next frame is checked only when asked again.
     this->CheckTargets = false;
     this->NonFiniteTargetValues = stats.NonFiniteTargetValues;
+    this->TargetChecks += stats.NonFiniteTargetValues >= 0 ? 1 : 0;
     if (stats.PredictionMaxDifference >= 0.0)
     {
       this->PredictionMaxDifference = stats.PredictionMaxDifference;

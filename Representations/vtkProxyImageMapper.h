@@ -192,13 +192,14 @@ public:
   ///@}
 
   ///@{
-  /// Tests: with CheckTargets on, the next frame reads back every float render target that
-  /// ran (synthesis, normals, AO, lighting, enhancement, volume synthesis) and counts the
-  /// values that are NaN or infinite: GetNonFiniteTargetValues(), -1 before any check.
-  vtkSetMacro(CheckTargets, bool);
+  /// Tests: RequestTargetCheck() makes the next frame read back every float render target that
+  /// ran (synthesis, normals, AO, lighting, enhancement, volume synthesis, prediction) and count
+  /// the values that are NaN or infinite: GetNonFiniteTargetValues() (-1 before any check).
+  /// Every check done bumps GetTargetChecks(), so a caller can tell a fresh count from an old one.
+  void RequestTargetCheck() { this->CheckTargets = true; }
   int GetNonFiniteTargetValues() const { return this->NonFiniteTargetValues; }
+  int GetTargetChecks() const { return this->TargetChecks; }
   ///@}
-
   ///@{
   /// Largest depth slope (depth change per pixel footprint) that the synthesis mesh bridges;
   /// steeper steps are treated as silhouettes and left open.
@@ -287,6 +288,7 @@ protected:
   vtkTextActor* WarningActor = nullptr;
   bool CheckTargets = false;
   int NonFiniteTargetValues = -1;
+  int TargetChecks = 0;
   int VolumeSteps = 96;
   int Output = OutputColor;
   double DepthEncodingRange[2] = { 0.0, 1.0 };

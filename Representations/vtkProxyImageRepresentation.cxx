@@ -194,7 +194,7 @@ int vtkProxyImageRepresentation::GetShadersCompiled() { return this->Mapper->Get
 int vtkProxyImageRepresentation::GetLastFramePasses() { return this->Mapper->GetLastFramePasses(); }
 void vtkProxyImageRepresentation::ResetPassCounters() { this->Mapper->ResetCounters(); }
 void vtkProxyImageRepresentation::SetRotationErrorThreshold(double v) { this->Mapper->SetRotationErrorThreshold(v); }
-void vtkProxyImageRepresentation::SetCheckRenderTargets(int v) { this->Mapper->SetCheckTargets(v != 0); }
+void vtkProxyImageRepresentation::CheckRenderTargets() { this->Mapper->RequestTargetCheck(); }
 double* vtkProxyImageRepresentation::GetRadialityHistogram()
 {
   std::copy(this->Mapper->GetRadialityHistogram(), this->Mapper->GetRadialityHistogram() + 18,
@@ -205,6 +205,7 @@ double vtkProxyImageRepresentation::GetWarningAngle() { return this->Mapper->Get
 double vtkProxyImageRepresentation::GetViewRotation() { return this->Mapper->GetViewRotation(); }
 int vtkProxyImageRepresentation::GetRotationWarningShown() { return this->Mapper->GetRotationWarningShown(); }
 int vtkProxyImageRepresentation::GetNonFiniteTargetValues() { return this->Mapper->GetNonFiniteTargetValues(); }
+int vtkProxyImageRepresentation::GetTargetChecks() { return this->Mapper->GetTargetChecks(); }
 void vtkProxyImageRepresentation::SetTimePasses(int v) { this->Mapper->SetTimePasses(v != 0); }
 double* vtkProxyImageRepresentation::GetPassTimes()
 {

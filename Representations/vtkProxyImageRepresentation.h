@@ -60,7 +60,8 @@ public:
   void SetVolumeSynthesis(int v);
   void SetVolumeSteps(int v);
   void SetRotationErrorThreshold(double v);
-  void SetCheckRenderTargets(int v);
+  /// Tests: the next frame reads back its float render targets (a command: every call counts).
+  void CheckRenderTargets();
   void SetOutput(int v);
   void SetDepthEncodingRange(double lo, double hi);
   /// Colour prediction (paper 6.3): the display's opacity map (ParaView's ScalarOpacityFunction,
@@ -103,6 +104,8 @@ public:
   double GetViewRotation();
   int GetRotationWarningShown();
   int GetNonFiniteTargetValues();
+  /// Target checks done so far (each CheckRenderTargets gives one on the next frame).
+  int GetTargetChecks();
   ///@}
 
   /// The mapper (C++ tests).

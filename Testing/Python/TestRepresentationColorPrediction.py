@@ -83,9 +83,12 @@ T.check(ran(delta) == ["CompositePassRuns", "PredictionPassRuns"] and delta["Pre
 T.check(delta["ShadersCompiled"] == 1, "new map: one prediction shader compiled (%d)" % delta["ShadersCompiled"])
 
 # GLSL float target against the C++ path, same inputs.
-d.CheckRenderTargets = 1
+d.UpdatePropertyInformation()
+checks = int(d.GetPropertyValue("TargetChecks"))
+d.InvokeCommand("CheckRenderTargets")
 delta = frame()
 d.UpdatePropertyInformation()
+T.check(int(d.GetPropertyValue("TargetChecks")) == checks + 1, "a fresh target check ran")
 maxdiff = float(d.GetPropertyValue("PredictionMaxDifference"))
 mism = int(d.GetPropertyValue("PredictionMismatches"))
 print("GLSL vs C++ prediction: max |difference| %.3g, values over 1e-3: %d" % (maxdiff, mism))
@@ -128,10 +131,8 @@ delta = frame()
 T.check(delta["PredictionPassRuns"] == 1 and delta["CompositePassRuns"] == 1 and delta["SynthesisPassRuns"] == 0
         and delta["AmbientOcclusionPassRuns"] == 0 and delta["NormalsPassRuns"] == 0,
         "map change at a synthesized view: prediction + composite, not synthesis/normals/AO (%s)" % ran(delta))
-d.CheckRenderTargets = 1
-Render(view)
-d.UpdatePropertyInformation()
-T.check(int(d.GetPropertyValue("NonFiniteTargetValues")) == 0, "synthesized view: no NaN/Inf")
+bad = R.check_targets(d, view)
+T.check(bad == 0, "synthesized view: no NaN/Inf (%d)" % bad)
 T.check(int(d.GetPropertyValue("PredictionActive")) == 1, "synthesized view shows the prediction")
 T.check(float(T.capture_view(view).max()) > 0.0, "synthesized prediction draws")
 

@@ -31,10 +31,7 @@ view = R.make_view(W, H)
 
 
 def nonfinite(d):
-    d.CheckRenderTargets = 1
-    Render(view)
-    d.UpdatePropertyInformation()
-    return int(d.GetPropertyValue("NonFiniteTargetValues"))
+    return R.check_targets(d, view)
 
 
 def generator(vol, model, iso, camera_pos=pos, k=None):

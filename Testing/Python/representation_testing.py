@@ -77,6 +77,22 @@ def show_proxy(proxies, view):
     return d
 
 
+def check_targets(display, view):
+    """One checked frame (the CheckRenderTargets command): the NaN/Inf count of its float render
+    targets, asserting that exactly one fresh check ran (TargetChecks), never a stale count."""
+    from paraview.simple import Render
+
+    display.UpdatePropertyInformation()
+    before = int(display.GetPropertyValue("TargetChecks"))
+    display.InvokeCommand("CheckRenderTargets")
+    Render(view)
+    display.UpdatePropertyInformation()
+    after = int(display.GetPropertyValue("TargetChecks"))
+    if after != before + 1:
+        raise AssertionError("the render-target check did not run once (%d -> %d)" % (before, after))
+    return int(display.GetPropertyValue("NonFiniteTargetValues"))
+
+
 def counters(display):
     """The pass counters as a dict (after UpdatePropertyInformation)."""
     display.UpdatePropertyInformation()
