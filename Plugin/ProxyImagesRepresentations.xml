@@ -37,9 +37,13 @@
         number_of_elements="0">
         <Documentation>Opacity of each depth layer. Layers without an entry take the display's opacity map at their isovalue when the display is coloured by the proxies' array in volume scalar units and the colour map's opacity mapping (Enable Opacity Mapping For Surfaces) is on; otherwise they are opaque when there is a single layer and 0.5 when there are several.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Relighting" command="SetRelighting" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Relighting" command="SetRelighting" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Relight the proxies from depth: normals from the depth gradient of the stored depth layers (computed once per proxy set, in proxy space, and carried to new views by view synthesis), Blinn-Phong with the view's lights: ParaView's light kit (key, fill, back and head lights; the view's KeyLightElevation etc.) or, with the light kit off, a headlight. Uses the display's Ambient, Diffuse, Specular and SpecularPower.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RelightReference" command="SetRelightReference" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>With Reference colouring, relighting (and ambient occlusion) also modulate the stored volume rendering. Off by default: the Reference shows as it was rendered, and relighting (on by default) lights the depth layers of the Layers colouring.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />
@@ -265,6 +269,7 @@
             <Property name="LayerColors" />
             <Property name="LayerOpacities" />
             <Property name="Relighting" />
+            <Property name="RelightReference" />
             <Property name="AmbientOcclusion" />
             <Property name="AOMethod" />
             <Property name="AORadius" />

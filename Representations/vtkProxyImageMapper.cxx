@@ -416,6 +416,7 @@ void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
   s.Colors = this->Coloring == ColorByReference ? render::Coloring::Reference
                                                 : render::Coloring::Layers;
   s.Relighting = this->Relighting;
+  s.RelightReference = this->RelightReference;
   s.Ambient = this->Ambient;
   s.Diffuse = this->Diffuse;
   s.Specular = this->Specular;

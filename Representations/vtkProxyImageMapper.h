@@ -133,6 +133,10 @@ public:
   /// Relighting from depth normals with the view's lights (light kit or headlight), Blinn-Phong.
   vtkSetMacro(Relighting, bool);
   vtkGetMacro(Relighting, bool);
+  /// Whether relighting also modulates the Reference colouring (default off: the stored
+  /// volume rendering shows as rendered; relighting, on by default, lights the layers).
+  vtkSetMacro(RelightReference, bool);
+  vtkGetMacro(RelightReference, bool);
   vtkSetMacro(Ambient, double);
   vtkSetMacro(Diffuse, double);
   vtkSetMacro(Specular, double);
@@ -264,7 +268,8 @@ protected:
   void UpdateRotationWarning(const proxyimages::ProxyCamera& viewCamera, int viewWidth);
 
   int Coloring = ColorByLayers;
-  bool Relighting = false;
+  bool Relighting = true;
+  bool RelightReference = false;
   double Ambient = 0.0;
   double Diffuse = 1.0;
   double Specular = 0.0;

@@ -144,6 +144,7 @@ void vtkProxyImageRepresentation::SetLayerColor(int i, double r, double g, doubl
 void vtkProxyImageRepresentation::SetNumberOfLayerOpacities(int n) { this->Mapper->SetNumberOfLayerOpacities(n); }
 void vtkProxyImageRepresentation::SetLayerOpacity(int i, double a) { this->Mapper->SetLayerOpacity(i, a); }
 void vtkProxyImageRepresentation::SetRelighting(int v) { this->Mapper->SetRelighting(v != 0); }
+void vtkProxyImageRepresentation::SetRelightReference(int v) { this->Mapper->SetRelightReference(v != 0); }
 void vtkProxyImageRepresentation::SetAmbient(double v) { this->Mapper->SetAmbient(v); }
 void vtkProxyImageRepresentation::SetDiffuse(double v) { this->Mapper->SetDiffuse(v); }
 void vtkProxyImageRepresentation::SetSpecular(double v) { this->Mapper->SetSpecular(v); }

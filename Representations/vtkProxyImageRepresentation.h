@@ -44,6 +44,7 @@ public:
   void SetNumberOfLayerOpacities(int n);
   void SetLayerOpacity(int i, double a);
   void SetRelighting(int v);
+  void SetRelightReference(int v);
   void SetAmbient(double v);
   void SetDiffuse(double v);
   void SetSpecular(double v);

@@ -112,6 +112,7 @@ struct FrameContext
   bool Synthesize = false;
   bool WantIndex = false; ///< synthesis carries the proxy pixel per layer (proxy-space effects)
   bool WantVolume = false;
+  bool Lit = false;       ///< relighting applies (Relighting, and RelightReference with Reference)
   bool Predict = false; ///< the display's opacity map differs and there is a model
   const PredictionState* Prediction = nullptr;
 

@@ -60,6 +60,9 @@ struct FrameSettings
 {
   Coloring Colors = Coloring::Layers;
   bool Relighting = false;
+  /// Whether relighting also modulates the Reference colouring (off: the stored volume
+  /// rendering is shown as it was rendered, and relighting lights the depth layers only).
+  bool RelightReference = false;
   double Ambient = 0.0, Diffuse = 1.0, Specular = 0.0, SpecularPower = 100.0;
   bool AmbientOcclusion = false;
   AOMethod AO = AOMethod::Anisotropic;

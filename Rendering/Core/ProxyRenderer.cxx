@@ -115,7 +115,8 @@ void ProxyRenderer::Internals::Decide(FrameContext& ctx) const
   // Proxies without depth layers have nothing to colour by layers: they show their Reference.
   ctx.Reference = (s.Colors == Coloring::Reference || p.NumLayers == 0) && p.HasReference;
   ctx.Synthesize = !ctx.Identity && ctx.Layers;
-  ctx.WantIndex = ctx.Layers && (s.Relighting || s.AmbientOcclusion || s.Enhancement);
+  ctx.Lit = s.Relighting && (!ctx.Reference || s.RelightReference);
+  ctx.WantIndex = ctx.Layers && (ctx.Lit || s.AmbientOcclusion || s.Enhancement);
   ctx.WantVolume = ctx.Synthesize && ctx.Reference && s.VolumeSynthesis && p.HasBounds;
   // The view's lights (at most 8); none: a headlight.
   for (const Light& l : ctx.View.Lights)
@@ -188,13 +189,13 @@ void ProxyRenderer::Internals::CheckTargets(FrameContext& ctx) const
     bad += ctx.Reference ? CountNonFinite(r.SynthSource) : 0;
     bad += ctx.WantIndex ? CountNonFinite(r.SynthIndex) : 0;
   }
-  const bool normals = (s.Relighting || s.AmbientOcclusion) && ctx.HaveGeometry();
+  const bool normals = (ctx.Lit || s.AmbientOcclusion) && ctx.HaveGeometry();
   for (int l = 0; normals && l < ctx.Proxies.NumLayers; ++l)
   {
     bad += CountNonFinite(r.Normals[l]);
   }
   bad += s.AmbientOcclusion && ctx.HaveGeometry() ? CountNonFinite(r.AO) : 0;
-  bad += s.Relighting && ctx.HaveGeometry() ? CountNonFinite(r.Diffuse) + CountNonFinite(r.Specular) : 0;
+  bad += ctx.Lit && ctx.HaveGeometry() ? CountNonFinite(r.Diffuse) + CountNonFinite(r.Specular) : 0;
   bad += s.Enhancement && ctx.HaveGeometry() ? CountNonFinite(r.Enhance) : 0;
   bad += ctx.WantVolume ? CountNonFinite(r.VolumeColor) : 0;
   bad += ctx.Predicted ? CountNonFinite(r.Predicted) : 0;

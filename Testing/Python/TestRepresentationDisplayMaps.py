@@ -100,6 +100,7 @@ vd = Show(vol, view)
 vd.SetRepresentationType("Volume")  # the GUI's Volume display of the file: coloured by its scalars
 vd.Visibility = 0
 d = R.show_proxy(gen, view)
+d.Relighting = 0  # unlit: a pixel shows its layer's colour itself
 lut = GetColorTransferFunction(name)
 pwf = GetOpacityTransferFunction(name)
 T.check(d.ColorArrayName[1] == name, "the display is coloured by %s (%s)" % (name, list(d.ColorArrayName)))

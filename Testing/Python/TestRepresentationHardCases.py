@@ -89,6 +89,7 @@ Delete(persp)
 gen = generator(blobs, "Perspective", [0.35, 0.6])
 d = R.show_proxy(gen, view)
 d.Relighting = 1
+d.RelightReference = 1  # the Reference colouring is relit too
 d.Specular = 0.5
 d.AmbientOcclusion = 1
 d.Enhancement = 1

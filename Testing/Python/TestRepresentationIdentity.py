@@ -32,6 +32,7 @@ for model in ["Perspective", "Orthographic"]:
     gen.UpdatePipeline()
     data, arrays = T.fetch_arrays(gen)
     d = R.show_proxy(gen, view)
+    d.Relighting = 0  # unlit: the layer composite itself
     R.set_camera(view, pos, centre, up, parallel=(model == "Orthographic"), scale=40.0)
 
     d.ProxyColoring = "Reference"
@@ -66,6 +67,7 @@ R.generator_camera(gen_p, pos, centre, up)
 _, a_vd = T.fetch_arrays(gen_vd)
 _, a_p = T.fetch_arrays(gen_p)
 d = R.show_proxy(gen_vd, view)
+d.Relighting = 0  # unlit: the layer composite itself
 R.set_camera(view, pos, centre, up)
 dist = float(np.linalg.norm(np.subtract(pos, centre)))
 lo, hi = dist - N, dist + N

@@ -1,6 +1,7 @@
 """The Proxy Image pass graph simulates only what the scene calls for (issue 3, DESIGN section 4).
 
 Asserts, through the representation's information-only counters:
+- first look: a new display is relit by default (normals, lighting, composite);
 - nothing on: only the composite runs and only its shader is compiled;
 - AO off means no AO pass (and no AO shader compiled);
 - unchanged camera: no view synthesis;
@@ -51,6 +52,19 @@ def ran(delta):
     return [n for n in R.PASS_COUNTERS if delta[n] > 0]
 
 
+# First look: a new display is relit with the view's light kit (Relighting on by default), so
+# its first frame runs normals, lighting and the composite, and nothing else.
+delta = frame()
+T.check(ran(delta) == ["NormalsPassRuns", "LightingPassRuns", "CompositePassRuns"],
+        "first frame with the defaults: normals, lighting, composite (%s)" % ran(delta))
+T.check(int(d.GetPropertyValue("Relighting")) == 1, "Relighting is on by default")
+# The composite, lighting and synthesis shaders are specialised per feature set (compile-time
+# constants, llvmpipe runs both sides of a uniform branch): normals + lighting + the composite
+# variant of the lit set, and no AO shader.
+T.check(delta["ShadersCompiled"] == 3, "first frame: the normals, lighting and lit composite "
+        "shaders were compiled, no AO shader (%d)" % delta["ShadersCompiled"])
+
+d.Relighting = 0
 Render(view)
 d.SMProxy.InvokeCommand("ResetPassCounters")  # the command property resets the counters
 c = R.counters(d)
@@ -68,11 +82,9 @@ delta = frame()
 T.check(ran(delta) == ["NormalsPassRuns", "LightingPassRuns", "CompositePassRuns"],
         "relighting on: normals, lighting, composite (%s)" % ran(delta))
 T.check(delta["AmbientOcclusionPassRuns"] == 0, "AO off: no AO pass")
-# The composite, lighting and synthesis shaders are specialised per feature set (compile-time
-# constants, llvmpipe runs both sides of a uniform branch), so turning a feature on also compiles
-# one composite variant for the new set: normals + lighting + that variant, and no AO shader.
-T.check(delta["ShadersCompiled"] == 3, "AO off: only the normals and lighting shaders (and the "
-        "composite variant) were compiled (%d)" % delta["ShadersCompiled"])
+# Those programs are cached from the first frame: none is compiled again.
+T.check(delta["ShadersCompiled"] == 0, "relighting on again: the cached programs are reused (%d)"
+        % delta["ShadersCompiled"])
 T.check(delta["SynthesisPassRuns"] == 0, "unchanged camera: no view synthesis")
 
 # AO on: the AO pass runs, normals are reused (their inputs did not change).

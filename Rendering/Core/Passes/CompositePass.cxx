@@ -20,7 +20,7 @@ CompositePass::Features CompositePass::FeaturesOf(const FrameContext& ctx)
   const bool geometry = ctx.HaveGeometry();
   const bool index = ctx.HaveIndex();
   Features f;
-  f.Lighting = s.Relighting && geometry && index && ctx.Graph.Valid(PassLighting);
+  f.Lighting = ctx.Lit && geometry && index && ctx.Graph.Valid(PassLighting);
   f.AO = s.AmbientOcclusion && geometry && index && ctx.Graph.Valid(PassAmbientOcclusion);
   f.Enhance = s.Enhancement && geometry && index && ctx.Graph.Valid(PassEnhancement);
   f.Volume = ctx.WantVolume && ctx.Graph.Valid(PassVolumeSynthesis);

@@ -12,7 +12,7 @@ namespace render
 {
 bool LightingPass::Wanted(const FrameContext& ctx) const
 {
-  return ctx.Settings.Relighting && ctx.HaveGeometry() && ctx.HaveIndex() &&
+  return ctx.Lit && ctx.HaveGeometry() && ctx.HaveIndex() &&
     ctx.Graph.Valid(PassNormals);
 }
 

@@ -31,7 +31,7 @@ void BindProxySpace(FrameContext& ctx, gl::Program& prog, bool normals)
 
 bool NormalsPass::Wanted(const FrameContext& ctx) const
 {
-  return (ctx.Settings.Relighting || ctx.Settings.AmbientOcclusion) && ctx.HaveGeometry();
+  return (ctx.Lit || ctx.Settings.AmbientOcclusion) && ctx.HaveGeometry();
 }
 
 std::vector<double> NormalsPass::Key(const FrameContext& ctx) const
