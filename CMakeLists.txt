@@ -40,6 +40,9 @@ paraview_plugin_build(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   PLUGINS ${plugins})
 
+# The headless command-line renderer (EGL, no X server; Rendering/Headless).
+add_subdirectory(Rendering/Headless)
+
 if (BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)

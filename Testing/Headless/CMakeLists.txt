@@ -1,0 +1,133 @@
+# Tests of the headless renderer proxyimages-render, run without Xvfb and with DISPLAY unset
+# (RunHeadless.cmake): the command line, errors, an orbit, EXR output, colour prediction and
+# the benchmark table. Until the pass library lands (the STUB renderer), pixels are not checked.
+if (NOT TARGET proxyimages-render)
+  return()
+endif ()
+
+add_executable(MakeHeadlessBundles MakeHeadlessBundles.cxx)
+target_link_libraries(MakeHeadlessBundles PRIVATE ProxyImages::Filters ProxyImages::IO
+  ProxyImages::Model VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::RenderingCore)
+
+set(dir "${PROXYIMAGES_TEST_OUTPUT}/headless")
+file(MAKE_DIRECTORY "${dir}")
+add_test(NAME headless.MakeBundles COMMAND MakeHeadlessBundles "${dir}")
+set_tests_properties(headless.MakeBundles PROPERTIES FIXTURES_SETUP HeadlessBundles TIMEOUT 300)
+
+# proxyimages_headless_test(NAME RC <0|nonzero> ARGS a b ... [STDOUT re] [STDERR re]
+#                           [FILES path=WxH ...] [ABSENT path ...] [NO_BUNDLES])
+function (proxyimages_headless_test name)
+  cmake_parse_arguments(T "NO_BUNDLES" "RC;STDOUT;STDERR" "ARGS;FILES;ABSENT" ${ARGN})
+  string(REPLACE ";" "|" args "${T_ARGS}")
+  string(REPLACE ";" "|" files "${T_FILES}")
+  string(REPLACE ";" "|" absent "${T_ABSENT}")
+  set(defs -DEXE=$<TARGET_FILE:proxyimages-render> "-DARGS=${args}" -DEXPECT_RC=${T_RC}
+    "-DFILES=${files}" "-DABSENT=${absent}")
+  if (DEFINED T_STDOUT)
+    list(APPEND defs "-DSTDOUT_RE=${T_STDOUT}")
+  endif ()
+  if (DEFINED T_STDERR)
+    list(APPEND defs "-DSTDERR_RE=${T_STDERR}")
+  endif ()
+  add_test(NAME headless.${name}
+    COMMAND "${CMAKE_COMMAND}" ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/RunHeadless.cmake")
+  set_tests_properties(headless.${name} PROPERTIES TIMEOUT 300)
+  if (NOT T_NO_BUNDLES)
+    set_tests_properties(headless.${name} PROPERTIES FIXTURES_REQUIRED HeadlessBundles)
+  endif ()
+endfunction ()
+
+# The command line.
+proxyimages_headless_test(Help NO_BUNDLES RC 0 ARGS --help
+  STDOUT "Usage: proxyimages-render BUNDLE.pxi.exr -o OUT.png.*--orbit N.*--bench")
+proxyimages_headless_test(Version NO_BUNDLES RC 0 ARGS --version
+  STDOUT "proxyimages-render [0-9.]+ \\(ProxyImages, ParaView 5\\.11")
+proxyimages_headless_test(UnknownOption NO_BUNDLES RC nonzero ARGS x.pxi.exr -o x.png --frobnicate
+  STDERR "error: unknown option '--frobnicate'")
+proxyimages_headless_test(MalformedSize NO_BUNDLES RC nonzero ARGS x.pxi.exr -o x.png --size 12by3
+  STDERR "error: malformed value '12by3' for --size")
+proxyimages_headless_test(MalformedVector NO_BUNDLES RC nonzero
+  ARGS x.pxi.exr -o x.png --position 1,2
+  STDERR "error: malformed value '1,2' for --position")
+proxyimages_headless_test(MissingValue NO_BUNDLES RC nonzero ARGS x.pxi.exr -o x.png --azimuth
+  STDERR "error: option --azimuth needs a value")
+proxyimages_headless_test(NoBundle NO_BUNDLES RC nonzero ARGS -o x.png
+  STDERR "error: no bundle given")
+proxyimages_headless_test(NoOutput RC nonzero ARGS "${dir}/perspective.pxi.exr"
+  STDERR "error: no output given")
+proxyimages_headless_test(BadOutputFormat RC nonzero
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/x.jpg"
+  STDERR "error: the output must end in .png or .exr")
+
+# Bad bundles: the reader's message.
+proxyimages_headless_test(MissingFile NO_BUNDLES RC nonzero
+  ARGS "${dir}/no-such-bundle.pxi.exr" -o "${dir}/x.png"
+  STDERR "error: no such file: .*no-such-bundle.pxi.exr" ABSENT "${dir}/x.png")
+proxyimages_headless_test(NotABundle RC nonzero
+  ARGS "${dir}/notabundle.pxi.exr" -o "${dir}/notabundle.png"
+  STDERR "error: cannot read the bundle .*notabundle.pxi.exr: [^\n]+" ABSENT "${dir}/notabundle.png")
+proxyimages_headless_test(TruncatedBundle RC nonzero
+  ARGS "${dir}/truncated.pxi.exr" -o "${dir}/truncated.png"
+  STDERR "error: cannot read the bundle .*truncated.pxi.exr: [^\n]+" ABSENT "${dir}/truncated.png")
+proxyimages_headless_test(UnwritableOutput RC nonzero
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/no-such-dir/out.png"
+  STDERR "error: cannot write .*out.png: no directory")
+proxyimages_headless_test(NoSuchDevice RC nonzero
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/nodevice.png" --device 99
+  STDERR "error: no EGL device 99")
+
+# Rendering (no X server).
+proxyimages_headless_test(SingleFrame RC 0
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/single.png" --azimuth 10 --elevation 5 --zoom 1.2
+  STDERR "wrote .*single.png \\(48x40" FILES "${dir}/single.png=48x40")
+proxyimages_headless_test(Orbit4 RC 0
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/orbit.png" --orbit 4
+  STDERR "frame 1/4.*frame 2/4.*frame 3/4.*frame 4/4"
+  FILES "${dir}/orbit_000.png=48x40" "${dir}/orbit_001.png=48x40" "${dir}/orbit_002.png=48x40"
+    "${dir}/orbit_003.png=48x40"
+  ABSENT "${dir}/orbit.png" "${dir}/orbit_004.png")
+proxyimages_headless_test(OrbitSizedOrthographic RC 0
+  ARGS "${dir}/orthographic.pxi.exr" -o "${dir}/ortho.png" --orbit 4 --size 64x32
+    --coloring reference --volume-synthesis off
+  FILES "${dir}/ortho_000.png=64x32" "${dir}/ortho_001.png=64x32" "${dir}/ortho_002.png=64x32"
+    "${dir}/ortho_003.png=64x32")
+proxyimages_headless_test(ExplicitCameraAllEffects RC 0
+  ARGS "${dir}/distortion.pxi.exr" -o "${dir}/effects.png" --position 40,-60,40
+    --focal-point 15.5,15.5,15.5 --view-up 0,0,1 --view-angle 25 --lighting --ao --enhance
+    --ao-method unsharp --lights headlight --background 1,1,1 --layer-colors 1,0,0,0,1,0
+    --layer-opacities 0.7,0.3
+  FILES "${dir}/effects.png=48x40")
+proxyimages_headless_test(ExrOutput RC 0
+  ARGS "${dir}/distortion.pxi.exr" -o "${dir}/float.exr" --coloring reference
+  FILES "${dir}/float.exr=any")
+
+# Colour prediction under a new opacity map.
+proxyimages_headless_test(PredictionPreset RC 0
+  ARGS "${dir}/model.pxi.exr" -o "${dir}/predicted.png" --opacity-map "${dir}/maps.json"
+    --preset-name "outer shell" --azimuth 15
+  STDERR "preset 'outer shell'" FILES "${dir}/predicted.png=48x40")
+proxyimages_headless_test(PredictionPoints RC 0
+  ARGS "${dir}/model.pxi.exr" -o "${dir}/predicted-points.png"
+    --opacity-points 0,0.004,0.7,0.004,0.75,0.3,0.8,0.004,1,0.004
+  FILES "${dir}/predicted-points.png=48x40")
+proxyimages_headless_test(PredictionNoModel RC nonzero
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/nomodel.png" --opacity-map "${dir}/maps.json"
+  STDERR "error: .*has no usable colour model" ABSENT "${dir}/nomodel.png")
+proxyimages_headless_test(PredictionLayers RC nonzero
+  ARGS "${dir}/model.pxi.exr" -o "${dir}/x.png" --opacity-map "${dir}/maps.json"
+    --coloring layers
+  STDERR "error: colour prediction under a new opacity map needs --coloring reference")
+proxyimages_headless_test(PredictionBadJson RC nonzero
+  ARGS "${dir}/model.pxi.exr" -o "${dir}/x.png" --opacity-map "${dir}/bad.json"
+  STDERR "error: .*bad.json is not valid JSON \\(line 1 column")
+proxyimages_headless_test(PredictionNoPreset RC nonzero
+  ARGS "${dir}/model.pxi.exr" -o "${dir}/x.png" --opacity-map "${dir}/maps.json"
+    --preset-name nope
+  STDERR "error: .*has no preset named 'nope' \\(it has 'inner shell', 'outer shell'\\)")
+
+# The benchmark table.
+proxyimages_headless_test(Bench RC 0
+  ARGS "${dir}/perspective.pxi.exr" -o "${dir}/bench.png" --bench --bench-frames 3 --lighting
+  STDOUT "pass +runs +median ms +first frame ms.*synthesis.*composite +[0-9]+ +[0-9.]+.*frame +3 +[0-9.]+.*frames per second: [0-9.]+"
+  FILES "${dir}/bench.png=48x40")
