@@ -161,6 +161,7 @@ Benchmark and diagnostics:
   --bench-frames N           frames timed (default 20)
   --bench-step DEG           azimuth step between bench frames (default 0.5)
   --check-targets            count non-finite values in the float render targets
+  --print-view               print each frame's camera, clipping range and lights on stdout
   --device N|list            use EGL device N only, or list the EGL devices and exit
   --quiet                    no progress or information on stderr
   -h, --help                 this text
@@ -348,6 +349,7 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
     { "--bench", [&] { o.Bench = true; } },
     { "--rescale-map", [&] { o.RescaleMap = true; } },
     { "--check-targets", [&] { o.CheckTargets = true; } },
+    { "--print-view", [&] { o.PrintView = true; } },
     { "--quiet", [&] { o.Quiet = true; } },
   };
 

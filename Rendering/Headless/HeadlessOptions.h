@@ -38,6 +38,7 @@ struct Options
   int BenchFrames = 20;
   double BenchStep = 0.5; ///< degrees of azimuth between bench frames
   bool CheckTargets = false;
+  bool PrintView = false; ///< print each frame's camera, clipping range and lights (stdout)
   bool Quiet = false;
 };
 

@@ -304,6 +304,32 @@ double Median(std::vector<double> v)
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+// One line a frame: what the pass library is given (tests compare it with ParaView's view).
+void PrintView(const render::FrameView& view)
+{
+  const CameraSpec& c = view.Camera;
+  std::ostringstream o;
+  o << std::setprecision(10);
+  auto v3 = [&o](const glm::dvec3& v) { o << v.x << "," << v.y << "," << v.z; };
+  o << "view: projection "
+    << (c.Model == CameraModelType::Orthographic ? "parallel" : "perspective") << " position ";
+  v3(c.Position);
+  o << " focal-point ";
+  v3(c.FocalPoint);
+  o << " view-up ";
+  v3(c.ViewUp);
+  o << " view-angle " << c.ViewAngle << " parallel-scale " << c.ParallelScale << " size "
+    << c.Width << "x" << c.Height << " clipping " << view.Near << "," << view.Far << " lights "
+    << view.Lights.size();
+  for (const auto& l : view.Lights)
+  {
+    o << " ";
+    v3(l.Direction);
+    o << "@" << l.Intensity;
+  }
+  std::cout << o.str() << std::endl;
+}
+
 std::string PassList(int bits)
 {
   std::string s;
@@ -491,6 +517,10 @@ int main(int argc, char** argv)
       render::FrameView view;
       headless::MakeFrameView(set, opt.Camera, extraAzimuth, width, height, opt.Lights, view);
       view.TargetFramebuffer = target.Framebuffer();
+      if (opt.PrintView)
+      {
+        PrintView(view);
+      }
       s.TimePasses = timePasses;
       target.Clear(opt.Background);
       if (!renderer.Render(set, view, s, stats))

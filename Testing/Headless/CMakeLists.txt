@@ -131,3 +131,16 @@ proxyimages_headless_test(Bench RC 0
   ARGS "${dir}/perspective.pxi.exr" -o "${dir}/bench.png" --bench --bench-frames 3 --lighting
   STDOUT "pass +runs +median ms +first frame ms.*synthesis.*composite +[0-9]+ +[0-9.]+.*frame +3 +[0-9.]+.*frames per second: [0-9.]+"
   FILES "${dir}/bench.png=48x40")
+
+# The view (camera, clipping range, lights) equals a ParaView 5.11 render view's. pvpython needs
+# Xvfb (ParaView is built for X); the CLI it runs does not (DISPLAY is removed for it).
+find_program(PVPYTHON pvpython)
+if (PVPYTHON)
+  add_test(NAME headless.ViewMatchesParaView
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/xvfb-exec.sh" ${PVPYTHON} --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessViewMatchesParaView.py"
+      $<TARGET_FILE:proxyimages-render> "${dir}")
+  set_tests_properties(headless.ViewMatchesParaView PROPERTIES
+    FIXTURES_REQUIRED HeadlessBundles TIMEOUT 600
+    ENVIRONMENT "PROXYIMAGES_PLUGIN=${PROXYIMAGES_PLUGIN_FILE}")
+endif ()

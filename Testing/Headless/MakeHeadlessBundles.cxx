@@ -60,6 +60,7 @@ vtkSmartPointer<vtkImageData> Generate(
   gen->SetCameraPosition(15.5 + 20.0, -60.0, 30.0);
   gen->SetCameraFocalPoint(15.5, 15.5, 15.5);
   gen->SetCameraViewUp(0, 0, 1);
+  gen->SetCameraParallelScale(22.0);
   gen->Update();
   auto out = vtkSmartPointer<vtkImageData>::New();
   out->DeepCopy(gen->GetOutput());
