@@ -236,7 +236,7 @@ void EglContext::Destroy()
   this->PlatformName.clear();
 }
 
-bool EglContext::Create(int device, std::string& error)
+bool EglContext::Create(int device, Kind only, std::string& error)
 {
   this->Destroy();
   std::vector<std::string> tried;
@@ -249,7 +249,11 @@ bool EglContext::Create(int device, std::string& error)
   };
 
   std::string why, deviceError;
-  const std::vector<EGLDeviceEXT> devices = Devices(deviceError);
+  std::vector<EGLDeviceEXT> devices;
+  if (only == Kind::Any || only == Kind::Device || device >= 0)
+  {
+    devices = Devices(deviceError);
+  }
   if (device >= 0)
   {
     if (devices.empty())
@@ -276,6 +280,10 @@ bool EglContext::Create(int device, std::string& error)
   for (size_t i = 0; i < devices.size(); ++i)
   {
     const EGLDisplay dpy = DeviceDisplay(devices[i]);
+    if (only != Kind::Any && only != Kind::Device)
+    {
+      break;
+    }
     if (TryDisplay(dpy, ctx, why))
     {
       return success(
@@ -283,13 +291,17 @@ bool EglContext::Create(int device, std::string& error)
     }
     tried.push_back("device " + std::to_string(i) + ": " + why);
   }
-  if (devices.empty())
+  if (devices.empty() && (only == Kind::Any || only == Kind::Device))
   {
     tried.push_back("devices: " + deviceError);
   }
 
   const std::string ext = ClientExtensions();
-  if (HasExtension(ext.c_str(), "EGL_MESA_platform_surfaceless") &&
+  if (only != Kind::Any && only != Kind::Surfaceless)
+  {
+    // skipped
+  }
+  else if (HasExtension(ext.c_str(), "EGL_MESA_platform_surfaceless") &&
     HasExtension(ext.c_str(), "EGL_EXT_platform_base"))
   {
     const EGLDisplay dpy =
@@ -305,14 +317,17 @@ bool EglContext::Create(int device, std::string& error)
     tried.push_back("surfaceless Mesa: not offered");
   }
 
-  const EGLDisplay dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-  if (TryDisplay(dpy, ctx, why))
+  if (only == Kind::Any || only == Kind::Default)
   {
-    return success(dpy, "default display");
+    const EGLDisplay dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    if (TryDisplay(dpy, ctx, why))
+    {
+      return success(dpy, "default display");
+    }
+    tried.push_back("default display: " + why);
   }
-  tried.push_back("default display: " + why);
 
-  error = "no EGL device gives an OpenGL 3.3 core context (";
+  error = "no EGL display gives an OpenGL 3.3 core context (";
   for (size_t i = 0; i < tried.size(); ++i)
   {
     error += (i ? "; " : "") + tried[i];

@@ -26,7 +26,16 @@ public:
   /// Creates the context and makes it current. device < 0: the first display of the order
   /// above that gives a 3.3 core context; device >= 0: only that EGL device. False with `error`
   /// (one line) when none does.
-  bool Create(int device, std::string& error);
+  /// Which kinds of EGL display Create() tries (--egl-platform).
+  enum class Kind
+  {
+    Any,         ///< devices, then surfaceless Mesa, then the default display
+    Device,      ///< EGL devices only
+    Surfaceless, ///< EGL_PLATFORM_SURFACELESS_MESA only
+    Default      ///< eglGetDisplay(EGL_DEFAULT_DISPLAY) only
+  };
+  bool Create(int device, Kind only, std::string& error);
+  bool Create(int device, std::string& error) { return this->Create(device, Kind::Any, error); }
   /// Releases the context (also done by the destructor).
   void Destroy();
 

@@ -163,6 +163,8 @@ Benchmark and diagnostics:
   --check-targets            count non-finite values in the float render targets
   --print-view               print each frame's camera, clipping range and lights on stdout
   --device N|list            use EGL device N only, or list the EGL devices and exit
+  --egl-platform auto|device|surfaceless|default   try only that kind of EGL display
+                             (default auto: devices, then surfaceless Mesa, then the default)
   --quiet                    no progress or information on stderr
   -h, --help                 this text
   --version                  the program, ParaView and (with a context) OpenGL versions
@@ -327,6 +329,20 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
           o.OpacityPoints.insert(o.OpacityPoints.end(), { p[i], p[i + 1], 0.5, 0.0 });
         }
         return o.HasOpacityPoints = true;
+      } },
+    { "--egl-platform",
+      [&](const std::string& v) {
+        if (v == "auto")
+          o.EglPlatform = EglContext::Kind::Any;
+        else if (v == "device")
+          o.EglPlatform = EglContext::Kind::Device;
+        else if (v == "surfaceless")
+          o.EglPlatform = EglContext::Kind::Surfaceless;
+        else if (v == "default")
+          o.EglPlatform = EglContext::Kind::Default;
+        else
+          return false;
+        return true;
       } },
     { "--bench-frames",
       [&](const std::string& v) { return Integer(v, o.BenchFrames) && o.BenchFrames >= 1; } },

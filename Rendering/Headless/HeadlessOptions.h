@@ -4,6 +4,7 @@
 #ifndef ProxyImages_HeadlessOptions_h
 #define ProxyImages_HeadlessOptions_h
 
+#include "EglContext.h"
 #include "FrameInputs.h"
 #include "HeadlessView.h"
 
@@ -23,6 +24,7 @@ struct Options
   LightsMode Lights = LightsMode::LightKit;
   double Background[3] = { 0.0, 0.0, 0.0 };
   int Device = -1; ///< -1: the first that works
+  EglContext::Kind EglPlatform = EglContext::Kind::Any;
 
   render::FrameSettings Settings;
   bool ColoringGiven = false;

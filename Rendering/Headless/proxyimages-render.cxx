@@ -375,7 +375,7 @@ int main(int argc, char** argv)
     std::cout << Prog << " " << PROXYIMAGES_VERSION << " (ProxyImages, ParaView "
               << PROXYIMAGES_PARAVIEW_VERSION << ")\n";
     headless::EglContext ctx;
-    if (ctx.Create(opt.Device, error))
+    if (ctx.Create(opt.Device, opt.EglPlatform, error))
     {
       std::cout << "OpenGL " << ctx.Version() << ", " << ctx.Renderer() << " (" << ctx.Platform()
                 << ")\n";
@@ -497,7 +497,7 @@ int main(int argc, char** argv)
 
   // ---- the context and the target ----
   headless::EglContext context;
-  if (!context.Create(opt.Device, error))
+  if (!context.Create(opt.Device, opt.EglPlatform, error))
   {
     return Fail(error);
   }

@@ -16,14 +16,15 @@ add_test(NAME headless.MakeBundles COMMAND MakeHeadlessBundles "${dir}")
 set_tests_properties(headless.MakeBundles PROPERTIES FIXTURES_SETUP HeadlessBundles TIMEOUT 300)
 
 # proxyimages_headless_test(NAME RC <0|nonzero> ARGS a b ... [STDOUT re] [STDERR re]
-#                           [FILES path=WxH ...] [ABSENT path ...] [NO_BUNDLES])
+#                           [FILES path=WxH ...] [ABSENT path ...] [ENV NAME=VALUE ...] [NO_BUNDLES])
 function (proxyimages_headless_test name)
-  cmake_parse_arguments(T "NO_BUNDLES" "RC;STDOUT;STDERR" "ARGS;FILES;ABSENT" ${ARGN})
+  cmake_parse_arguments(T "NO_BUNDLES" "RC;STDOUT;STDERR" "ARGS;FILES;ABSENT;ENV" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   string(REPLACE ";" "|" files "${T_FILES}")
   string(REPLACE ";" "|" absent "${T_ABSENT}")
+  string(REPLACE ";" "|" env "${T_ENV}")
   set(defs -DEXE=$<TARGET_FILE:proxyimages-render> "-DARGS=${args}" -DEXPECT_RC=${T_RC}
-    "-DFILES=${files}" "-DABSENT=${absent}")
+    "-DFILES=${files}" "-DABSENT=${absent}" "-DENV=${env}")
   if (DEFINED T_STDOUT)
     list(APPEND defs "-DSTDOUT_RE=${T_STDOUT}")
   endif ()
@@ -76,6 +77,20 @@ proxyimages_headless_test(UnwritableOutput RC nonzero
 proxyimages_headless_test(NoSuchDevice RC nonzero
   ARGS "${dir}/perspective.pxi.exr" -o "${dir}/nodevice.png" --device 99
   STDERR "error: no EGL device 99")
+proxyimages_headless_test(UnwritableFile RC nonzero
+  ARGS "${dir}/perspective.pxi.exr" -o /proc/proxyimages-headless-test.png
+  STDERR "error: cannot write /proc/proxyimages-headless-test.png")
+# No 3.3 core context: Mesa told to offer OpenGL 3.1 at most (other drivers ignore the variable,
+# so the test only runs where Mesa is the EGL vendor).
+if (EXISTS "/usr/share/glvnd/egl_vendor.d/50_mesa.json")
+  proxyimages_headless_test(NoCoreContext RC nonzero
+    ARGS "${dir}/perspective.pxi.exr" -o "${dir}/nocore.png" ENV MESA_GL_VERSION_OVERRIDE=3.1
+    STDERR "error: no EGL display gives an OpenGL 3.3 core context \\(device 0: "
+    ABSENT "${dir}/nocore.png")
+  proxyimages_headless_test(SurfacelessMesa RC 0
+    ARGS "${dir}/perspective.pxi.exr" -o "${dir}/surfaceless.png" --egl-platform surfaceless
+    STDERR "\\(surfaceless Mesa\\)" FILES "${dir}/surfaceless.png=48x40")
+endif ()
 
 # Rendering (no X server).
 proxyimages_headless_test(SingleFrame RC 0

@@ -7,17 +7,19 @@
 #   FILES         'path=WxH' entries separated by '|': PNGs that must exist with that size
 #                 ('path=any': must exist, non-empty); removed before the run
 #   ABSENT        paths separated by '|' that must not exist after the run (removed before)
+#   ENV           NAME=VALUE entries separated by '|' set for the program
 cmake_minimum_required(VERSION 3.13)
 string(REPLACE "|" ";" args "${ARGS}")
 string(REPLACE "|" ";" files "${FILES}")
 string(REPLACE "|" ";" absent "${ABSENT}")
+string(REPLACE "|" ";" env "${ENV}")
 foreach (entry IN LISTS files absent)
   string(REGEX REPLACE "=.*$" "" path "${entry}")
   file(REMOVE "${path}")
 endforeach ()
 
 execute_process(
-  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY "${EXE}" ${args}
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${env} "${EXE}" ${args}
   RESULT_VARIABLE rc
   OUTPUT_VARIABLE out
   ERROR_VARIABLE err
