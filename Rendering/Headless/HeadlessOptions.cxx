@@ -359,7 +359,7 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
   const std::map<std::string, std::function<void()>> flags = {
     { "--help", [&] { o.Help = true; } },
     { "--version", [&] { o.Version = true; } },
-    { "--lighting", [&] { s.Relighting = true; } },
+    { "--lighting", [&] { s.Relighting = true; s.RelightReference = true; } },
     { "--ao", [&] { s.AmbientOcclusion = true; } },
     { "--enhance", [&] { s.Enhancement = true; } },
     { "--bench", [&] { o.Bench = true; } },

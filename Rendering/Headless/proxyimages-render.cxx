@@ -612,9 +612,9 @@ int main(int argc, char** argv)
       }
       if (status == 0)
       {
-        const int order[] = { render::PredictionPass, render::SynthesisPass,
-          render::VolumeSynthesisPass, render::NormalsPass, render::AmbientOcclusionPass,
-          render::LightingPass, render::EnhancementPass, render::CompositePass };
+        const int order[] = { render::PassPrediction, render::PassSynthesis,
+          render::PassVolumeSynthesis, render::PassNormals, render::PassAmbientOcclusion,
+          render::PassLighting, render::PassEnhancement, render::PassComposite };
         std::ostringstream t;
         t << std::fixed << std::setprecision(3);
         t << "bench: " << width << "x" << height << ", " << opt.BenchFrames
