@@ -23,8 +23,16 @@ option(BUILD_TESTING "Build the tests" ON)
 find_package(ParaView REQUIRED)
 find_package(glm QUIET)
 
+# The proxy data contract's VTK-free part (Contract/ProxyContract.h: array and field-data names,
+# the camera-model enum, ProxyCameraModels.glsl), used by the cores and the VTK modules. The
+# VTK part of the contract is the module ProxyImages::Contract (Contract/vtk.module).
+add_library(ProxyImagesContractHeaders INTERFACE)
+target_include_directories(ProxyImagesContractHeaders INTERFACE
+  "${CMAKE_CURRENT_SOURCE_DIR}/Contract")
+
 # VTK-free maths (camera models, interval binning, compositing, ray integration).
 add_subdirectory(Filters/Core)
+target_link_libraries(ProxyImagesCore PUBLIC ProxyImagesContractHeaders)
 # VTK-free colour-model maths (k-means, per-cluster linear model, attenuation propagation).
 add_subdirectory(Model/Core)
 

@@ -1,7 +1,6 @@
 set(classes
   vtkProxyAnalyticVolume
-  vtkProxyImageGenerator
-  vtkProxyThreading)
+  vtkProxyImageGenerator)
 
 vtk_module_add_module(ProxyImages::Filters
   CLASSES ${classes}

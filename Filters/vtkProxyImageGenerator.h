@@ -24,6 +24,7 @@
 
 #include "vtkImageAlgorithm.h"
 #include "vtkProxyImagesFiltersModule.h" // for export macro
+#include "ProxyContract.h" // for the camera-model values
 
 #include <vector> // for std::vector
 
@@ -37,11 +38,11 @@ public:
   vtkTypeMacro(vtkProxyImageGenerator, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum CameraModels
+  enum CameraModels // proxyimages::CameraModelType's values (ProxyContract.h static_asserts)
   {
-    PERSPECTIVE = 0,
-    ORTHOGRAPHIC = 1,
-    VOLUME_DISTORTION = 2
+    PERSPECTIVE = PROXY_CAMERA_PERSPECTIVE,
+    ORTHOGRAPHIC = PROXY_CAMERA_ORTHOGRAPHIC,
+    VOLUME_DISTORTION = PROXY_CAMERA_VOLUME_DISTORTION
   };
   enum IntervalSpacings
   {

@@ -1,5 +1,7 @@
 #include "ProxyBundleFormat.h"
 
+#include "ProxyContract.h"
+
 #include "vtkAbstractArray.h"
 #include "vtkBitArray.h"
 #include "vtkCharArray.h"
@@ -126,7 +128,9 @@ void RegisterAttributeTypes()
 //------------------------------------------------------------------------------------------------
 std::string PartName(const std::string& arrayName)
 {
-  static const char* known[] = { "Depth", "Distortion", "Attenuation", "Opacity", "Reference" };
+  namespace arrays = contract::arrays;
+  static const char* known[] = { arrays::Depth, arrays::Distortion, arrays::Attenuation,
+    arrays::Opacity, arrays::Reference };
   for (const char* k : known)
   {
     if (arrayName == k)
@@ -143,7 +147,7 @@ std::vector<std::string> ChannelNames(
   const std::string& partName, const std::string& arrayName, int components)
 {
   std::vector<std::string> names;
-  if (arrayName == "Reference" && components == 4)
+  if (arrayName == contract::arrays::Reference && components == 4)
   {
     for (const char* c : { "R", "G", "B", "A" })
     {
@@ -151,7 +155,7 @@ std::vector<std::string> ChannelNames(
     }
     return names;
   }
-  if (arrayName == "Opacity" && components == 1)
+  if (arrayName == contract::arrays::Opacity && components == 1)
   {
     names.push_back(partName + ".A");
     return names;

@@ -2,7 +2,7 @@
 
 #include "AttenuationPropagation.h"
 #include "ColorModel.h"
-#include "ProxyModelFieldData.h"
+#include "ProxyFieldData.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -66,8 +66,8 @@ int vtkProxyColorModel::RequestData(
     }
   }
   std::string error;
-  modeldata::GenerationMaps base;
-  if (!modeldata::ReadGenerationMaps(inputs[0]->GetFieldData(), base, error))
+  fielddata::GenerationMaps base;
+  if (!fielddata::ReadGenerationMaps(inputs[0]->GetFieldData(), base, error))
   {
     vtkErrorMacro("Training input 0: " << error);
     return 1;
@@ -80,18 +80,18 @@ int vtkProxyColorModel::RequestData(
   bool colourMapsDiffer = false;
   for (int i = 0; i < nInputs; ++i)
   {
-    if (i > 0 && !modeldata::SameViewAndIntervals(inputs[0], inputs[i], error))
+    if (i > 0 && !fielddata::SameViewAndIntervals(inputs[0], inputs[i], error))
     {
       vtkErrorMacro("Training input " << i << ": " << error << ".");
       return 1;
     }
-    const float* att = modeldata::Attenuation(inputs[i], L, error);
+    const float* att = fielddata::Attenuation(inputs[i], L, error);
     if (!att)
     {
       vtkErrorMacro("Training input " << i << ": " << error << ".");
       return 1;
     }
-    auto* ref = vtkFloatArray::SafeDownCast(inputs[i]->GetPointData()->GetArray("Reference"));
+    auto* ref = vtkFloatArray::SafeDownCast(inputs[i]->GetPointData()->GetArray(contract::arrays::Reference));
     if (!ref || ref->GetNumberOfComponents() != 4 ||
       ref->GetNumberOfTuples() != static_cast<vtkIdType>(nPixels))
     {
@@ -110,8 +110,8 @@ int vtkProxyColorModel::RequestData(
     images[i].Pixels = nPixels;
     if (i > 0)
     {
-      vtkDataArray* c0 = inputs[0]->GetFieldData()->GetArray("GenerationColorTable");
-      vtkDataArray* ci = inputs[i]->GetFieldData()->GetArray("GenerationColorTable");
+      vtkDataArray* c0 = inputs[0]->GetFieldData()->GetArray(contract::fields::GenerationColorTable);
+      vtkDataArray* ci = inputs[i]->GetFieldData()->GetArray(contract::fields::GenerationColorTable);
       if (c0 && ci && c0->GetNumberOfValues() == ci->GetNumberOfValues())
       {
         for (vtkIdType v = 0; v < c0->GetNumberOfValues(); ++v)
@@ -127,8 +127,8 @@ int vtkProxyColorModel::RequestData(
     }
     if (i > 0 && this->TrainingAttenuation == PROPAGATED)
     {
-      modeldata::GenerationMaps mi;
-      if (!modeldata::ReadGenerationMaps(inputs[i]->GetFieldData(), mi, error))
+      fielddata::GenerationMaps mi;
+      if (!fielddata::ReadGenerationMaps(inputs[i]->GetFieldData(), mi, error))
       {
         vtkErrorMacro("Training input " << i << ": " << error);
         return 1;
@@ -190,7 +190,7 @@ int vtkProxyColorModel::RequestData(
   output->ShallowCopy(inputs[0]);
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(inputs[0]->GetFieldData());
-  modeldata::WriteModel(fd, model, base.Edges, nInputs, this->TrainingAttenuation,
+  fielddata::WriteModel(fd, model, base.Edges, nInputs, this->TrainingAttenuation,
     this->Propagation, report.TotalSeconds, report.ClusterSizes);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);

@@ -8,7 +8,7 @@
  * are the inputs of the model and their `Reference` RGB the colours. The model (k-means with
  * k-means++ seeding and a fixed RandomSeed; per-cluster centroid colour and 3xL Jacobian by
  * ridge-regularised least squares) is stored as field data of the output, which is otherwise
- * the first input's proxies; see ProxyModelFieldData.h and Documentation/colour-model.md.
+ * the first input's proxies; see Contract/ProxyFieldData.h and Documentation/colour-model.md.
  *
  * TrainingAttenuation: GENERATED pairs each training colour with its own image's attenuation;
  * PROPAGATED pairs it with the first input's attenuation propagated to that image's opacity

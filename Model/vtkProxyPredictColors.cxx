@@ -3,7 +3,7 @@
 
 #include "AttenuationPropagation.h"
 #include "ColorModel.h"
-#include "ProxyModelFieldData.h"
+#include "ProxyFieldData.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -77,13 +77,13 @@ int vtkProxyPredictColors::RequestData(
   std::string error;
   ColorModel model;
   std::vector<double> modelEdges;
-  if (!modeldata::ReadModel(input->GetFieldData(), model, modelEdges, error))
+  if (!fielddata::ReadModel(input->GetFieldData(), model, modelEdges, error))
   {
     vtkErrorMacro("Predict Colors: " << error << ".");
     return 1;
   }
-  modeldata::GenerationMaps maps;
-  if (!modeldata::ReadGenerationMaps(input->GetFieldData(), maps, error))
+  fielddata::GenerationMaps maps;
+  if (!fielddata::ReadGenerationMaps(input->GetFieldData(), maps, error))
   {
     vtkErrorMacro("Predict Colors: " << error << ".");
     return 1;
@@ -104,7 +104,7 @@ int vtkProxyPredictColors::RequestData(
       return 1;
     }
   }
-  const float* att = modeldata::Attenuation(input, L, error);
+  const float* att = fielddata::Attenuation(input, L, error);
   if (!att)
   {
     vtkErrorMacro("Predict Colors: " << error << ".");
@@ -136,8 +136,8 @@ int vtkProxyPredictColors::RequestData(
                                           "but are not in the new one; what they hold cannot be "
                                           "predicted from these proxies (they stay transparent).");
   }
-  auto* field = input->GetFieldData()->GetArray("ColorModelTrainingAttenuation");
-  auto* fieldProp = input->GetFieldData()->GetArray("ColorModelPropagation");
+  auto* field = input->GetFieldData()->GetArray(contract::fields::ColorModelTrainingAttenuation);
+  auto* fieldProp = input->GetFieldData()->GetArray(contract::fields::ColorModelPropagation);
   if (field && fieldProp && field->GetComponent(0, 0) == 1 &&
     static_cast<int>(fieldProp->GetComponent(0, 0)) != this->Propagation)
   {
@@ -148,7 +148,7 @@ int vtkProxyPredictColors::RequestData(
 
   const vtkIdType n = input->GetNumberOfPoints();
   vtkNew<vtkFloatArray> predicted;
-  predicted->SetName("Predicted");
+  predicted->SetName(contract::arrays::Predicted);
   predicted->SetNumberOfComponents(4);
   predicted->SetNumberOfTuples(n);
   // Rows in blocks of 8 over vtkSMPTools threads (small blocks balance the load when other
@@ -185,7 +185,7 @@ int vtkProxyPredictColors::RequestData(
     visible > 0 ? static_cast<double>(stats.DistanceEvaluations) / visible : 0.0;
 
   output->ShallowCopy(input);
-  output->GetPointData()->RemoveArray("Predicted");
+  output->GetPointData()->RemoveArray(contract::arrays::Predicted);
   output->GetPointData()->AddArray(predicted);
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(input->GetFieldData());
@@ -197,22 +197,22 @@ int vtkProxyPredictColors::RequestData(
     fd->RemoveArray(name);
     fd->AddArray(a);
   };
-  addDouble("PredictionClampedFraction", this->ClampedFraction);
-  addDouble("PredictionSeconds", this->PredictionSeconds);
-  addDouble("PredictionEvaluationsPerPixel", this->EvaluationsPerPixel);
+  addDouble(contract::fields::PredictionClampedFraction, this->ClampedFraction);
+  addDouble(contract::fields::PredictionSeconds, this->PredictionSeconds);
+  addDouble(contract::fields::PredictionEvaluationsPerPixel, this->EvaluationsPerPixel);
   vtkNew<vtkIntArray> unknown;
-  unknown->SetName("PredictionUnknownIntervals");
+  unknown->SetName(contract::fields::PredictionUnknownIntervals);
   for (int k : prop.UnknownIntervals())
   {
     unknown->InsertNextValue(k);
   }
-  fd->RemoveArray("PredictionUnknownIntervals");
+  fd->RemoveArray(contract::fields::PredictionUnknownIntervals);
   fd->AddArray(unknown);
   vtkNew<vtkFloatArray> newTable;
-  newTable->SetName("PredictionOpacityTable");
+  newTable->SetName(contract::fields::PredictionOpacityTable);
   newTable->SetNumberOfValues(static_cast<vtkIdType>(table.size()));
   std::copy(table.begin(), table.end(), newTable->GetPointer(0));
-  fd->RemoveArray("PredictionOpacityTable");
+  fd->RemoveArray(contract::fields::PredictionOpacityTable);
   fd->AddArray(newTable);
   output->SetFieldData(fd);
   return 1;

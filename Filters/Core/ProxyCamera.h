@@ -27,18 +27,15 @@
 #ifndef ProxyCamera_h
 #define ProxyCamera_h
 
+#include "ProxyContract.h" // CameraModelType
+
 #include <glm/glm.hpp>
 #include <string>
 
 namespace proxyimages
 {
 
-enum class CameraModelType : int
-{
-  Perspective = 0,
-  Orthographic = 1,
-  VolumeDistortion = 2
-};
+// proxyimages::CameraModelType: the one camera-model enum is the contract's (ProxyContract.h).
 
 /// Name of a camera model as used in field data and the server-manager XML.
 const char* CameraModelName(CameraModelType model);

@@ -32,6 +32,12 @@ foreach (src IN LISTS test_sources)
     target_link_libraries(${name} PRIVATE ProxyImages::Model ProxyImages::IO VTK::IOCore
       PkgConfig::OIIO)
   endif ()
+  # TestContract*: the proxy data contract (names, camera enum, field-data reader and writer).
+  if (name MATCHES "^TestContract" AND TARGET ProxyImages::Contract)
+    target_link_libraries(${name} PRIVATE ProxyImages::Contract ProxyImagesColorModelCore)
+    target_compile_definitions(${name} PRIVATE
+      PROXYIMAGES_CONTRACT_DIR="${PROJECT_SOURCE_DIR}/Contract")
+  endif ()
   add_test(NAME cxx.${name} COMMAND ${name})
   set_tests_properties(cxx.${name} PROPERTIES
     ENVIRONMENT "PROXYIMAGES_DATA=${PROXYIMAGES_DATA_DIR};PROXYIMAGES_TEST_OUTPUT=${PROXYIMAGES_TEST_OUTPUT}"

@@ -11,9 +11,9 @@
 #define vtkProxyThreading_h
 
 #include "vtkObject.h"
-#include "vtkProxyImagesFiltersModule.h" // for export macro
+#include "vtkProxyImagesContractModule.h" // for export macro
 
-class VTKPROXYIMAGESFILTERS_EXPORT vtkProxyThreading : public vtkObject
+class VTKPROXYIMAGESCONTRACT_EXPORT vtkProxyThreading : public vtkObject
 {
 public:
   static vtkProxyThreading* New();
