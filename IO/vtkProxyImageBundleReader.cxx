@@ -113,307 +113,409 @@ int vtkProxyImageBundleReader::CanReadFile(const char* fname)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// What the headers say about the whole bundle (checked before any pixel is read).
+struct BundleLayout
+{
+  int Version = 0;
+  Imath::Box2i DataWindow;
+  long long W = 0, H = 0;
+  std::vector<PartInfo> Parts;
+  std::set<std::string> Names;
+  std::string Active;
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+};
+
+/// Opens the memory buffer or the file; `source` names it for messages.
+bool OpenStream(const char* fileName, const void* buffer, vtkIdType length,
+  std::unique_ptr<Imf::IStream>& stream, std::string& source, std::string& error)
+{
+  if (buffer)
+  {
+    source = "the memory buffer";
+    stream.reset(new bundle::MemoryIStream(
+      static_cast<const char*>(buffer), static_cast<std::size_t>(length)));
+    return true;
+  }
+  if (!fileName || !*fileName)
+  {
+    error = "no FileName set";
+    return false;
+  }
+  source = fileName;
+  if (!vtksys::SystemTools::FileExists(fileName, true))
+  {
+    error = "the file " + source + " does not exist";
+    return false;
+  }
+  try
+  {
+    stream.reset(new Imf::StdIFStream(fileName));
+  }
+  catch (const std::exception& e)
+  {
+    error = "cannot open " + source + ": " + e.what();
+    return false;
+  }
+  return true;
+}
+
+/// The part count, the format version and the pxi.arrays list of the first part.
+bool ReadVersionAndArrays(Imf::MultiPartInputFile& file, const std::string& where, int& version,
+  std::vector<std::string>& arrays, std::string& error)
+{
+  const int nparts = file.parts();
+  if (nparts < 1 || nparts > bundle::MaxParts)
+  {
+    error = "the file has " + std::to_string(nparts) + " parts" + where;
+    return false;
+  }
+  const Imf::Header& h0 = file.header(0);
+  const auto* v = h0.findTypedAttribute<Imf::IntAttribute>("pxi.version");
+  if (!v)
+  {
+    error = "not a proxy image bundle: the OpenEXR file has no pxi.version attribute (an "
+            "ordinary picture?)" +
+      where;
+    return false;
+  }
+  version = v->value();
+  if (version > bundle::FormatVersion)
+  {
+    error = "the bundle has format version " + std::to_string(version) +
+      ", newer than this reader supports (" + std::to_string(bundle::FormatVersion) +
+      "); update ProxyImages" + where;
+    return false;
+  }
+  if (version < 1)
+  {
+    error = "the bundle has an invalid format version " + std::to_string(version) + where;
+    return false;
+  }
+  const auto* list = h0.findTypedAttribute<Imf::StringVectorAttribute>("pxi.arrays");
+  if (!list || list->value().empty())
+  {
+    error = "the bundle's first part has no pxi.arrays list" + where;
+    return false;
+  }
+  if (static_cast<int>(list->value().size()) > bundle::MaxParts)
+  {
+    error = "the bundle lists too many arrays" + where;
+    return false;
+  }
+  arrays = list->value();
+  return true;
+}
+
+/// The channels of a part: full resolution, half or float, exactly the component channels.
+bool CheckChannels(const Imf::Header& h, const std::string& name, int components,
+  PartInfo& info, const std::string& where, std::string& error)
+{
+  const std::string partName = h.hasName() ? h.name() : std::string();
+  info.Channels = bundle::ChannelNames(partName, name, components);
+  std::vector<std::string> present;
+  for (auto c = h.channels().begin(); c != h.channels().end(); ++c)
+  {
+    present.push_back(c.name());
+    if (c.channel().xSampling != 1 || c.channel().ySampling != 1)
+    {
+      error = "channel sizes disagree: channel " + std::string(c.name()) + " is subsampled (" +
+        std::to_string(c.channel().xSampling) + " x " + std::to_string(c.channel().ySampling) +
+        ")" + where;
+      return false;
+    }
+    if (c.channel().type != Imf::HALF && c.channel().type != Imf::FLOAT)
+    {
+      error = "channel " + std::string(c.name()) + " is not half or float" + where;
+      return false;
+    }
+  }
+  bool match = present.size() == info.Channels.size();
+  for (const std::string& ch : info.Channels)
+  {
+    match = match && h.channels().findChannel(ch) != nullptr;
+  }
+  if (!match)
+  {
+    error = "the part of array '" + name + "' has channels {" + Join(present) + "}, but its " +
+      std::to_string(components) + " components need {" + Join(info.Channels) + "}" + where;
+    return false;
+  }
+  return true;
+}
+
+/// Finds and checks the part of one listed array; its component count in `components`.
+bool CheckPart(Imf::MultiPartInputFile& file, const std::string& name,
+  const std::vector<std::string>& arrays, const BundleLayout& layout, PartInfo& info,
+  int& components, const std::string& where, std::string& error)
+{
+  info.Array = name;
+  for (int p = 0; p < file.parts(); ++p)
+  {
+    const auto* a = file.header(p).findTypedAttribute<Imf::StringAttribute>("pxi.array");
+    if (a && a->value() == name)
+    {
+      info.Part = p;
+      break;
+    }
+  }
+  if (info.Part < 0)
+  {
+    error = "the part of array '" + name + "' is missing: the header lists " +
+      std::to_string(arrays.size()) + " arrays (" + Join(arrays) + ") but the file has " +
+      std::to_string(file.parts()) + " part(s)" + where;
+    return false;
+  }
+  const Imf::Header& h = file.header(info.Part);
+  if (!h.hasType() || h.type() != Imf::SCANLINEIMAGE)
+  {
+    error = "the part of array '" + name + "' is not a flat scanline image" + where;
+    return false;
+  }
+  const auto* pv = h.findTypedAttribute<Imf::IntAttribute>("pxi.version");
+  if (!pv || pv->value() != layout.Version)
+  {
+    error = "the part of array '" + name + "' has no or another pxi.version" + where;
+    return false;
+  }
+  const auto* comps = h.findTypedAttribute<Imf::IntAttribute>("pxi.components");
+  if (!comps || comps->value() < 1 || comps->value() > bundle::MaxComponents)
+  {
+    error = "the part of array '" + name + "' has no valid pxi.components" + where;
+    return false;
+  }
+  components = comps->value();
+  const auto* scale = h.findTypedAttribute<Imf::DoubleAttribute>("pxi.scale");
+  if (!scale || !std::isfinite(scale->value()) || !(scale->value() > 0))
+  {
+    error = "the part of array '" + name + "' has no valid pxi.scale" + where;
+    return false;
+  }
+  info.Scale = scale->value();
+  if (h.dataWindow() != layout.DataWindow)
+  {
+    const Imath::Box2i& o = h.dataWindow();
+    error = "channel sizes disagree: the part of array '" + name + "' is " +
+      std::to_string(static_cast<long long>(o.max.x) - o.min.x + 1) + " x " +
+      std::to_string(static_cast<long long>(o.max.y) - o.min.y + 1) + " pixels, the first part " +
+      std::to_string(layout.W) + " x " + std::to_string(layout.H) + where;
+    return false;
+  }
+  if (!CheckChannels(h, name, components, info, where, error))
+  {
+    return false;
+  }
+  if (!file.partComplete(info.Part))
+  {
+    error = "the part of array '" + name + "' is incomplete: the file is truncated or "
+            "damaged" + where;
+    return false;
+  }
+  return true;
+}
+
+/// The active scalars, origin and spacing of the first part.
+bool ReadGeometry(const Imf::Header& h0, BundleLayout& layout, const std::string& where,
+  std::string& error)
+{
+  const auto* active = h0.findTypedAttribute<Imf::StringAttribute>("pxi.activeScalars");
+  if (active && !active->value().empty() && !layout.Names.count(active->value()))
+  {
+    error = "the active scalars '" + active->value() + "' are not among the arrays" + where;
+    return false;
+  }
+  layout.Active = active ? active->value() : std::string();
+  if (const auto* o = h0.findTypedAttribute<Imf::V3dAttribute>("pxi.origin"))
+  {
+    layout.Origin[0] = o->value().x;
+    layout.Origin[1] = o->value().y;
+    layout.Origin[2] = o->value().z;
+  }
+  if (const auto* s = h0.findTypedAttribute<Imf::V3dAttribute>("pxi.spacing"))
+  {
+    layout.Spacing[0] = s->value().x;
+    layout.Spacing[1] = s->value().y;
+    layout.Spacing[2] = s->value().z;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!std::isfinite(layout.Origin[a]) || !std::isfinite(layout.Spacing[a]))
+    {
+      error = "pxi.origin or pxi.spacing is not finite" + where;
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Every header check: version, data window, one well-formed part per listed array, geometry.
+bool ReadLayout(Imf::MultiPartInputFile& file, vtkIdType maxValues, BundleLayout& layout,
+  const std::string& where, std::string& error)
+{
+  std::vector<std::string> arrays;
+  if (!ReadVersionAndArrays(file, where, layout.Version, arrays, error))
+  {
+    return false;
+  }
+  const Imf::Header& h0 = file.header(0);
+  layout.DataWindow = h0.dataWindow();
+  const Imath::Box2i& dw = layout.DataWindow;
+  layout.W = static_cast<long long>(dw.max.x) - dw.min.x + 1;
+  layout.H = static_cast<long long>(dw.max.y) - dw.min.y + 1;
+  if (layout.W < 1 || layout.H < 1 || layout.W > bundle::MaxImageSize ||
+    layout.H > bundle::MaxImageSize)
+  {
+    error = "the data window is " + std::to_string(layout.W) + " x " + std::to_string(layout.H) +
+      " pixels; a bundle has 1 to " + std::to_string(bundle::MaxImageSize) + where;
+    return false;
+  }
+  long long totalValues = 0;
+  for (const std::string& name : arrays)
+  {
+    if (!layout.Names.insert(name).second)
+    {
+      error = "the array '" + name + "' is listed twice" + where;
+      return false;
+    }
+    PartInfo info;
+    int components = 0;
+    if (!CheckPart(file, name, arrays, layout, info, components, where, error))
+    {
+      return false;
+    }
+    totalValues += layout.W * layout.H * components;
+    if (totalValues > maxValues)
+    {
+      error = "the bundle holds more than MaximumNumberOfValues (" + std::to_string(maxValues) +
+        ") values" + where;
+      return false;
+    }
+    layout.Parts.push_back(info);
+  }
+  return ReadGeometry(h0, layout, where, error);
+}
+
+/// Decodes one part into float planes (top row first, as stored).
+void DecodePart(Imf::MultiPartInputFile& file, const PartInfo& info, const BundleLayout& layout,
+  std::vector<std::vector<float>>& planes)
+{
+  const Imath::Box2i& dw = layout.DataWindow;
+  const std::size_t npix = static_cast<std::size_t>(layout.W * layout.H);
+  const int nc = static_cast<int>(info.Channels.size());
+  planes.assign(static_cast<std::size_t>(nc), std::vector<float>());
+  Imf::InputPart in(file, info.Part);
+  Imf::FrameBuffer fb;
+  for (int c = 0; c < nc; ++c)
+  {
+    planes[c].assign(npix, std::numeric_limits<float>::quiet_NaN());
+    // Slice addresses are relative to the data window's origin.
+    char* base = reinterpret_cast<char*>(planes[c].data()) -
+      (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * layout.W) *
+        static_cast<std::ptrdiff_t>(sizeof(float));
+    fb.insert(info.Channels[c],
+      Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(layout.W)));
+  }
+  in.setFrameBuffer(fb);
+  in.readPixels(dw.min.y, dw.max.y);
+}
+
+/// The point array of one part: finite values, bottom row first, unscaled; null with `error`.
+vtkSmartPointer<vtkFloatArray> AssembleArray(const PartInfo& info, const BundleLayout& layout,
+  const std::vector<std::vector<float>>& planes, const std::string& where, std::string& error)
+{
+  const long long W = layout.W, H = layout.H;
+  const int nc = static_cast<int>(info.Channels.size());
+  auto arr = vtkSmartPointer<vtkFloatArray>::New();
+  arr->SetName(info.Array.c_str());
+  arr->SetNumberOfComponents(nc);
+  arr->SetNumberOfTuples(static_cast<vtkIdType>(W * H));
+  float* dst = arr->GetPointer(0);
+  const double inv = 1.0 / info.Scale;
+  for (long long j = 0; j < H; ++j)
+  {
+    const std::size_t row = static_cast<std::size_t>(H - 1 - j) * static_cast<std::size_t>(W);
+    for (long long i = 0; i < W; ++i)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const float v = planes[c][row + static_cast<std::size_t>(i)];
+        if (!std::isfinite(v))
+        {
+          error = "array '" + info.Array + "' has a non-finite value (" + std::to_string(v) +
+            ") at pixel (" + std::to_string(i) + ", " + std::to_string(j) + "), channel " +
+            info.Channels[c] + "; the bundle is damaged" + where;
+          return nullptr;
+        }
+        dst[(static_cast<std::size_t>(j) * W + i) * nc + c] =
+          info.Scale == 1.0 ? v : static_cast<float>(v * inv);
+      }
+    }
+  }
+  return arr;
+}
+}
+
+//------------------------------------------------------------------------------
 bool vtkProxyImageBundleReader::Read(bool headerOnly, vtkImageData* out, std::string& error)
 {
   bundle::RegisterAttributeTypes();
   std::unique_ptr<Imf::IStream> stream;
   std::string source;
-  if (this->MemoryBuffer)
+  if (!OpenStream(this->FileName, this->MemoryBuffer, this->MemoryBufferLength, stream, source,
+        error))
   {
-    source = "the memory buffer";
-    stream.reset(new bundle::MemoryIStream(static_cast<const char*>(this->MemoryBuffer),
-      static_cast<std::size_t>(this->MemoryBufferLength)));
-  }
-  else
-  {
-    if (!this->FileName || !*this->FileName)
-    {
-      error = "no FileName set";
-      return false;
-    }
-    source = this->FileName;
-    if (!vtksys::SystemTools::FileExists(this->FileName, true))
-    {
-      error = "the file " + source + " does not exist";
-      return false;
-    }
-    try
-    {
-      stream.reset(new Imf::StdIFStream(this->FileName));
-    }
-    catch (const std::exception& e)
-    {
-      error = "cannot open " + source + ": " + e.what();
-      return false;
-    }
+    return false;
   }
   const std::string where = " (" + source + ")";
-
   try
   {
     Imf::MultiPartInputFile file(*stream, Imf::globalThreadCount(), false);
-    const int nparts = file.parts();
-    if (nparts < 1 || nparts > bundle::MaxParts)
+    BundleLayout layout;
+    if (!ReadLayout(file, this->MaximumNumberOfValues, layout, where, error))
     {
-      error = "the file has " + std::to_string(nparts) + " parts" + where;
       return false;
-    }
-    const Imf::Header& h0 = file.header(0);
-    const auto* version = h0.findTypedAttribute<Imf::IntAttribute>("pxi.version");
-    if (!version)
-    {
-      error = "not a proxy image bundle: the OpenEXR file has no pxi.version attribute (an "
-              "ordinary picture?)" +
-        where;
-      return false;
-    }
-    if (version->value() > bundle::FormatVersion)
-    {
-      error = "the bundle has format version " + std::to_string(version->value()) +
-        ", newer than this reader supports (" + std::to_string(bundle::FormatVersion) +
-        "); update ProxyImages" + where;
-      return false;
-    }
-    if (version->value() < 1)
-    {
-      error = "the bundle has an invalid format version " + std::to_string(version->value()) + where;
-      return false;
-    }
-    const auto* arrays = h0.findTypedAttribute<Imf::StringVectorAttribute>("pxi.arrays");
-    if (!arrays || arrays->value().empty())
-    {
-      error = "the bundle's first part has no pxi.arrays list" + where;
-      return false;
-    }
-    if (static_cast<int>(arrays->value().size()) > bundle::MaxParts)
-    {
-      error = "the bundle lists too many arrays" + where;
-      return false;
-    }
-
-    // ---- Every listed array must have exactly one well-formed part ------------------------
-    const Imath::Box2i dw = h0.dataWindow();
-    const long long W = static_cast<long long>(dw.max.x) - dw.min.x + 1;
-    const long long H = static_cast<long long>(dw.max.y) - dw.min.y + 1;
-    if (W < 1 || H < 1 || W > bundle::MaxImageSize || H > bundle::MaxImageSize)
-    {
-      error = "the data window is " + std::to_string(W) + " x " + std::to_string(H) +
-        " pixels; a bundle has 1 to " + std::to_string(bundle::MaxImageSize) + where;
-      return false;
-    }
-    std::vector<PartInfo> infos;
-    std::set<std::string> seen;
-    long long totalValues = 0;
-    for (const std::string& name : arrays->value())
-    {
-      if (!seen.insert(name).second)
-      {
-        error = "the array '" + name + "' is listed twice" + where;
-        return false;
-      }
-      PartInfo info;
-      info.Array = name;
-      for (int p = 0; p < nparts; ++p)
-      {
-        const auto* a = file.header(p).findTypedAttribute<Imf::StringAttribute>("pxi.array");
-        if (a && a->value() == name)
-        {
-          info.Part = p;
-          break;
-        }
-      }
-      if (info.Part < 0)
-      {
-        error = "the part of array '" + name + "' is missing: the header lists " +
-          std::to_string(arrays->value().size()) + " arrays (" + Join(arrays->value()) +
-          ") but the file has " + std::to_string(nparts) + " part(s)" + where;
-        return false;
-      }
-      const Imf::Header& h = file.header(info.Part);
-      const std::string partName = h.hasName() ? h.name() : std::string();
-      if (!h.hasType() || h.type() != Imf::SCANLINEIMAGE)
-      {
-        error = "the part of array '" + name + "' is not a flat scanline image" + where;
-        return false;
-      }
-      const auto* pv = h.findTypedAttribute<Imf::IntAttribute>("pxi.version");
-      if (!pv || pv->value() != version->value())
-      {
-        error = "the part of array '" + name + "' has no or another pxi.version" + where;
-        return false;
-      }
-      const auto* comps = h.findTypedAttribute<Imf::IntAttribute>("pxi.components");
-      if (!comps || comps->value() < 1 || comps->value() > bundle::MaxComponents)
-      {
-        error = "the part of array '" + name + "' has no valid pxi.components" + where;
-        return false;
-      }
-      const auto* scale = h.findTypedAttribute<Imf::DoubleAttribute>("pxi.scale");
-      if (!scale || !std::isfinite(scale->value()) || !(scale->value() > 0))
-      {
-        error = "the part of array '" + name + "' has no valid pxi.scale" + where;
-        return false;
-      }
-      info.Scale = scale->value();
-      if (h.dataWindow() != dw)
-      {
-        const Imath::Box2i& o = h.dataWindow();
-        error = "channel sizes disagree: the part of array '" + name + "' is " +
-          std::to_string(static_cast<long long>(o.max.x) - o.min.x + 1) + " x " +
-          std::to_string(static_cast<long long>(o.max.y) - o.min.y + 1) + " pixels, the first part " +
-          std::to_string(W) + " x " + std::to_string(H) + where;
-        return false;
-      }
-      info.Channels = bundle::ChannelNames(partName, name, comps->value());
-      std::vector<std::string> present;
-      for (auto c = h.channels().begin(); c != h.channels().end(); ++c)
-      {
-        present.push_back(c.name());
-        if (c.channel().xSampling != 1 || c.channel().ySampling != 1)
-        {
-          error = "channel sizes disagree: channel " + std::string(c.name()) +
-            " is subsampled (" + std::to_string(c.channel().xSampling) + " x " +
-            std::to_string(c.channel().ySampling) + ")" + where;
-          return false;
-        }
-        if (c.channel().type != Imf::HALF && c.channel().type != Imf::FLOAT)
-        {
-          error = "channel " + std::string(c.name()) + " is not half or float" + where;
-          return false;
-        }
-      }
-      bool match = present.size() == info.Channels.size();
-      for (const std::string& ch : info.Channels)
-      {
-        match = match && h.channels().findChannel(ch) != nullptr;
-      }
-      if (!match)
-      {
-        error = "the part of array '" + name + "' has channels {" + Join(present) +
-          "}, but its " + std::to_string(comps->value()) + " components need {" +
-          Join(info.Channels) + "}" + where;
-        return false;
-      }
-      if (!file.partComplete(info.Part))
-      {
-        error = "the part of array '" + name + "' is incomplete: the file is truncated or "
-                "damaged" + where;
-        return false;
-      }
-      totalValues += W * H * comps->value();
-      if (totalValues > this->MaximumNumberOfValues)
-      {
-        error = "the bundle holds more than MaximumNumberOfValues (" +
-          std::to_string(this->MaximumNumberOfValues) + ") values" + where;
-        return false;
-      }
-      infos.push_back(info);
-    }
-    const auto* active = h0.findTypedAttribute<Imf::StringAttribute>("pxi.activeScalars");
-    if (active && !active->value().empty() && !seen.count(active->value()))
-    {
-      error = "the active scalars '" + active->value() + "' are not among the arrays" + where;
-      return false;
-    }
-    double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
-    if (const auto* o = h0.findTypedAttribute<Imf::V3dAttribute>("pxi.origin"))
-    {
-      origin[0] = o->value().x;
-      origin[1] = o->value().y;
-      origin[2] = o->value().z;
-    }
-    if (const auto* s = h0.findTypedAttribute<Imf::V3dAttribute>("pxi.spacing"))
-    {
-      spacing[0] = s->value().x;
-      spacing[1] = s->value().y;
-      spacing[2] = s->value().z;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      if (!std::isfinite(origin[a]) || !std::isfinite(spacing[a]))
-      {
-        error = "pxi.origin or pxi.spacing is not finite" + where;
-        return false;
-      }
     }
     vtkNew<vtkFieldData> fd;
-    if (!bundle::ReadFieldData(h0, fd, error))
+    if (!bundle::ReadFieldData(file.header(0), fd, error))
     {
       error += where;
       return false;
     }
-    out->SetDimensions(static_cast<int>(W), static_cast<int>(H), 1);
-    out->SetOrigin(origin);
-    out->SetSpacing(spacing);
+    out->SetDimensions(static_cast<int>(layout.W), static_cast<int>(layout.H), 1);
+    out->SetOrigin(layout.Origin);
+    out->SetSpacing(layout.Spacing);
     if (headerOnly)
     {
-      this->FormatVersion = version->value();
+      this->FormatVersion = layout.Version;
       return true;
     }
-
     // ---- Pixels: read every part into local buffers, check, then assemble -----------------
-    const std::size_t npix = static_cast<std::size_t>(W * H);
     std::vector<vtkSmartPointer<vtkFloatArray>> result;
-    for (std::size_t k = 0; k < infos.size(); ++k)
+    for (std::size_t k = 0; k < layout.Parts.size(); ++k)
     {
-      const PartInfo& info = infos[k];
-      const int nc = static_cast<int>(info.Channels.size());
-      std::vector<std::vector<float>> planes(static_cast<std::size_t>(nc));
-      Imf::InputPart in(file, info.Part);
-      Imf::FrameBuffer fb;
-      for (int c = 0; c < nc; ++c)
+      std::vector<std::vector<float>> planes;
+      DecodePart(file, layout.Parts[k], layout, planes);
+      auto arr = AssembleArray(layout.Parts[k], layout, planes, where, error);
+      if (!arr)
       {
-        planes[c].assign(npix, std::numeric_limits<float>::quiet_NaN());
-        // Slice addresses are relative to the data window's origin.
-        char* base = reinterpret_cast<char*>(planes[c].data()) -
-          (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * W) *
-            static_cast<std::ptrdiff_t>(sizeof(float));
-        fb.insert(info.Channels[c],
-          Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(W)));
-      }
-      in.setFrameBuffer(fb);
-      in.readPixels(dw.min.y, dw.max.y);
-
-      auto arr = vtkSmartPointer<vtkFloatArray>::New();
-      arr->SetName(info.Array.c_str());
-      arr->SetNumberOfComponents(nc);
-      arr->SetNumberOfTuples(static_cast<vtkIdType>(npix));
-      float* dst = arr->GetPointer(0);
-      const double inv = 1.0 / info.Scale;
-      for (long long j = 0; j < H; ++j)
-      {
-        const std::size_t row = static_cast<std::size_t>(H - 1 - j) * static_cast<std::size_t>(W);
-        for (long long i = 0; i < W; ++i)
-        {
-          for (int c = 0; c < nc; ++c)
-          {
-            const float v = planes[c][row + static_cast<std::size_t>(i)];
-            if (!std::isfinite(v))
-            {
-              error = "array '" + info.Array + "' has a non-finite value (" + std::to_string(v) +
-                ") at pixel (" + std::to_string(i) + ", " + std::to_string(j) + "), channel " +
-                info.Channels[c] + "; the bundle is damaged" + where;
-              return false;
-            }
-            dst[(static_cast<std::size_t>(j) * W + i) * nc + c] =
-              info.Scale == 1.0 ? v : static_cast<float>(v * inv);
-          }
-        }
+        return false;
       }
       result.push_back(arr);
-      this->UpdateProgress(static_cast<double>(k + 1) / infos.size());
+      this->UpdateProgress(static_cast<double>(k + 1) / layout.Parts.size());
     }
     vtkPointData* pd = out->GetPointData();
     for (auto& a : result)
     {
       pd->AddArray(a);
     }
-    if (active && !active->value().empty())
+    if (!layout.Active.empty())
     {
-      pd->SetActiveScalars(active->value().c_str());
+      pd->SetActiveScalars(layout.Active.c_str());
     }
     out->SetFieldData(fd);
-    this->FormatVersion = version->value();
+    this->FormatVersion = layout.Version;
     return true;
   }
   catch (const std::bad_alloc&)

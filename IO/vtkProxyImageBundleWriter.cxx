@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -191,6 +192,277 @@ int vtkProxyImageBundleWriter::FillInputPortInformation(int, vtkInformation* inf
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// The input's size and array count; a message (without "Nothing written") when unfit.
+bool CheckInput(vtkImageData* image, const std::string& target, std::string& error)
+{
+  std::ostringstream os;
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkPointData* pd = image->GetPointData();
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] != 1 || dims[0] > bundle::MaxImageSize ||
+    dims[1] > bundle::MaxImageSize)
+  {
+    os << "A proxy image data set is W x H x 1 with 1 <= W, H <= " << bundle::MaxImageSize
+       << "; the input is " << dims[0] << " x " << dims[1] << " x " << dims[2]
+       << ". Nothing written to " << target;
+  }
+  else if (pd->GetNumberOfArrays() == 0)
+  {
+    os << "The input has no point arrays: it is not a proxy image data set. Nothing "
+          "written to "
+       << target;
+  }
+  else if (pd->GetNumberOfArrays() > bundle::MaxParts)
+  {
+    os << "The input has " << pd->GetNumberOfArrays() << " point arrays; a bundle holds at most "
+       << bundle::MaxParts << ". Nothing written.";
+  }
+  error = os.str();
+  return error.empty();
+}
+
+/// Checks one point array and fills its part: name, channels, scale, planar buffers (top row
+/// first: EXR scanline 0 is the top of the picture). False with a message.
+bool GatherPart(vtkAbstractArray* abstract, int index, int W, int H, bool half,
+  const std::string& target, std::set<std::string>& partNames, PartData& part, std::string& error)
+{
+  std::ostringstream os;
+  const vtkIdType npix = static_cast<vtkIdType>(W) * H;
+  vtkDataArray* arr = vtkDataArray::SafeDownCast(abstract);
+  const char* name = abstract ? abstract->GetName() : nullptr;
+  if (!arr || !name || !*name)
+  {
+    os << "Point array " << index << (name ? std::string(" '") + name + "'" : std::string())
+       << " is not a named numeric array; nothing written to " << target;
+    error = os.str();
+    return false;
+  }
+  const int nc = arr->GetNumberOfComponents();
+  if (nc < 1 || nc > bundle::MaxComponents || arr->GetNumberOfTuples() != npix)
+  {
+    os << "Point array '" << name << "' has " << arr->GetNumberOfTuples() << " tuples of " << nc
+       << " components; expected " << npix << " tuples of 1 to " << bundle::MaxComponents
+       << ". Nothing written.";
+    error = os.str();
+    return false;
+  }
+  part.Array = name;
+  const std::string partName = bundle::PartName(name);
+  if (!partNames.insert(partName).second)
+  {
+    os << "Two point arrays map to the same part name '" << partName << "'. Nothing written.";
+    error = os.str();
+    return false;
+  }
+  part.Channels = bundle::ChannelNames(partName, name, nc);
+  double maxAbs = 0.0;
+  for (vtkIdType p = 0; p < npix; ++p)
+  {
+    for (int c = 0; c < nc; ++c)
+    {
+      const double v = arr->GetComponent(p, c);
+      if (!std::isfinite(v))
+      {
+        os << "Point array '" << name << "' has a non-finite value (" << v << ") at pixel ("
+           << p % W << ", " << p / W << "), component " << c
+           << "; a proxy bundle holds finite values only. Nothing written to " << target;
+        error = os.str();
+        return false;
+      }
+      maxAbs = std::max(maxAbs, std::fabs(v));
+    }
+  }
+  if (std::fabs(maxAbs) > 3.4e38)
+  {
+    os << "Point array '" << name << "' has values beyond float range. Nothing written.";
+    error = os.str();
+    return false;
+  }
+  part.Scale = half ? bundle::HalfScale(maxAbs) : 1.0;
+  for (int c = 0; c < nc; ++c)
+  {
+    if (half)
+    {
+      part.Half.emplace_back(static_cast<std::size_t>(npix));
+    }
+    else
+    {
+      part.Float.emplace_back(static_cast<std::size_t>(npix));
+    }
+  }
+  for (int j = 0; j < H; ++j)
+  {
+    const vtkIdType src = static_cast<vtkIdType>(j) * W;
+    const std::size_t dst = static_cast<std::size_t>(H - 1 - j) * W;
+    for (int i = 0; i < W; ++i)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double v = arr->GetComponent(src + i, c);
+        if (half)
+        {
+          part.Half[c][dst + i] = Imath::half(static_cast<float>(v * part.Scale));
+        }
+        else
+        {
+          part.Float[c][dst + i] = static_cast<float>(v);
+        }
+      }
+    }
+  }
+  return true;
+}
+
+/// The first part's description of the data set: arrays, active scalars, geometry, format and
+/// field data (`warnings` gets the field-data arrays not stored or stored with another type).
+void DescribeDataSet(vtkImageData* image, const std::vector<PartData>& parts, bool half,
+  int compression, Imf::Header& h0, std::vector<std::string>& warnings)
+{
+  Imf::StringVector arrays;
+  for (const PartData& p : parts)
+  {
+    arrays.push_back(p.Array);
+  }
+  h0.insert("pxi.arrays", Imf::StringVectorAttribute(arrays));
+  vtkDataArray* active = image->GetPointData()->GetScalars();
+  h0.insert("pxi.activeScalars",
+    Imf::StringAttribute(active && active->GetName() ? active->GetName() : ""));
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  int extent[6];
+  image->GetExtent(extent);
+  for (int a = 0; a < 3; ++a)
+  {
+    origin[a] += extent[2 * a] * spacing[a]; // the bundle's extent starts at 0
+  }
+  h0.insert("pxi.origin", Imf::V3dAttribute(Imath::V3d(origin[0], origin[1], origin[2])));
+  h0.insert("pxi.spacing", Imf::V3dAttribute(Imath::V3d(spacing[0], spacing[1], spacing[2])));
+  h0.insert("pxi.precision", Imf::StringAttribute(half ? "Half" : "Float"));
+  h0.insert("pxi.compression", Imf::StringAttribute(CompressionName(compression)));
+  Imf::StringVector fields;
+  vtkFieldData* fd = image->GetFieldData();
+  for (int f = 0; fd && f < fd->GetNumberOfArrays(); ++f)
+  {
+    std::string warning, error;
+    vtkAbstractArray* fa = fd->GetAbstractArray(f);
+    if (!bundle::WriteFieldArray(fa, h0, warning, error))
+    {
+      warnings.push_back("Field data not stored: " + error);
+      continue;
+    }
+    if (!warning.empty())
+    {
+      warnings.push_back(warning);
+    }
+    fields.push_back(fa->GetName());
+  }
+  h0.insert("pxi.fields", Imf::StringVectorAttribute(fields));
+}
+
+/// One header per part; the first also describes the data set.
+std::vector<Imf::Header> MakeHeaders(vtkImageData* image, const std::vector<PartData>& parts,
+  bool half, int compression, std::vector<std::string>& warnings)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  std::vector<Imf::Header> headers;
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    Imf::Header h(dims[0], dims[1]);
+    h.setName(bundle::PartName(parts[p].Array));
+    h.setType(Imf::SCANLINEIMAGE);
+    h.compression() = ToExr(compression);
+    for (const std::string& ch : parts[p].Channels)
+    {
+      h.channels().insert(ch, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
+    }
+    h.insert("pxi.version", Imf::IntAttribute(bundle::FormatVersion));
+    h.insert("pxi.array", Imf::StringAttribute(parts[p].Array));
+    h.insert("pxi.components", Imf::IntAttribute(static_cast<int>(parts[p].Channels.size())));
+    h.insert("pxi.scale", Imf::DoubleAttribute(parts[p].Scale));
+    headers.push_back(h);
+  }
+  DescribeDataSet(image, parts, half, compression, headers[0], warnings);
+  return headers;
+}
+
+/// Writes the parts to `path`; the first failure, or an empty string. `progress(p)` after part p.
+std::string WriteParts(const std::string& path, std::vector<Imf::Header>& headers,
+  std::vector<PartData>& parts, bool half, int W, int H,
+  const std::function<void(std::size_t)>& progress)
+{
+  std::string failure;
+  CheckedOStream os(path);
+  if (!os.Ok())
+  {
+    return os.Error();
+  }
+  try
+  {
+    Imf::MultiPartOutputFile file(os, headers.data(), static_cast<int>(headers.size()));
+    for (std::size_t p = 0; p < parts.size(); ++p)
+    {
+      Imf::OutputPart out(file, static_cast<int>(p));
+      Imf::FrameBuffer fb;
+      for (std::size_t c = 0; c < parts[p].Channels.size(); ++c)
+      {
+        char* base = half ? reinterpret_cast<char*>(parts[p].Half[c].data())
+                          : reinterpret_cast<char*>(parts[p].Float[c].data());
+        const std::size_t bytes = half ? sizeof(Imath::half) : sizeof(float);
+        fb.insert(parts[p].Channels[c],
+          Imf::Slice(half ? Imf::HALF : Imf::FLOAT, base, bytes, bytes * W));
+      }
+      out.setFrameBuffer(fb);
+      out.writePixels(H);
+      if (!os.Ok())
+      {
+        break; // the rest would be dropped anyway
+      }
+      progress(p);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    failure = e.what();
+  }
+  if (!os.Close())
+  {
+    failure = os.Error(); // the stream's own error is the first cause
+  }
+  return failure;
+}
+
+/// The file must reopen with every part complete (chunk tables are written last).
+std::string CheckWritten(const std::string& path, std::size_t nparts)
+{
+  std::string failure;
+  try
+  {
+    Imf::MultiPartInputFile check(path.c_str(), 0, false);
+    if (check.parts() != static_cast<int>(nparts))
+    {
+      failure = "the written file does not reopen with all its parts";
+    }
+    for (int p = 0; failure.empty() && p < check.parts(); ++p)
+    {
+      if (!check.partComplete(p))
+      {
+        failure = "part " + std::to_string(p) + " of the written file is incomplete";
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    failure = std::string("the written file does not reopen: ") + e.what();
+  }
+  return failure;
+}
+}
+
+//------------------------------------------------------------------------------
 void vtkProxyImageBundleWriter::WriteData()
 {
   this->SetErrorCode(vtkErrorCode::NoError);
@@ -208,35 +480,17 @@ void vtkProxyImageBundleWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
+  std::string error;
+  if (!CheckInput(image, target, error))
+  {
+    vtkErrorMacro(<< error);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
   int dims[3];
   image->GetDimensions(dims);
-  if (dims[0] < 1 || dims[1] < 1 || dims[2] != 1 || dims[0] > bundle::MaxImageSize ||
-    dims[1] > bundle::MaxImageSize)
-  {
-    vtkErrorMacro("A proxy image data set is W x H x 1 with 1 <= W, H <= "
-      << bundle::MaxImageSize << "; the input is " << dims[0] << " x " << dims[1] << " x "
-      << dims[2] << ". Nothing written to " << target);
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
   const int W = dims[0], H = dims[1];
-  const vtkIdType npix = static_cast<vtkIdType>(W) * H;
   vtkPointData* pd = image->GetPointData();
-  if (pd->GetNumberOfArrays() == 0)
-  {
-    vtkErrorMacro("The input has no point arrays: it is not a proxy image data set. Nothing "
-                  "written to "
-      << target);
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  if (pd->GetNumberOfArrays() > bundle::MaxParts)
-  {
-    vtkErrorMacro("The input has " << pd->GetNumberOfArrays() << " point arrays; a bundle holds at most "
-                                   << bundle::MaxParts << ". Nothing written.");
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
   bundle::RegisterAttributeTypes();
   const bool half = this->Precision == PRECISION_HALF;
 
@@ -245,230 +499,32 @@ void vtkProxyImageBundleWriter::WriteData()
   std::set<std::string> partNames;
   for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
   {
-    vtkAbstractArray* abstract = pd->GetAbstractArray(a);
-    vtkDataArray* arr = vtkDataArray::SafeDownCast(abstract);
-    const char* name = abstract ? abstract->GetName() : nullptr;
-    if (!arr || !name || !*name)
-    {
-      vtkErrorMacro("Point array " << a << (name ? std::string(" '") + name + "'" : std::string())
-                                   << " is not a named numeric array; nothing written to "
-                                   << target);
-      this->SetErrorCode(vtkErrorCode::UnknownError);
-      return;
-    }
-    const int nc = arr->GetNumberOfComponents();
-    if (nc < 1 || nc > bundle::MaxComponents || arr->GetNumberOfTuples() != npix)
-    {
-      vtkErrorMacro("Point array '" << name << "' has " << arr->GetNumberOfTuples() << " tuples of "
-                                    << nc << " components; expected " << npix << " tuples of 1 to "
-                                    << bundle::MaxComponents << ". Nothing written.");
-      this->SetErrorCode(vtkErrorCode::UnknownError);
-      return;
-    }
     PartData part;
-    part.Array = name;
-    const std::string partName = bundle::PartName(name);
-    if (!partNames.insert(partName).second)
+    if (!GatherPart(pd->GetAbstractArray(a), a, W, H, half, target, partNames, part, error))
     {
-      vtkErrorMacro("Two point arrays map to the same part name '" << partName
-                                                                    << "'. Nothing written.");
+      vtkErrorMacro(<< error);
       this->SetErrorCode(vtkErrorCode::UnknownError);
       return;
-    }
-    part.Channels = bundle::ChannelNames(partName, name, nc);
-    double maxAbs = 0.0;
-    for (vtkIdType p = 0; p < npix; ++p)
-    {
-      for (int c = 0; c < nc; ++c)
-      {
-        const double v = arr->GetComponent(p, c);
-        if (!std::isfinite(v))
-        {
-          vtkErrorMacro("Point array '" << name << "' has a non-finite value (" << v
-                                        << ") at pixel (" << p % W << ", " << p / W
-                                        << "), component " << c
-                                        << "; a proxy bundle holds finite values only. Nothing "
-                                           "written to "
-                                        << target);
-          this->SetErrorCode(vtkErrorCode::UnknownError);
-          return;
-        }
-        maxAbs = std::max(maxAbs, std::fabs(v));
-      }
-    }
-    if (std::fabs(maxAbs) > 3.4e38)
-    {
-      vtkErrorMacro("Point array '" << name << "' has values beyond float range. Nothing written.");
-      this->SetErrorCode(vtkErrorCode::UnknownError);
-      return;
-    }
-    part.Scale = half ? bundle::HalfScale(maxAbs) : 1.0;
-    // Planar buffers, top row first (EXR scanline 0 is the top of the picture).
-    for (int c = 0; c < nc; ++c)
-    {
-      if (half)
-      {
-        part.Half.emplace_back(static_cast<std::size_t>(npix));
-      }
-      else
-      {
-        part.Float.emplace_back(static_cast<std::size_t>(npix));
-      }
-    }
-    for (int j = 0; j < H; ++j)
-    {
-      const vtkIdType src = static_cast<vtkIdType>(j) * W;
-      const std::size_t dst = static_cast<std::size_t>(H - 1 - j) * W;
-      for (int i = 0; i < W; ++i)
-      {
-        for (int c = 0; c < nc; ++c)
-        {
-          const double v = arr->GetComponent(src + i, c);
-          if (half)
-          {
-            part.Half[c][dst + i] = Imath::half(static_cast<float>(v * part.Scale));
-          }
-          else
-          {
-            part.Float[c][dst + i] = static_cast<float>(v);
-          }
-        }
-      }
     }
     parts.push_back(std::move(part));
   }
   this->UpdateProgress(0.2);
 
-  // ---- Headers ---------------------------------------------------------------------------
-  std::vector<Imf::Header> headers;
-  for (std::size_t p = 0; p < parts.size(); ++p)
+  std::vector<std::string> warnings;
+  std::vector<Imf::Header> headers = MakeHeaders(image, parts, half, this->Compression, warnings);
+  for (const std::string& w : warnings)
   {
-    Imf::Header h(W, H);
-    h.setName(bundle::PartName(parts[p].Array));
-    h.setType(Imf::SCANLINEIMAGE);
-    h.compression() = ToExr(this->Compression);
-    for (const std::string& ch : parts[p].Channels)
-    {
-      h.channels().insert(ch, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
-    }
-    h.insert("pxi.version", Imf::IntAttribute(bundle::FormatVersion));
-    h.insert("pxi.array", Imf::StringAttribute(parts[p].Array));
-    h.insert("pxi.components", Imf::IntAttribute(static_cast<int>(parts[p].Channels.size())));
-    h.insert("pxi.scale", Imf::DoubleAttribute(parts[p].Scale));
-    headers.push_back(h);
-  }
-  {
-    Imf::Header& h0 = headers[0];
-    Imf::StringVector arrays;
-    for (const PartData& p : parts)
-    {
-      arrays.push_back(p.Array);
-    }
-    h0.insert("pxi.arrays", Imf::StringVectorAttribute(arrays));
-    vtkDataArray* active = pd->GetScalars();
-    h0.insert("pxi.activeScalars",
-      Imf::StringAttribute(active && active->GetName() ? active->GetName() : ""));
-    double origin[3], spacing[3];
-    image->GetOrigin(origin);
-    image->GetSpacing(spacing);
-    int extent[6];
-    image->GetExtent(extent);
-    for (int a = 0; a < 3; ++a)
-    {
-      origin[a] += extent[2 * a] * spacing[a]; // the bundle's extent starts at 0
-    }
-    h0.insert("pxi.origin", Imf::V3dAttribute(Imath::V3d(origin[0], origin[1], origin[2])));
-    h0.insert("pxi.spacing", Imf::V3dAttribute(Imath::V3d(spacing[0], spacing[1], spacing[2])));
-    h0.insert("pxi.precision", Imf::StringAttribute(half ? "Half" : "Float"));
-    h0.insert("pxi.compression", Imf::StringAttribute(CompressionName(this->Compression)));
-    Imf::StringVector fields;
-    vtkFieldData* fd = image->GetFieldData();
-    for (int f = 0; fd && f < fd->GetNumberOfArrays(); ++f)
-    {
-      std::string warning, error;
-      vtkAbstractArray* fa = fd->GetAbstractArray(f);
-      if (!bundle::WriteFieldArray(fa, h0, warning, error))
-      {
-        vtkWarningMacro("Field data not stored: " << error);
-        continue;
-      }
-      if (!warning.empty())
-      {
-        vtkWarningMacro(<< warning);
-      }
-      fields.push_back(fa->GetName());
-    }
-    h0.insert("pxi.fields", Imf::StringVectorAttribute(fields));
+    vtkWarningMacro(<< w);
   }
 
   // ---- Write a temporary file next to the target, check it, then rename ------------------
   std::random_device rd;
   const std::string tmp = target + ".tmp" + std::to_string(rd() % 1000000000u);
-  std::string failure;
-  {
-    CheckedOStream os(tmp);
-    if (!os.Ok())
-    {
-      failure = os.Error();
-    }
-    else
-    {
-      try
-      {
-        Imf::MultiPartOutputFile file(os, headers.data(), static_cast<int>(headers.size()));
-        for (std::size_t p = 0; p < parts.size(); ++p)
-        {
-          Imf::OutputPart out(file, static_cast<int>(p));
-          Imf::FrameBuffer fb;
-          for (std::size_t c = 0; c < parts[p].Channels.size(); ++c)
-          {
-            char* base = half ? reinterpret_cast<char*>(parts[p].Half[c].data())
-                              : reinterpret_cast<char*>(parts[p].Float[c].data());
-            const std::size_t bytes = half ? sizeof(Imath::half) : sizeof(float);
-            fb.insert(parts[p].Channels[c],
-              Imf::Slice(half ? Imf::HALF : Imf::FLOAT, base, bytes, bytes * W));
-          }
-          out.setFrameBuffer(fb);
-          out.writePixels(H);
-          if (!os.Ok())
-          {
-            break; // the rest would be dropped anyway
-          }
-          this->UpdateProgress(0.2 + 0.7 * (p + 1) / parts.size());
-        }
-      }
-      catch (const std::exception& e)
-      {
-        failure = e.what();
-      }
-      if (!os.Close())
-      {
-        failure = os.Error(); // the stream's own error is the first cause
-      }
-    }
-  }
+  std::string failure = WriteParts(tmp, headers, parts, half, W, H,
+    [&](std::size_t p) { this->UpdateProgress(0.2 + 0.7 * (p + 1) / parts.size()); });
   if (failure.empty())
   {
-    // The file must reopen with every part complete (chunk tables are written last).
-    try
-    {
-      Imf::MultiPartInputFile check(tmp.c_str(), 0, false);
-      if (check.parts() != static_cast<int>(parts.size()))
-      {
-        failure = "the written file does not reopen with all its parts";
-      }
-      for (int p = 0; failure.empty() && p < check.parts(); ++p)
-      {
-        if (!check.partComplete(p))
-        {
-          failure = "part " + std::to_string(p) + " of the written file is incomplete";
-        }
-      }
-    }
-    catch (const std::exception& e)
-    {
-      failure = std::string("the written file does not reopen: ") + e.what();
-    }
+    failure = CheckWritten(tmp, parts.size());
   }
   if (failure.empty() && !ReplaceFile(tmp, target))
   {
