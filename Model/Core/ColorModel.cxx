@@ -1,6 +1,7 @@
 #include "ColorModel.h"
 
 #include "KMeans.h"
+#include "NearestCentroid.h"
 #include "ParallelFor.h"
 
 #include <Eigen/Dense>
@@ -26,99 +27,90 @@ double Since(Clock::time_point t0)
 }
 }
 
-bool ColorModel::Fit(
-  int nIntervals, const std::vector<TrainingImage>& images, const FitOptions& options, FitReport* report)
+namespace
 {
-  FitReport local;
-  FitReport& rep = report ? *report : local;
-  rep = FitReport();
-  rep.Requested = options.Clusters;
-  const auto tStart = Clock::now();
-  auto fail = [&rep](const std::string& m) {
-    rep.Error = m;
-    return false;
-  };
-  if (nIntervals < 1)
+using Pixel = std::pair<int, std::size_t>; ///< (training image, pixel)
+
+/// The visible training pixels and how to reach their attenuation and colour.
+struct TrainingSet
+{
+  const std::vector<ColorModel::TrainingImage>& Images;
+  int L;
+  std::vector<Pixel> Visible;
+  const float* Att(std::size_t i) const
   {
-    return fail("the attenuation needs at least one interval");
+    return this->Images[this->Visible[i].first].Attenuation + this->Visible[i].second * this->L;
   }
-  if (images.empty())
+  const float* Col(std::size_t i) const
   {
-    return fail("no training image");
+    const ColorModel::TrainingImage& t = this->Images[this->Visible[i].first];
+    return t.Color + this->Visible[i].second * t.ColorStride;
   }
-  if (options.Clusters < 1)
-  {
-    return fail("NumberOfClusters must be at least 1");
-  }
-  const int Ln = nIntervals;
-  // ---- Validate and gather the visible pixels ---------------------------------------------
+};
+
+/// Validates one training image and appends its visible pixels; false with `error`.
+bool GatherImage(std::size_t im, TrainingSet& set, long long& background, std::string& error)
+{
   const float tol = 1e-5f;
-  std::vector<std::pair<int, std::size_t>> visible;
-  for (std::size_t im = 0; im < images.size(); ++im)
+  const ColorModel::TrainingImage& t = set.Images[im];
+  const int Ln = set.L;
+  if (!t.Attenuation || !t.Color || t.ColorStride < 3 || t.Pixels == 0)
   {
-    const TrainingImage& t = images[im];
-    if (!t.Attenuation || !t.Color || t.ColorStride < 3 || t.Pixels == 0)
+    error = "training image " + std::to_string(im) + " is empty";
+    return false;
+  }
+  for (std::size_t p = 0; p < t.Pixels; ++p)
+  {
+    const float* c = t.Color + p * t.ColorStride;
+    for (int ch = 0; ch < 3; ++ch)
     {
-      return fail("training image " + std::to_string(im) + " is empty");
-    }
-    for (std::size_t p = 0; p < t.Pixels; ++p)
-    {
-      const float* c = t.Color + p * t.ColorStride;
-      for (int ch = 0; ch < 3; ++ch)
-      {
-        if (!std::isfinite(c[ch]) || c[ch] < -tol || c[ch] > 1.0f + tol)
-        {
-          std::ostringstream os;
-          os << "training image " << im << ", pixel " << p << ": colour channel " << ch << " is "
-             << c[ch] << ", outside [0, 1] (the colours must be premultiplied linear RGBA in [0,1])";
-          return fail(os.str());
-        }
-      }
-      const float* a = t.Attenuation + p * Ln;
-      double A = 0.0;
-      for (int k = 0; k < Ln; ++k)
-      {
-        if (!std::isfinite(a[k]) || a[k] < -tol || a[k] > 1.0f + tol)
-        {
-          std::ostringstream os;
-          os << "training image " << im << ", pixel " << p << ": attenuation " << k << " is "
-             << a[k] << ", outside [0, 1]";
-          return fail(os.str());
-        }
-        A += a[k];
-      }
-      if (A > 1.0 + 1e-3)
+      if (!std::isfinite(c[ch]) || c[ch] < -tol || c[ch] > 1.0f + tol)
       {
         std::ostringstream os;
-        os << "training image " << im << ", pixel " << p << ": attenuation sums to " << A << " > 1";
-        return fail(os.str());
-      }
-      if (A > BackgroundOpacity)
-      {
-        visible.emplace_back(static_cast<int>(im), p);
-      }
-      else
-      {
-        ++rep.BackgroundPixels;
+        os << "training image " << im << ", pixel " << p << ": colour channel " << ch << " is "
+           << c[ch] << ", outside [0, 1] (the colours must be premultiplied linear RGBA in [0,1])";
+        error = os.str();
+        return false;
       }
     }
+    const float* a = t.Attenuation + p * Ln;
+    double A = 0.0;
+    for (int k = 0; k < Ln; ++k)
+    {
+      if (!std::isfinite(a[k]) || a[k] < -tol || a[k] > 1.0f + tol)
+      {
+        std::ostringstream os;
+        os << "training image " << im << ", pixel " << p << ": attenuation " << k << " is "
+           << a[k] << ", outside [0, 1]";
+        error = os.str();
+        return false;
+      }
+      A += a[k];
+    }
+    if (A > 1.0 + 1e-3)
+    {
+      std::ostringstream os;
+      os << "training image " << im << ", pixel " << p << ": attenuation sums to " << A << " > 1";
+      error = os.str();
+      return false;
+    }
+    if (A > ColorModel::BackgroundOpacity)
+    {
+      set.Visible.emplace_back(static_cast<int>(im), p);
+    }
+    else
+    {
+      ++background;
+    }
   }
-  rep.TrainingPixels = static_cast<long long>(visible.size());
-  if (visible.empty())
-  {
-    return fail("no visible training pixel (every attenuation is zero)");
-  }
-  const std::size_t n = visible.size();
-  auto attOf = [&](std::size_t i) {
-    return images[visible[i].first].Attenuation + visible[i].second * Ln;
-  };
-  auto colOf = [&](std::size_t i) {
-    const TrainingImage& t = images[visible[i].first];
-    return t.Color + visible[i].second * t.ColorStride;
-  };
+  return true;
+}
 
-  // ---- k-means on a deterministic sample ----------------------------------------------------
-  const auto tK = Clock::now();
+/// k-means on a deterministic sample of the visible pixels.
+KMeans::Result ClusterSample(const TrainingSet& set, const ColorModel::FitOptions& options)
+{
+  const int Ln = set.L;
+  const std::size_t n = set.Visible.size();
   std::vector<std::size_t> sample(n);
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -139,24 +131,35 @@ bool ColorModel::Fit(
   std::vector<float> pts(sample.size() * Ln);
   for (std::size_t s = 0; s < sample.size(); ++s)
   {
-    std::copy(attOf(sample[s]), attOf(sample[s]) + Ln, pts.begin() + s * Ln);
+    std::copy(set.Att(sample[s]), set.Att(sample[s]) + Ln, pts.begin() + s * Ln);
   }
   KMeans km;
   km.Seed = options.Seed;
   km.MaxIterations = std::max(1, options.MaxIterations);
-  KMeans::Result res = km.Run(pts.data(), sample.size(), Ln, options.Clusters);
-  rep.Iterations = res.Iterations;
-  rep.Reseeded = res.Reseeded;
-  rep.Dropped = res.Dropped;
-  rep.KMeansSeconds = Since(tK);
+  return km.Run(pts.data(), sample.size(), Ln, options.Clusters);
+}
 
-  // ---- Assign every pixel; means; centred regression ---------------------------------------
-  const auto tR = Clock::now();
-  int Kc = res.K;
+/// Every pixel's cluster, the clusters' sizes and mean attenuation and colour.
+struct ClusterMeans
+{
+  int K = 0;
+  int Chunks = 1;
+  std::vector<int> Label;
+  std::vector<double> MeanA, MeanC;
+  std::vector<long long> Count;
+};
+
+void AssignAndAverage(const TrainingSet& set, const KMeans::Result& res, ClusterMeans& cm)
+{
+  const int Ln = set.L;
+  const std::size_t n = set.Visible.size();
+  const int Kc = res.K;
+  cm.K = Kc;
   NearestCentroid search;
   search.Build(res.Centroids.data(), Kc, Ln);
-  std::vector<int> label(n);
+  cm.Label.assign(n, 0);
   const int chunks = ParallelChunks(n);
+  cm.Chunks = chunks;
   std::vector<std::vector<double>> pSumA(chunks), pSumC(chunks);
   std::vector<std::vector<long long>> pCount(chunks);
   ParallelFor(n, chunks, [&](int ch, std::size_t b, std::size_t e) {
@@ -165,10 +168,10 @@ bool ColorModel::Fit(
     pCount[ch].assign(Kc, 0);
     for (std::size_t i = b; i < e; ++i)
     {
-      const float* a = attOf(i);
-      const float* c = colOf(i);
+      const float* a = set.Att(i);
+      const float* c = set.Col(i);
       const int l = search.Find(a);
-      label[i] = l;
+      cm.Label[i] = l;
       ++pCount[ch][l];
       for (int k = 0; k < Ln; ++k)
       {
@@ -180,8 +183,12 @@ bool ColorModel::Fit(
       }
     }
   });
-  std::vector<double> meanA(static_cast<std::size_t>(Kc) * Ln, 0.0), meanC(static_cast<std::size_t>(Kc) * 3, 0.0);
-  std::vector<long long> count(Kc, 0);
+  std::vector<double>& meanA = cm.MeanA;
+  std::vector<double>& meanC = cm.MeanC;
+  meanA.assign(static_cast<std::size_t>(Kc) * Ln, 0.0);
+  meanC.assign(static_cast<std::size_t>(Kc) * 3, 0.0);
+  std::vector<long long>& count = cm.Count;
+  count.assign(Kc, 0);
   for (int ch = 0; ch < chunks; ++ch)
   {
     for (int l = 0; l < Kc; ++l)
@@ -209,18 +216,39 @@ bool ColorModel::Fit(
       meanC[l * 3 + r] *= inv;
     }
   }
-  // Centred second moments: upper triangle of C (L x L) and X (L x 3) per cluster.
+}
+
+/// Centred second moments per chunk: upper triangle of C (L x L) and X (L x 3) per cluster.
+struct CentredMoments
+{
+  std::size_t CSize = 0, XSize = 0;
+  std::vector<std::vector<double>> C, X;
+};
+
+void AccumulateMoments(const TrainingSet& set, const ClusterMeans& cm, CentredMoments& m)
+{
+  const int Ln = set.L;
+  const int Kc = cm.K;
+  const std::size_t n = set.Visible.size();
+  const int chunks = cm.Chunks;
   const std::size_t cSize = static_cast<std::size_t>(Ln) * Ln, xSize = static_cast<std::size_t>(Ln) * 3;
-  std::vector<std::vector<double>> pC(chunks), pX(chunks);
+  m.CSize = cSize;
+  m.XSize = xSize;
+  m.C.assign(chunks, std::vector<double>());
+  m.X.assign(chunks, std::vector<double>());
+  std::vector<std::vector<double>>& pC = m.C;
+  std::vector<std::vector<double>>& pX = m.X;
+  const std::vector<double>& meanA = cm.MeanA;
+  const std::vector<double>& meanC = cm.MeanC;
   ParallelFor(n, chunks, [&](int ch, std::size_t b, std::size_t e) {
     pC[ch].assign(Kc * cSize, 0.0);
     pX[ch].assign(Kc * xSize, 0.0);
     std::vector<double> d(Ln);
     for (std::size_t i = b; i < e; ++i)
     {
-      const int l = label[i];
-      const float* a = attOf(i);
-      const float* c = colOf(i);
+      const int l = cm.Label[i];
+      const float* a = set.Att(i);
+      const float* c = set.Col(i);
       for (int k = 0; k < Ln; ++k)
       {
         d[k] = a[k] - meanA[l * Ln + k];
@@ -250,68 +278,136 @@ bool ColorModel::Fit(
       }
     }
   });
+}
+
+/// Cluster l's ridge-regularised Jacobian (ColPivHouseholderQR), packed with its means into
+/// `row` ([a_l, c_l, J_l row-major 3 x L]).
+void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m, double ridge,
+  float* row)
+{
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Ln, Ln);
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(Ln, 3);
+  for (std::size_t ch = 0; ch < m.C.size(); ++ch)
+  {
+    const double* Cp = m.C[ch].data() + l * m.CSize;
+    const double* Xp = m.X[ch].data() + l * m.XSize;
+    for (int r = 0; r < Ln; ++r)
+    {
+      for (int s = r; s < Ln; ++s)
+      {
+        C(r, s) += Cp[r * Ln + s];
+      }
+      for (int c3 = 0; c3 < 3; ++c3)
+      {
+        X(r, c3) += Xp[r * 3 + c3];
+      }
+    }
+  }
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(Ln, 3);
+  const long long count = cm.Count[l];
+  if (count > 1)
+  {
+    const double inv = 1.0 / count;
+    for (int r = 0; r < Ln; ++r)
+    {
+      for (int s = r + 1; s < Ln; ++s)
+      {
+        C(s, r) = C(r, s);
+      }
+    }
+    C *= inv;
+    X *= inv;
+    const double lambda = ridge * C.trace() / Ln + 1e-10;
+    C.diagonal().array() += lambda;
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C);
+    J = qr.solve(X);
+    if (!J.allFinite())
+    {
+      J.setZero();
+    }
+  }
+  for (int k = 0; k < Ln; ++k)
+  {
+    row[k] = static_cast<float>(cm.MeanA[l * Ln + k]);
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    row[Ln + r] = static_cast<float>(cm.MeanC[l * 3 + r]);
+    for (int k = 0; k < Ln; ++k)
+    {
+      row[Ln + 3 + r * Ln + k] = static_cast<float>(J(k, r));
+    }
+  }
+}
+}
+
+bool ColorModel::Fit(
+  int nIntervals, const std::vector<TrainingImage>& images, const FitOptions& options, FitReport* report)
+{
+  FitReport local;
+  FitReport& rep = report ? *report : local;
+  rep = FitReport();
+  rep.Requested = options.Clusters;
+  const auto tStart = Clock::now();
+  auto fail = [&rep](const std::string& m) {
+    rep.Error = m;
+    return false;
+  };
+  if (nIntervals < 1)
+  {
+    return fail("the attenuation needs at least one interval");
+  }
+  if (images.empty())
+  {
+    return fail("no training image");
+  }
+  if (options.Clusters < 1)
+  {
+    return fail("NumberOfClusters must be at least 1");
+  }
+  const int Ln = nIntervals;
+  // ---- Validate and gather the visible pixels ---------------------------------------------
+  TrainingSet set{ images, Ln, {} };
+  for (std::size_t im = 0; im < images.size(); ++im)
+  {
+    std::string error;
+    if (!GatherImage(im, set, rep.BackgroundPixels, error))
+    {
+      return fail(error);
+    }
+  }
+  rep.TrainingPixels = static_cast<long long>(set.Visible.size());
+  if (set.Visible.empty())
+  {
+    return fail("no visible training pixel (every attenuation is zero)");
+  }
+
+  // ---- k-means on a deterministic sample ----------------------------------------------------
+  const auto tK = Clock::now();
+  KMeans::Result res = ClusterSample(set, options);
+  rep.Iterations = res.Iterations;
+  rep.Reseeded = res.Reseeded;
+  rep.Dropped = res.Dropped;
+  rep.KMeansSeconds = Since(tK);
+
+  // ---- Assign every pixel; means; centred regression ---------------------------------------
+  const auto tR = Clock::now();
+  ClusterMeans cm;
+  AssignAndAverage(set, res, cm);
+  CentredMoments moments;
+  AccumulateMoments(set, cm, moments);
+  const int Kc = cm.K;
   this->L = Ln;
   this->K = Kc;
   this->Data.assign(static_cast<std::size_t>(Kc) * this->Stride(), 0.0f);
   for (int l = 0; l < Kc; ++l)
   {
-    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Ln, Ln);
-    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(Ln, 3);
-    for (int ch = 0; ch < chunks; ++ch)
-    {
-      const double* Cp = pC[ch].data() + l * cSize;
-      const double* Xp = pX[ch].data() + l * xSize;
-      for (int r = 0; r < Ln; ++r)
-      {
-        for (int s = r; s < Ln; ++s)
-        {
-          C(r, s) += Cp[r * Ln + s];
-        }
-        for (int c3 = 0; c3 < 3; ++c3)
-        {
-          X(r, c3) += Xp[r * 3 + c3];
-        }
-      }
-    }
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(Ln, 3);
-    if (count[l] > 1)
-    {
-      const double inv = 1.0 / count[l];
-      for (int r = 0; r < Ln; ++r)
-      {
-        for (int s = r + 1; s < Ln; ++s)
-        {
-          C(s, r) = C(r, s);
-        }
-      }
-      C *= inv;
-      X *= inv;
-      const double lambda = options.Ridge * C.trace() / Ln + 1e-10;
-      C.diagonal().array() += lambda;
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C);
-      J = qr.solve(X);
-      if (!J.allFinite())
-      {
-        J.setZero();
-      }
-    }
-    float* row = this->Data.data() + static_cast<std::size_t>(l) * this->Stride();
-    for (int k = 0; k < Ln; ++k)
-    {
-      row[k] = static_cast<float>(meanA[l * Ln + k]);
-    }
-    for (int r = 0; r < 3; ++r)
-    {
-      row[Ln + r] = static_cast<float>(meanC[l * 3 + r]);
-      for (int k = 0; k < Ln; ++k)
-      {
-        row[Ln + 3 + r * Ln + k] = static_cast<float>(J(k, r));
-      }
-    }
+    SolveCluster(l, Ln, cm, moments, options.Ridge,
+      this->Data.data() + static_cast<std::size_t>(l) * this->Stride());
   }
   this->BuildIndex();
   rep.Clusters = Kc;
-  rep.ClusterSizes = count;
+  rep.ClusterSizes = cm.Count;
   rep.RegressionSeconds = Since(tR);
   rep.TotalSeconds = Since(tStart);
   return true;
