@@ -35,8 +35,11 @@
 #include <Iex.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <set>
 
 using proxyimages::bundle::DoubleList;
 using proxyimages::bundle::IntList;
@@ -532,6 +535,171 @@ bool ReadFieldData(const Imf::Header& header, vtkFieldData* fd, std::string& err
   for (auto& a : arrays)
   {
     fd->AddArray(a);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------------------------
+namespace
+{
+constexpr std::uint64_t FnvOffset = 14695981039346656037ull;
+constexpr std::uint64_t FnvPrime = 1099511628211ull;
+
+inline std::uint64_t FnvBytes(std::uint64_t h, const unsigned char* b, std::size_t n)
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    h = (h ^ b[i]) * FnvPrime;
+  }
+  return h;
+}
+
+/// An output stream that hashes what OpenEXR writes into it.
+class HashOStream : public Imf::OStream
+{
+public:
+  HashOStream()
+    : Imf::OStream("checksum")
+  {
+  }
+  void write(const char c[], int n) override
+  {
+    this->Hash = FnvBytes(this->Hash, reinterpret_cast<const unsigned char*>(c),
+      static_cast<std::size_t>(n > 0 ? n : 0));
+    this->Pos += static_cast<uint64_t>(n > 0 ? n : 0);
+  }
+  uint64_t tellp() override { return this->Pos; }
+  void seekp(uint64_t pos) override { this->Pos = pos; }
+  std::uint64_t Hash = FnvOffset;
+  uint64_t Pos = 0;
+};
+
+bool IsPxi(const char* name)
+{
+  return std::strncmp(name, "pxi.", 4) == 0 && std::strcmp(name, AttributeChecksumsKey) != 0;
+}
+}
+
+std::uint64_t PixelChecksum(const std::vector<const float*>& planes, std::size_t count)
+{
+  std::uint64_t lane[4] = { FnvOffset, FnvOffset ^ 1, FnvOffset ^ 2, FnvOffset ^ 3 };
+  for (const float* plane : planes)
+  {
+    std::size_t i = 0;
+    std::uint32_t w[4];
+    for (; i + 4 <= count; i += 4)
+    {
+      std::memcpy(w, plane + i, sizeof(w));
+      lane[0] = (lane[0] ^ w[0]) * FnvPrime;
+      lane[1] = (lane[1] ^ w[1]) * FnvPrime;
+      lane[2] = (lane[2] ^ w[2]) * FnvPrime;
+      lane[3] = (lane[3] ^ w[3]) * FnvPrime;
+    }
+    for (; i < count; ++i)
+    {
+      std::memcpy(w, plane + i, sizeof(std::uint32_t));
+      lane[i % 4] = (lane[i % 4] ^ w[0]) * FnvPrime;
+    }
+  }
+  std::uint64_t h = FnvOffset;
+  for (std::uint64_t l : lane)
+  {
+    unsigned char b[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      b[k] = static_cast<unsigned char>(l >> (8 * k));
+    }
+    h = FnvBytes(h, b, 8);
+  }
+  return h;
+}
+
+std::uint64_t AttributeChecksum(const Imf::Attribute& attribute)
+{
+  HashOStream os;
+  const char* type = attribute.typeName();
+  os.write(type, static_cast<int>(std::strlen(type)) + 1);
+  attribute.writeValueTo(os, 2);
+  return os.Hash;
+}
+
+std::string Hex64(std::uint64_t v)
+{
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+void AddChecksums(Imf::Header& header, std::uint64_t pixels)
+{
+  header.insert(PixelChecksumKey, Imf::StringAttribute(Hex64(pixels)));
+  Imf::StringVector list;
+  for (auto it = header.begin(); it != header.end(); ++it)
+  {
+    if (IsPxi(it.name()))
+    {
+      list.push_back(std::string(it.name()) + " " + Hex64(AttributeChecksum(it.attribute())));
+    }
+  }
+  header.insert(AttributeChecksumsKey, Imf::StringVectorAttribute(list));
+}
+
+bool HasChecksums(const Imf::Header& header)
+{
+  return header.find(PixelChecksumKey) != header.end() ||
+    header.find(AttributeChecksumsKey) != header.end();
+}
+
+bool VerifyAttributes(
+  const Imf::Header& header, const std::string& part, std::uint64_t& pixels, std::string& error)
+{
+  const std::string where = " of part '" + part + "'";
+  const auto* list = header.findTypedAttribute<Imf::StringVectorAttribute>(AttributeChecksumsKey);
+  const auto* px = header.findTypedAttribute<Imf::StringAttribute>(PixelChecksumKey);
+  if (!list || !px)
+  {
+    error = std::string("the checksum attributes") + where + " are missing or damaged";
+    return false;
+  }
+  std::set<std::string> listed;
+  for (const std::string& entry : list->value())
+  {
+    const std::size_t space = entry.rfind(' ');
+    if (space == std::string::npos || entry.size() - space != 17)
+    {
+      error = std::string("the attribute checksum list") + where + " is damaged";
+      return false;
+    }
+    const std::string name = entry.substr(0, space);
+    listed.insert(name);
+    auto it = header.find(name);
+    if (it == header.end())
+    {
+      error = "attribute '" + name + "'" + where + " is missing (damaged name?)";
+      return false;
+    }
+    if (Hex64(AttributeChecksum(it.attribute())) != entry.substr(space + 1))
+    {
+      error = "attribute '" + name + "'" + where + " does not match its checksum";
+      return false;
+    }
+  }
+  for (auto it = header.begin(); it != header.end(); ++it)
+  {
+    if (IsPxi(it.name()) && !listed.count(it.name()))
+    {
+      error = std::string("attribute '") + it.name() + "'" + where +
+        " is not covered by the checksums (damaged name?)";
+      return false;
+    }
+  }
+  char* end = nullptr;
+  const std::string& hex = px->value();
+  pixels = std::strtoull(hex.c_str(), &end, 16);
+  if (hex.size() != 16 || !end || *end)
+  {
+    error = std::string("the pixel checksum") + where + " is damaged";
+    return false;
   }
   return true;
 }

@@ -87,6 +87,33 @@ bool WriteFieldArray(
  */
 bool ReadFieldData(const Imf::Header& header, vtkFieldData* fd, std::string& error);
 
+//------------------------------------------------------------------------------------------------
+// Checksums (OpenEXR has none). Every part carries
+//   pxi.checksum.pixels      string, 16 hex digits: PixelChecksum of the part's decoded values
+//   pxi.checksum.attributes  string vector, "<name> <16 hex digits>" per pxi.* attribute of the
+//                            part (all but this list): AttributeChecksum of its type and value.
+constexpr const char* PixelChecksumKey = "pxi.checksum.pixels";
+constexpr const char* AttributeChecksumsKey = "pxi.checksum.attributes";
+
+/// 64-bit FNV-1a over the 32-bit patterns of the values, in four interleaved lanes (word i goes
+/// to lane i % 4; lanes combined by FNV-1a over their 8-byte values), planes in channel order,
+/// each plane top row first: the values as decoded to float (before pxi.scale is undone).
+std::uint64_t PixelChecksum(const std::vector<const float*>& planes, std::size_t count);
+/// 64-bit FNV-1a over the type name, a zero byte and the attribute's value as OpenEXR stores it.
+std::uint64_t AttributeChecksum(const Imf::Attribute& attribute);
+std::string Hex64(std::uint64_t v);
+
+/// Adds both checksum attributes to `header` (after every other pxi.* attribute is in).
+void AddChecksums(Imf::Header& header, std::uint64_t pixels);
+/// Whether the header carries any checksum attribute.
+bool HasChecksums(const Imf::Header& header);
+/**
+ * Checks the attribute checksums of a header; false with a message naming the part (`part`)
+ * and the damaged attribute. `pixels` gets the stored pixel checksum.
+ */
+bool VerifyAttributes(const Imf::Header& header, const std::string& part, std::uint64_t& pixels,
+  std::string& error);
+
 /// An OpenEXR input stream over a memory buffer that it does not own.
 class MemoryIStream : public Imf::IStream
 {

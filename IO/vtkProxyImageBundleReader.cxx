@@ -455,10 +455,61 @@ vtkSmartPointer<vtkFloatArray> AssembleArray(const PartInfo& info, const BundleL
   }
   return arr;
 }
+
+/// Whether a decoded part matches its stored pixel checksum; false with `error` naming it.
+bool PixelsMatch(const PartInfo& info, const BundleLayout& layout,
+  const std::vector<std::vector<float>>& planes, const std::vector<std::uint64_t>& sums,
+  const std::string& where, std::string& error)
+{
+  std::vector<const float*> ptrs;
+  for (const auto& plane : planes)
+  {
+    ptrs.push_back(plane.data());
+  }
+  const std::uint64_t sum =
+    bundle::PixelChecksum(ptrs, static_cast<std::size_t>(layout.W * layout.H));
+  if (sum != sums[static_cast<std::size_t>(info.Part)])
+  {
+    error = "the bundle is damaged: the pixels of part '" + bundle::PartName(info.Array) +
+      "' (array '" + info.Array + "') do not match their checksum" + where;
+    return false;
+  }
+  return true;
+}
+
+/// The name of part p for messages.
+std::string PartLabel(const Imf::Header& h, int p)
+{
+  return h.hasName() ? h.name() : "#" + std::to_string(p);
+}
+
+/// The attribute checksums of every part; `pixels[p]` the stored pixel checksum of part p.
+/// `present` is false (and nothing is checked) when no part has checksums (an older bundle).
+bool VerifyHeaders(Imf::MultiPartInputFile& file, bool& present,
+  std::vector<std::uint64_t>& pixels, const std::string& where, std::string& error)
+{
+  int withChecksums = 0;
+  for (int p = 0; p < file.parts(); ++p)
+  {
+    withChecksums += bundle::HasChecksums(file.header(p)) ? 1 : 0;
+  }
+  present = withChecksums > 0;
+  pixels.assign(static_cast<std::size_t>(file.parts()), 0);
+  for (int p = 0; present && p < file.parts(); ++p)
+  {
+    if (!bundle::VerifyAttributes(file.header(p), PartLabel(file.header(p), p), pixels[p], error))
+    {
+      error = "the bundle is damaged: " + error + where;
+      return false;
+    }
+  }
+  return true;
+}
 }
 
 //------------------------------------------------------------------------------
-bool vtkProxyImageBundleReader::Read(bool headerOnly, vtkImageData* out, std::string& error)
+bool vtkProxyImageBundleReader::Read(
+  bool headerOnly, vtkImageData* out, std::string& error, std::string& warning)
 {
   bundle::RegisterAttributeTypes();
   std::unique_ptr<Imf::IStream> stream;
@@ -472,6 +523,7 @@ bool vtkProxyImageBundleReader::Read(bool headerOnly, vtkImageData* out, std::st
   try
   {
     Imf::MultiPartInputFile file(*stream, Imf::globalThreadCount(), false);
+    // The structural checks first (their messages say what is wrong), then the checksums.
     BundleLayout layout;
     if (!ReadLayout(file, this->MaximumNumberOfValues, layout, where, error))
     {
@@ -483,9 +535,21 @@ bool vtkProxyImageBundleReader::Read(bool headerOnly, vtkImageData* out, std::st
       error += where;
       return false;
     }
+    bool checksums = false;
+    std::vector<std::uint64_t> pixelSums;
+    if (this->VerifyChecksums && !VerifyHeaders(file, checksums, pixelSums, where, error))
+    {
+      return false;
+    }
     out->SetDimensions(static_cast<int>(layout.W), static_cast<int>(layout.H), 1);
     out->SetOrigin(layout.Origin);
     out->SetSpacing(layout.Spacing);
+    this->HasChecksums = checksums;
+    if (this->VerifyChecksums && !checksums)
+    {
+      warning = "the bundle carries no checksums (written before ProxyImages stored them): "
+                "damage cannot be detected" + where;
+    }
     if (headerOnly)
     {
       this->FormatVersion = layout.Version;
@@ -498,7 +562,8 @@ bool vtkProxyImageBundleReader::Read(bool headerOnly, vtkImageData* out, std::st
       std::vector<std::vector<float>> planes;
       DecodePart(file, layout.Parts[k], layout, planes);
       auto arr = AssembleArray(layout.Parts[k], layout, planes, where, error);
-      if (!arr)
+      if (!arr ||
+        (checksums && !PixelsMatch(layout.Parts[k], layout, planes, pixelSums, where, error)))
       {
         return false;
       }
@@ -539,9 +604,9 @@ int vtkProxyImageBundleReader::RequestInformation(
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkNew<vtkImageData> probe;
-  std::string error;
+  std::string error, warning;
   this->FormatVersion = 0;
-  if (!this->Read(true, probe, error))
+  if (!this->Read(true, probe, error, warning))
   {
     vtkErrorMacro("Cannot read the proxy image bundle: " << error);
     if (vtkImageData* output = vtkImageData::GetData(outInfo))
@@ -571,13 +636,17 @@ int vtkProxyImageBundleReader::RequestData(
     return 0;
   }
   vtkNew<vtkImageData> result;
-  std::string error;
-  if (!this->Read(false, result, error))
+  std::string error, warning;
+  if (!this->Read(false, result, error, warning))
   {
     output->Initialize();
     this->FormatVersion = 0;
     vtkErrorMacro("Cannot read the proxy image bundle: " << error);
     return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
   }
   output->ShallowCopy(result);
   return 1;
@@ -592,4 +661,6 @@ void vtkProxyImageBundleReader::PrintSelf(ostream& os, vtkIndent indent)
      << " bytes)\n";
   os << indent << "MaximumNumberOfValues: " << this->MaximumNumberOfValues << "\n";
   os << indent << "FormatVersion: " << this->FormatVersion << "\n";
+  os << indent << "VerifyChecksums: " << this->VerifyChecksums << "\n";
+  os << indent << "HasChecksums: " << this->HasChecksums << "\n";
 }

@@ -10,7 +10,8 @@
  * Everything is checked before the output is filled: the format version (a bundle from a newer
  * version is refused), the parts listed in `pxi.arrays`, each part's channels against its
  * component count, equal data windows and full-resolution channels, complete chunk tables (a
- * truncated file is refused), every field-data attribute and finite pixel values. On any failure
+ * truncated file is refused), every field-data attribute, finite pixel values and the checksums
+ * of every part's pixels and attributes (VerifyChecksums). On any failure
  * the reader reports one clear vtkErrorMacro message and its output is empty: it never presents
  * half-filled arrays.
  *
@@ -62,6 +63,21 @@ public:
   vtkGetMacro(MaximumNumberOfValues, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Verify the checksums the writer stores (pxi.checksum.*, of every part's decoded pixels and
+   * of every pxi.* attribute): a damaged bundle is refused with a message naming the part and
+   * attribute. Bundles without checksums (written before them) read with a warning. Default on;
+   * off only to measure what the verification costs.
+   */
+  vtkSetMacro(VerifyChecksums, bool);
+  vtkGetMacro(VerifyChecksums, bool);
+  vtkBooleanMacro(VerifyChecksums, bool);
+  ///@}
+
+  /// Whether the last bundle read carried checksums.
+  vtkGetMacro(HasChecksums, bool);
+
   /// The format version of the last bundle read (0 before a successful read).
   vtkGetMacro(FormatVersion, int);
 
@@ -85,13 +101,16 @@ protected:
   vtkIdType MemoryBufferLength = 0;
   vtkIdType MaximumNumberOfValues = vtkIdType(1) << 30;
   int FormatVersion = 0;
+  bool VerifyChecksums = true;
+  bool HasChecksums = false;
 
 private:
   vtkProxyImageBundleReader(const vtkProxyImageBundleReader&) = delete;
   void operator=(const vtkProxyImageBundleReader&) = delete;
 
-  /// Reads the headers (headerOnly) or the whole bundle into `out`; false with `error` set.
-  bool Read(bool headerOnly, vtkImageData* out, std::string& error);
+  /// Reads the headers (headerOnly) or the whole bundle into `out`; false with `error` set;
+  /// `warning` is set for a bundle without checksums.
+  bool Read(bool headerOnly, vtkImageData* out, std::string& error, std::string& warning);
 };
 
 #endif

@@ -19,6 +19,7 @@
 #include <ImfDoubleAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfInputPart.h>
 #include <ImfIntAttribute.h>
 #include <ImfMultiPartInputFile.h>
 #include <ImfMultiPartOutputFile.h>
@@ -435,6 +436,70 @@ std::string WriteParts(const std::string& path, std::vector<Imf::Header>& header
   return failure;
 }
 
+/// The pixel checksum of a part from its buffers (exact for the lossless compressions).
+std::uint64_t PartChecksum(const PartData& part)
+{
+  std::vector<const float*> planes;
+  std::vector<std::vector<float>> widened;
+  std::size_t count = 0;
+  for (const auto& f : part.Float)
+  {
+    planes.push_back(f.data());
+    count = f.size();
+  }
+  for (const auto& h : part.Half)
+  {
+    widened.emplace_back(h.begin(), h.end()); // half -> float is exact, as OpenEXR decodes
+    count = h.size();
+  }
+  for (const auto& w : widened)
+  {
+    planes.push_back(w.data());
+  }
+  return bundle::PixelChecksum(planes, count);
+}
+
+/// The pixel checksums of a written file, from its decoded values (lossy DWAA); empty string or
+/// the failure.
+std::string DecodedChecksums(const std::string& path, std::vector<std::uint64_t>& sums)
+{
+  try
+  {
+    Imf::MultiPartInputFile file(path.c_str(), 0, false);
+    sums.clear();
+    for (int p = 0; p < file.parts(); ++p)
+    {
+      const Imf::Header& h = file.header(p);
+      const Imath::Box2i dw = h.dataWindow();
+      const std::size_t w = static_cast<std::size_t>(dw.max.x - dw.min.x + 1);
+      const std::size_t npix = w * static_cast<std::size_t>(dw.max.y - dw.min.y + 1);
+      const auto* comps = h.findTypedAttribute<Imf::IntAttribute>("pxi.components");
+      const auto* array = h.findTypedAttribute<Imf::StringAttribute>("pxi.array");
+      const std::vector<std::string> channels =
+        bundle::ChannelNames(h.name(), array->value(), comps->value());
+      std::vector<std::vector<float>> planes(channels.size(), std::vector<float>(npix));
+      Imf::InputPart in(file, p);
+      Imf::FrameBuffer fb;
+      std::vector<const float*> ptrs;
+      for (std::size_t c = 0; c < channels.size(); ++c)
+      {
+        char* base = reinterpret_cast<char*>(planes[c].data()) -
+          (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * w) * 4;
+        fb.insert(channels[c], Imf::Slice(Imf::FLOAT, base, 4, 4 * w));
+        ptrs.push_back(planes[c].data());
+      }
+      in.setFrameBuffer(fb);
+      in.readPixels(dw.min.y, dw.max.y);
+      sums.push_back(bundle::PixelChecksum(ptrs, npix));
+    }
+  }
+  catch (const std::exception& e)
+  {
+    return std::string("the written file does not decode: ") + e.what();
+  }
+  return std::string();
+}
+
 /// The file must reopen with every part complete (chunk tables are written last).
 std::string CheckWritten(const std::string& path, std::size_t nparts)
 {
@@ -520,8 +585,34 @@ void vtkProxyImageBundleWriter::WriteData()
   // ---- Write a temporary file next to the target, check it, then rename ------------------
   std::random_device rd;
   const std::string tmp = target + ".tmp" + std::to_string(rd() % 1000000000u);
-  std::string failure = WriteParts(tmp, headers, parts, half, W, H,
-    [&](std::size_t p) { this->UpdateProgress(0.2 + 0.7 * (p + 1) / parts.size()); });
+  auto progress = [&](std::size_t p) { this->UpdateProgress(0.2 + 0.7 * (p + 1) / parts.size()); };
+  std::string failure;
+  if (this->Compression == COMPRESSION_DWAA)
+  {
+    // Lossy: the checksums are of the values the file decodes to, so write it once, decode it,
+    // and write it again with the checksums (the encoding is deterministic).
+    std::vector<std::uint64_t> sums;
+    failure = WriteParts(tmp, headers, parts, half, W, H, [](std::size_t) {});
+    if (failure.empty())
+    {
+      failure = DecodedChecksums(tmp, sums);
+    }
+    for (std::size_t p = 0; failure.empty() && p < parts.size(); ++p)
+    {
+      bundle::AddChecksums(headers[p], sums[p]);
+    }
+  }
+  else
+  {
+    for (std::size_t p = 0; p < parts.size(); ++p)
+    {
+      bundle::AddChecksums(headers[p], PartChecksum(parts[p]));
+    }
+  }
+  if (failure.empty())
+  {
+    failure = WriteParts(tmp, headers, parts, half, W, H, progress);
+  }
   if (failure.empty())
   {
     failure = CheckWritten(tmp, parts.size());

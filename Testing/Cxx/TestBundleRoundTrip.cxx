@@ -225,7 +225,9 @@ int TestBundleRoundTrip(int, char*[])
     CHECK(WriteBundle(proxies, ph, 1, 0));
     const double sf = static_cast<double>(FileBytes(pf).size());
     const double sh = static_cast<double>(FileBytes(ph).size());
-    const double payload = 64.0 * 64 * (2 + 16 + 1 + 4) * 4; // float bytes of the pixels
+    // Float bytes of the pixels: Depth 2, Attenuation 16, Opacity, Reference 4 and the array in
+    // volume units; the rest (< 32 KiB) is headers: field data, chunk tables, checksums.
+    const double payload = 64.0 * 64 * (2 + 16 + 1 + 4 + 1) * 4;
     std::cout << "Float " << sf << " bytes, Half " << sh << " bytes, pixels " << payload << std::endl;
     CHECK(sf > payload && sf < payload + 32768);
     CHECK(sh > payload / 2 && sh < payload / 2 + 32768);
