@@ -12,7 +12,14 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-// The depth and distortion of `layer` (or the front-most hit) at every pixel.
+// Whether a stored depth is a hit: NaN and infinite depths (damaged or hand-made proxies) are
+// none, as -1 is.
+bool IsHit(double d)
+{
+  return std::isfinite(d) && d >= 0.0;
+}
+
+// The depth and distortion of `layer` (or the front-most hit) at every pixel (-1: no hit).
 void LayerDepths(const ProxySet& s, int layer, std::vector<float>& t, std::vector<float>& dist)
 {
   const size_t n = static_cast<size_t>(s.Width) * s.Height;
@@ -22,14 +29,18 @@ void LayerDepths(const ProxySet& s, int layer, std::vector<float>& t, std::vecto
   {
     if (layer < MaxLayers)
     {
-      t[k] = s.Depth[4 * k + layer];
-      dist[k] = s.Distortion[4 * k + layer];
+      const float d = s.Depth[4 * k + layer];
+      if (IsHit(d))
+      {
+        t[k] = d;
+        dist[k] = s.Distortion[4 * k + layer];
+      }
       continue;
     }
     for (int l = 0; l < s.NumLayers; ++l)
     {
       const float d = s.Depth[4 * k + l];
-      if (d >= 0.0f && (t[k] < 0.0f || d < t[k]))
+      if (IsHit(d) && (t[k] < 0.0f || d < t[k]))
       {
         t[k] = d;
         dist[k] = s.Distortion[4 * k + l];
@@ -126,7 +137,7 @@ std::vector<double> RadialityAngles(const ProxySet& s, const ProxyCamera& cam, d
     for (int l = 0; l < s.NumLayers; ++l)
     {
       const double v = s.Depth[4 * i + l];
-      if (v >= 0.0 && (t[i] < 0.0 || v < t[i]))
+      if (IsHit(v) && (t[i] < 0.0 || v < t[i]))
       {
         t[i] = v;
       }
