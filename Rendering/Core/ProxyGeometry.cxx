@@ -62,7 +62,9 @@ void KeptTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float
     }
     const double tmin = std::min(ta, std::min(tb, tc));
     const double tmax = std::max(ta, std::max(tb, tc));
-    const double footprint = ortho ? 1.0 / scale : std::max(tmin, 1e-6) / scale;
+    // Relative to the nearest depth, with no absolute floor: a floor in world units (it was
+    // 1e-6) widens the threshold of scenes whose depths are below it.
+    const double footprint = (ortho ? 1.0 : tmin) / scale;
     return tmax - tmin <= threshold * footprint;
   };
   idx.clear();
