@@ -23,6 +23,11 @@ foreach (src IN LISTS test_sources)
   if (name MATCHES "^TestGenerator" AND TARGET ProxyImagesModelFieldData)
     target_link_libraries(${name} PRIVATE ProxyImagesModelFieldData)
   endif ()
+  # TestCoreRendering*: the pass library's GL-free parts (CPU geometry, pass graph); no GL
+  # context, so they must not call anything that issues GL calls.
+  if (name MATCHES "^TestCoreRendering")
+    target_link_libraries(${name} PRIVATE ProxyImagesRendering)
+  endif ()
   # TestCoreColorModel*: the VTK-free colour-model maths (Model/Core).
   if (name MATCHES "^TestCoreColorModel")
     target_link_libraries(${name} PRIVATE ProxyImagesColorModelCore)
