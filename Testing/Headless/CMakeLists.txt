@@ -151,6 +151,14 @@ proxyimages_headless_test(Bench RC 0
 # Xvfb (ParaView is built for X); the CLI it runs does not (DISPLAY is removed for it).
 find_program(PVPYTHON pvpython)
 if (PVPYTHON)
+  # The same pixels in both clients (issue 13): a ParaView view and the CLI, >= 50 dB.
+  add_test(NAME headless.SamePixelsAsParaView
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/xvfb-exec.sh" ${PVPYTHON} --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessSamePixels.py"
+      $<TARGET_FILE:proxyimages-render> "${dir}")
+  set_tests_properties(headless.SamePixelsAsParaView PROPERTIES
+    FIXTURES_REQUIRED HeadlessBundles TIMEOUT 900
+    ENVIRONMENT "PROXYIMAGES_PLUGIN=${PROXYIMAGES_PLUGIN_FILE};PROXYIMAGES_SOURCE=${PROJECT_SOURCE_DIR};PYTHONPATH=${PROJECT_SOURCE_DIR}/Testing/Python")
   add_test(NAME headless.ViewMatchesParaView
     COMMAND "${PROJECT_SOURCE_DIR}/scripts/xvfb-exec.sh" ${PVPYTHON} --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessViewMatchesParaView.py"
