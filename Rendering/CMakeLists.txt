@@ -4,25 +4,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 # The GLSL files beside the library, embedded as raw strings (re-generated when one changes).
-set(proxy_shader_files
-  ProxyCommon.glsl
-  ProxyQuad_vs.glsl
-  ProxySynthesisLayers_vs.glsl
-  ProxySynthesisLayers_fs.glsl
-  ProxySynthesisVolume_vs.glsl
-  ProxySynthesisVolume_fs.glsl
-  ProxySynthesisVolumeBack_vs.glsl
-  ProxySynthesisVolumeBack_fs.glsl
-  ProxyNormals_fs.glsl
-  ProxyAmbientOcclusion_fs.glsl
-  ProxyLighting_fs.glsl
-  ProxyEnhancement_fs.glsl
-  ProxyComposite_fs.glsl
-  ProxyColorPrediction_fs.glsl)
-set(proxy_shader_paths)
-foreach (f IN LISTS proxy_shader_files)
-  list(APPEND proxy_shader_paths "${CMAKE_CURRENT_SOURCE_DIR}/Core/Shaders/${f}")
-endforeach ()
+# Every .glsl file beside the library (a new pass's shader needs no CMake edit).
+file(GLOB proxy_shader_paths CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Core/Shaders/*.glsl")
 # The camera-model constants shared with C++ (the data contract).
 set(camera_models "${PROJECT_SOURCE_DIR}/Contract/ProxyCameraModels.glsl")
 if (EXISTS "${camera_models}")
@@ -46,6 +29,8 @@ file(WRITE "${generated}/ProxyShaderSources.h.in"
   "static const int ProxyShaderCount = ${count};\n} }\n")
 configure_file("${generated}/ProxyShaderSources.h.in" "${generated}/ProxyShaderSources.h" COPYONLY)
 
+# Every pass in Core/Passes (a new pass's files need no CMake edit).
+file(GLOB pass_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Core/Passes/*.cxx")
 add_library(ProxyImagesRendering STATIC
   Core/GLObjects.cxx
   Core/GLStateGuard.cxx
@@ -55,13 +40,7 @@ add_library(ProxyImagesRendering STATIC
   Core/FrameContext.cxx
   Core/PassGraph.cxx
   Core/ProxyRenderer.cxx
-  Core/Passes/LayerMeshes.cxx
-  Core/Passes/LayerSynthesisPass.cxx
-  Core/Passes/VolumeSynthesisPass.cxx
-  Core/Passes/ProxySpacePasses.cxx
-  Core/Passes/LightingPass.cxx
-  Core/Passes/PredictionPass.cxx
-  Core/Passes/CompositePass.cxx)
+  ${pass_sources})
 target_include_directories(ProxyImagesRendering
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Core"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core/Passes" "${generated}")

@@ -42,12 +42,12 @@ uniform vec2 uVPole;
 void proxyRay(vec2 px, out vec3 origin, out vec3 dir)
 {
   vec2 q = (px - uPPole) / uPScale;
-  if (uPModel == 1)
+  if (uPModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     origin = uPPos + q.x * uPRight + q.y * uPUp;
     dir = uPFwd;
   }
-  else if (uPModel == 2)
+  else if (uPModel == PROXY_CAMERA_VOLUME_DISTORTION)
   {
     vec2 far = q / (1.0 + uPK);
     vec2 offset = (q - far) * uPZ0;
@@ -83,7 +83,7 @@ float proxyCameraDepth(vec3 origin, vec3 dir, float t)
 vec3 proxyUnproject(vec2 p, float z)
 {
   vec2 q = (p - uPPole) / uPScale;
-  if (uPModel == 1)
+  if (uPModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     return uPPos + z * uPFwd + q.x * uPRight + q.y * uPUp;
   }
@@ -96,7 +96,7 @@ vec2 viewProject(vec3 x, out float z)
   vec3 v = x - uVPos;
   z = dot(v, uVFwd);
   vec2 lateral = vec2(dot(v, uVRight), dot(v, uVUp));
-  if (uVModel == 1)
+  if (uVModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     return lateral * uVScale + uVPole;
   }
@@ -110,7 +110,7 @@ vec4 viewClipPosition(vec3 x, vec2 viewSize, float near, float far)
   float vz;
   vec2 pix = viewProject(x, vz);
   vec2 ndc = 2.0 * pix / viewSize - 1.0;
-  if (uVModel == 1)
+  if (uVModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     return vec4(ndc, 2.0 * (vz - near) / (far - near) - 1.0, 1.0);
   }
@@ -131,7 +131,7 @@ vec2 proxyPixelOfIndex(float index, float width)
 void viewRay(vec2 px, out vec3 origin, out vec3 dir)
 {
   vec2 q = (px - uVPole) / uVScale;
-  if (uVModel == 1)
+  if (uVModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     origin = uVPos + q.x * uVRight + q.y * uVUp;
     dir = uVFwd;
@@ -151,7 +151,7 @@ vec2 proxyProjectPinhole(vec3 x, out float dist)
   vec3 v = x - uPPos;
   float z = dot(v, uPFwd);
   vec2 lateral = vec2(dot(v, uPRight), dot(v, uPUp));
-  if (uPModel == 1)
+  if (uPModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     dist = z;
     return lateral * uPScale + uPPole;
@@ -165,7 +165,7 @@ vec2 proxyProjectPinhole(vec3 x, out float dist)
 vec3 viewCameraPoint(vec2 px, float t)
 {
   vec2 q = (px - uVPole) / uVScale;
-  if (uVModel == 1)
+  if (uVModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     return vec3(q, t);
   }
@@ -192,7 +192,7 @@ vec3 proxyCameraPoint(vec2 px, float t)
 // Proxy camera frame point to proxy pixel (pinhole or orthographic projection).
 vec2 proxyCameraToPixel(vec3 c)
 {
-  if (uPModel == 1)
+  if (uPModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     return c.xy * uPScale + uPPole;
   }
@@ -247,7 +247,7 @@ float proxyKernelAngle(int r, int k)
 // A world radius in proxy pixels at camera depth z, clamped to 1..64 pixels.
 float proxyKernelPixels(float radius, float z)
 {
-  float rpx = uPModel == 1 ? radius * uPScale : radius * uPScale / max(z, 1e-6);
+  float rpx = uPModel == PROXY_CAMERA_ORTHOGRAPHIC ? radius * uPScale : radius * uPScale / max(z, 1e-6);
   return clamp(rpx, 1.0, 64.0);
 }
 

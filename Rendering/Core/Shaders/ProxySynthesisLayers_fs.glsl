@@ -22,7 +22,7 @@ in vec2 vSource;
 void main()
 {
   vec3 v = vWorld - uVPos;
-  float tv = uVModel == 1 ? dot(v, uVFwd) : length(v);
+  float tv = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? dot(v, uVFwd) : length(v);
   gl_FragData[0] = uLayer == 0 ? vec4(tv, -1.0, -1.0, -1.0) : vec4(tv);
   gl_FragData[1] = vec4(vSource, tv, 1.0);
   vec2 src = clamp(floor(vSource), vec2(0.0), uProxySize - vec2(1.0));

@@ -24,7 +24,7 @@ void main()
     discard;
   }
   vec3 v = vWorld - uVPos;
-  float tv = uVModel == 1 ? dot(v, uVFwd) : length(v);
+  float tv = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? dot(v, uVFwd) : length(v);
   vec4 front = texelFetch(uSource, ivec2(gl_FragCoord.xy), 0);
   if (front.w > 0.0 && front.z <= tv)
   {

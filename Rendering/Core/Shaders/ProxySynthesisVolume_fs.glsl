@@ -47,8 +47,8 @@ void main()
   }
   vec3 o, dir;
   viewRay(gl_FragCoord.xy, o, dir);
-  vec3 ro = uVModel == 1 ? o - uPPos : uEyeFromProxy;
-  vec3 oc = uVModel == 1 ? vec3(dot(ro, uPRight), dot(ro, uPUp), dot(ro, uPFwd)) : uEyeInProxy;
+  vec3 ro = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? o - uPPos : uEyeFromProxy;
+  vec3 oc = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? vec3(dot(ro, uPRight), dot(ro, uPUp), dot(ro, uPFwd)) : uEyeInProxy;
   vec3 dc = vec3(dot(dir, uPRight), dot(dir, uPUp), dot(dir, uPFwd));
   vec2 a = vSides.xy;
   vec2 b = vSides.zw;
@@ -59,7 +59,7 @@ void main()
   // The part of the ray inside the column's four side planes; in0..in1 the part inside the
   // far distance surface, out0..out1 the part inside the near one (to leave out).
   float in0, in1, out0, out1;
-  if (uPModel == 1)
+  if (uPModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     keep(oc.x - a.x, dc.x, lo, hi);
     keep(b.x - oc.x, -dc.x, lo, hi);
@@ -81,7 +81,7 @@ void main()
     keep(b.y * oc.z - oc.y, b.y * dc.z - dc.y, lo, hi);
     // s0 <= |ro + t dir| <= s1: inside the outer sphere, outside the inner one.
     float B = dot(ro, dir);
-    float C = uVModel == 1 ? dot(ro, ro) : dot(uEyeFromProxy, uEyeFromProxy);
+    float C = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? dot(ro, ro) : dot(uEyeFromProxy, uEyeFromProxy);
     float outer = B * B - C + s1 * s1;
     float inner = B * B - C + s0 * s0;
     float r1 = sqrt(max(outer, 0.0));
@@ -111,8 +111,8 @@ void main()
     discard;
   }
   // Window depth of the hit (the projection of the other view passes).
-  float vz = uVModel == 1 ? first : first * dot(dir, uVFwd);
-  float ndc = uVModel == 1 ? 2.0 * (vz - uNear) / (uFar - uNear) - 1.0
+  float vz = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? first : first * dot(dir, uVFwd);
+  float ndc = uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? 2.0 * (vz - uNear) / (uFar - uNear) - 1.0
                            : ((uFar + uNear) - 2.0 * uFar * uNear / vz) / (uFar - uNear);
   gl_FragDepth = clamp(0.5 * ndc + 0.5, 0.0, 1.0);
   if (front.w > 0.0 && front.z <= first)

@@ -41,7 +41,7 @@ flat out vec4 vSides;    // the column's square on the proxy plane: x0, y0, x1, 
 vec3 pinholePoint(vec2 q, float d)
 {
   vec2 p = (q - uPPole) / uPScale;
-  if (uPModel == 1)
+  if (uPModel == PROXY_CAMERA_ORTHOGRAPHIC)
   {
     return uPPos + d * uPFwd + p.x * uPRight + p.y * uPUp;
   }
@@ -63,7 +63,7 @@ void main()
     float vz;
     pix[c] = viewProject(x, vz);
     nearestZ = min(nearestZ, vz);
-    nearest = min(nearest, uVModel == 1 ? vz : length(x - uVPos));
+    nearest = min(nearest, uVModel == PROXY_CAMERA_ORTHOGRAPHIC ? vz : length(x - uVPos));
   }
   vNearest = nearest;
   // The rectangle: along the projected depth direction of the column and across it.
@@ -86,7 +86,7 @@ void main()
   float k = id - 4.0 * floor((id + 0.5) * 0.25); // 0..3, counter-clockwise
   vec2 e = vec2(k == 1.0 || k == 2.0 ? hi.x : lo.x, k >= 2.0 ? hi.y : lo.y);
   vec2 p = e.x * u + e.y * v;
-  if (uVModel != 1 && !(nearestZ > 0.0))
+  if (uVModel != PROXY_CAMERA_ORTHOGRAPHIC && !(nearestZ > 0.0))
   {
     // A corner behind the eye: not drawn (a limit, see the user guide).
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
