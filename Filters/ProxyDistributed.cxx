@@ -1,5 +1,8 @@
 #include "ProxyDistributed.h"
 
+#include "ProxyTracer.h"
+#include "VolumeSampler.h"
+
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -12,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cstring>
@@ -77,8 +81,8 @@ bool OwnedPointRange(const DistributedVolume& dv, const int localExtent[6], int 
   return true;
 }
 
-template <typename F>
-void ForOwnedPoints(const DistributedVolume& dv, const float* values, const int e[6], F&& f)
+template <typename T, typename F>
+void ForOwnedPoints(const DistributedVolume& dv, const T* values, const int e[6], F&& f)
 {
   int lo[3], hi[3];
   if (!values || !OwnedPointRange(dv, e, lo, hi))
@@ -90,10 +94,10 @@ void ForOwnedPoints(const DistributedVolume& dv, const float* values, const int 
   {
     for (int j = lo[1]; j <= hi[1]; ++j)
     {
-      const float* row = values + ((k - e[4]) * ny + (j - e[2])) * nx - e[0];
+      const T* row = values + ((k - e[4]) * ny + (j - e[2])) * nx - e[0];
       for (int i = lo[0]; i <= hi[0]; ++i)
       {
-        f(row[i]);
+        f(VoxelValue(row[i]));
       }
     }
   }
@@ -568,12 +572,30 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
   return true;
 }
 
-void ReduceOwnedStatistics(vtkMultiProcessController* controller, const float* values,
-  const int localExtent[6], DistributedVolume& dv)
+/// Calls f(const T* values) with the values in their own VTK scalar type (nothing for null or an
+/// unsupported type).
+template <typename F>
+void DispatchValues(const void* values, int valueType, F&& f)
+{
+  if (!values)
+  {
+    return;
+  }
+  switch (valueType)
+  {
+    vtkTemplateMacro(f(static_cast<const VTK_TT*>(values)));
+    default:
+      break;
+  }
+}
+
+void ReduceOwnedStatistics(vtkMultiProcessController* controller, const void* values,
+  int valueType, const int localExtent[6], DistributedVolume& dv)
 {
   double counts[2] = { 0.0, 0.0 }; // points, non-finite
   double range[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-  ForOwnedPoints(dv, values, localExtent, [&](float v) {
+  DispatchValues(values, valueType, [&](const auto* typed) {
+  ForOwnedPoints(dv, typed, localExtent, [&](float v) {
     counts[0] += 1.0;
     if (!std::isfinite(v))
     {
@@ -582,6 +604,7 @@ void ReduceOwnedStatistics(vtkMultiProcessController* controller, const float* v
     }
     range[0] = std::min(range[0], static_cast<double>(v));
     range[1] = std::max(range[1], static_cast<double>(v));
+  });
   });
   double gcounts[2], gmin, gmax;
   controller->AllReduce(counts, gcounts, 2, vtkCommunicator::SUM_OP);
@@ -593,10 +616,12 @@ void ReduceOwnedStatistics(vtkMultiProcessController* controller, const float* v
   dv.Range[1] = gmax;
 }
 
-void ReduceHistogram(vtkMultiProcessController* controller, const float* values,
+void ReduceHistogram(vtkMultiProcessController* controller, const void* values, int valueType,
   const int localExtent[6], const DistributedVolume& dv, IntervalBinning::Histogram& histogram)
 {
-  ForOwnedPoints(dv, values, localExtent, [&](float v) { histogram.Add(v); });
+  DispatchValues(values, valueType, [&](const auto* typed) {
+    ForOwnedPoints(dv, typed, localExtent, [&](float v) { histogram.Add(v); });
+  });
   std::vector<double> sums(histogram.Counts.size() + 1);
   std::vector<double> local(histogram.Counts);
   local.push_back(histogram.Total);
@@ -775,6 +800,168 @@ void RefineBoundaryCrossings(vtkMultiProcessController* controller,
   {
     depth.push_back(w.Result());
   }
+}
+
+PartialProxyImage PackPartialImage(const ProxyLayout& layout, const ProxyImageBuffers& buffers,
+  std::size_t numberOfPixels, const std::vector<double>& entry,
+  const std::vector<PieceBoundary>* boundaries)
+{
+  const int nIso = layout.IsoValues;
+  const int L = layout.Intervals;
+  const int comps = layout.Components();
+  const float* depthPtr = buffers.Depth;
+  const float* distPtr = buffers.Distortion;
+  const float* attPtr = buffers.Attenuation;
+  const float* opPtr = buffers.Opacity;
+  const float* refPtr = buffers.Reference;
+  PartialProxyImage part;
+  for (std::size_t id = 0; id < numberOfPixels; ++id)
+  {
+    if (!std::isfinite(entry[id]))
+    {
+      continue;
+    }
+    // A partial proxy with no opacity and no hit is the identity of the composition: not sent.
+    bool identity = !(opPtr && opPtr[id] > 0.0f);
+    for (int l = 0; l < nIso && identity; ++l)
+    {
+      identity = depthPtr[id * nIso + l] < 0.0f;
+    }
+    const PieceBoundary* pb = boundaries ? &(*boundaries)[id] : nullptr;
+    const bool record = pb && (pb->HasFirst || pb->HasLast);
+    if (identity && !record)
+    {
+      continue;
+    }
+    if (record)
+    {
+      BoundaryRecord r;
+      r.Index = static_cast<std::int32_t>(part.Pixels.size());
+      r.Flags =
+        (pb->HasFirst ? BoundaryRecord::First : 0) | (pb->HasLast ? BoundaryRecord::Last : 0);
+      r.FirstT = pb->FirstT;
+      r.FirstV = pb->FirstV;
+      r.LastT = pb->LastT;
+      r.LastV = pb->LastV;
+      part.Boundaries.push_back(r);
+    }
+    part.Pixels.push_back(static_cast<std::int32_t>(id));
+    part.Entry.push_back(entry[id]);
+    const std::size_t at = part.Values.size();
+    part.Values.resize(at + comps);
+    float* v = part.Values.data() + at;
+    for (int l = 0; l < nIso; ++l)
+    {
+      *v++ = depthPtr[id * nIso + l];
+    }
+    for (int l = 0; distPtr && l < nIso; ++l)
+    {
+      *v++ = distPtr[id * nIso + l];
+    }
+    for (int k = 0; attPtr && k < L; ++k)
+    {
+      *v++ = attPtr[id * L + k];
+    }
+    if (opPtr)
+    {
+      *v++ = opPtr[id];
+    }
+    for (int c = 0; refPtr && c < 4; ++c)
+    {
+      *v++ = refPtr[id * 4 + c];
+    }
+  }
+  return part;
+}
+
+namespace
+{
+/// Collective: the refinement of the crossings the composition found across non-finite runs
+/// between pieces, written into the depth (and distortion) buffers on rank 0.
+void RefineBoundaryDepths(vtkMultiProcessController* controller, const DistributedVolume& dv,
+  const std::vector<BoundaryCrossing>& crossings, const std::vector<double>& isoValues,
+  const ProxyTracer& tracer, const ProxyCamera& camera, const GridGeometry& whole,
+  const ProxyImageBuffers& buffers, int nIso, CompositionReport& report)
+{
+  // Crossings across non-finite runs between pieces: refined as the serial ray would, with the
+  // field sampled by the rank that owns each point (collective, at most 8 rounds).
+  const int W = camera.Spec().Width;
+  auto owner = [&](std::int32_t pixel, double t) {
+    const Ray ray = camera.PixelRay((pixel % W) + 0.5, (pixel / W) + 0.5);
+    const glm::dvec3 o = whole.WorldToIndex * (ray.Origin - whole.Origin);
+    const glm::dvec3 d = whole.WorldToIndex * ray.Direction;
+    int best = 0;
+    double bestGap = std::numeric_limits<double>::infinity();
+    for (int r = 0; r < dv.Size; ++r)
+    {
+      double a, b;
+      if (!OwnedInterval(o, d, dv.Owned[r], dv.Whole, a, b))
+      {
+        continue;
+      }
+      const double gap = t < a ? a - t : (t >= b ? t - b : 0.0);
+      if (gap < bestGap)
+      {
+        best = r;
+        bestGap = gap;
+      }
+    }
+    return best;
+  };
+  auto field = [&](std::int32_t pixel, double t, float& v) { return tracer.FieldAt(pixel, t, v); };
+  std::vector<double> refined;
+  RefineBoundaryCrossings(controller, crossings, isoValues, owner, field, refined,
+    report.BoundaryStatistics[1], report.BoundaryRounds);
+  report.BoundaryStatistics[0] = static_cast<double>(crossings.size());
+  for (std::size_t c = 0; c < crossings.size(); ++c)
+  {
+    const std::size_t id = static_cast<std::size_t>(crossings[c].Pixel);
+    const int l = crossings[c].Layer;
+    const double t = refined[c];
+    buffers.Depth[id * nIso + l] = static_cast<float>(t);
+    if (buffers.Distortion)
+    {
+      // As the tracer writes it: the distortion of the hit.
+      buffers.Distortion[id * nIso + l] = tracer.HitDistortion(crossings[c].Pixel, t);
+    }
+  }
+}
+}
+
+bool ComposeDistributedProxies(vtkMultiProcessController* controller, const DistributedVolume& dv,
+  const ProxyLayout& layout, const ProxyImageBuffers& buffers, std::size_t numberOfPixels,
+  const std::vector<double>& entry, const std::vector<PieceBoundary>* boundaries,
+  const std::vector<double>& isoValues, const ProxyTracer& tracer, const ProxyCamera& camera,
+  const GridGeometry& whole, CompositionReport& report, std::string& why)
+{
+  const PartialProxyImage part =
+    PackPartialImage(layout, buffers, numberOfPixels, entry, boundaries);
+  std::vector<PartialProxyImage> parts;
+  if (!GatherPartialImages(
+        controller, part, layout, numberOfPixels, parts, report.PieceBytes, why))
+  {
+    return false;
+  }
+  std::vector<BoundaryCrossing> crossings;
+  if (dv.Rank == 0)
+  {
+    std::size_t multi = 0, reordered = 0;
+    ComposePartialImages(parts, layout, numberOfPixels, buffers, &multi, &reordered, &isoValues,
+      boundaries ? &crossings : nullptr);
+    report.ComposedPixelCounts[0] = static_cast<double>(multi);
+    report.ComposedPixelCounts[1] = static_cast<double>(reordered);
+  }
+  if (boundaries)
+  {
+    RefineBoundaryDepths(controller, dv, crossings, isoValues, tracer, camera, whole, buffers,
+      layout.IsoValues, report);
+  }
+  report.PiecePixels.clear();
+  for (const auto& p : parts)
+  {
+    report.PiecePixels.push_back(static_cast<double>(p.Pixels.size()));
+  }
+  return true;
 }
 
 } // namespace proxyimages

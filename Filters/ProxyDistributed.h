@@ -25,6 +25,7 @@ class vtkMultiProcessController;
 
 namespace proxyimages
 {
+class ProxyTracer;
 
 struct DistributedVolume
 {
@@ -74,14 +75,15 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
   double sampleDistance, DistributedVolume& dv, std::string& why);
 
 /// Collective. Counts points, non-finite points and the finite range over the points this rank
-/// owns (`values`: the local piece as floats, x fastest over `localExtent`; null for an empty
-/// piece), summed/reduced over all ranks into dv.
-void ReduceOwnedStatistics(vtkMultiProcessController* controller, const float* values,
-  const int localExtent[6], DistributedVolume& dv);
+/// owns (`values`: the local piece in its own scalar type `valueType`, a VTK type, x fastest over
+/// `localExtent`, read as VoxelValue; null for an empty piece), summed/reduced over all ranks
+/// into dv.
+void ReduceOwnedStatistics(vtkMultiProcessController* controller, const void* values,
+  int valueType, const int localExtent[6], DistributedVolume& dv);
 
 /// Collective. Adds this rank's owned points to `histogram` and sums the histograms of all
 /// ranks (every rank gets the global one).
-void ReduceHistogram(vtkMultiProcessController* controller, const float* values,
+void ReduceHistogram(vtkMultiProcessController* controller, const void* values, int valueType,
   const int localExtent[6], const DistributedVolume& dv, IntervalBinning::Histogram& histogram);
 
 /// Collective. Gathers every rank's partial image on rank 0 (`all` is filled there, empty
@@ -105,6 +107,37 @@ void RefineBoundaryCrossings(vtkMultiProcessController* controller,
   const std::function<int(std::int32_t, double)>& owner,
   const std::function<bool(std::int32_t, double, float&)>& field, std::vector<double>& depth,
   double& bytes, int& rounds);
+
+/// What the composition of a distributed run did (field data of the proxies, for tests and
+/// benchmarks).
+struct CompositionReport
+{
+  std::vector<double> PieceBytes;  ///< bytes each rank sent
+  std::vector<double> PiecePixels; ///< pixels each rank sent (rank 0)
+  double ComposedPixelCounts[2] = { 0.0, 0.0 }; ///< pixels with several pieces, of them reordered
+  double BoundaryStatistics[3] = { 0.0, 0.0, 0.0 }; ///< crossings refined, bytes, rounds
+  int BoundaryRounds = 0;
+};
+
+/// This rank's partial proxy image, packed for the gather: every pixel whose ray enters this
+/// rank's cells (`entry` finite) and that is not the identity of the composition (no opacity,
+/// no hit) or carries a boundary record (`boundaries`, may be null).
+PartialProxyImage PackPartialImage(const ProxyLayout& layout, const ProxyImageBuffers& buffers,
+  std::size_t numberOfPixels, const std::vector<double>& entry,
+  const std::vector<PieceBoundary>* boundaries);
+
+/// Collective, after every rank traced its piece into `buffers`. Packs this rank's partial image,
+/// gathers the partial images on rank 0 and composes them there into `buffers` in entry order;
+/// with `boundaries` (volumes with non-finite voxels and depth layers), refines the depth
+/// crossings hidden across piece boundaries with the field of the ranks that own the points
+/// (`tracer`'s FieldAt) and writes their depth (and distortion) on rank 0. `camera` and `whole`
+/// are the proxy camera and the whole volume. Returns false (same on all ranks) when a message
+/// could not be read.
+bool ComposeDistributedProxies(vtkMultiProcessController* controller, const DistributedVolume& dv,
+  const ProxyLayout& layout, const ProxyImageBuffers& buffers, std::size_t numberOfPixels,
+  const std::vector<double>& entry, const std::vector<PieceBoundary>* boundaries,
+  const std::vector<double>& isoValues, const ProxyTracer& tracer, const ProxyCamera& camera,
+  const GridGeometry& whole, CompositionReport& report, std::string& why);
 
 } // namespace proxyimages
 

@@ -8,8 +8,10 @@
 #include "PieceComposition.h"
 #include "ProxyDistributed.h"
 #include "ProxyScalarArray.h"
+#include "ProxyTracer.h"
 #include "RayIntegrator.h"
 #include "TransferTables.h"
+#include "VolumeSampler.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
@@ -34,9 +36,11 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <new>
 #include <sstream>
 
@@ -50,24 +54,6 @@ using namespace proxyimages;
 
 /// Size of the tabulated transfer functions.
 constexpr int TableSize = 4096;
-
-/// Copies any numeric array (one component) into floats and counts non-finite values.
-template <typename T>
-void CopyToFloat(const T* in, vtkIdType n, int stride, int comp, float* out, vtkIdType& bad)
-{
-  vtkIdType nonFinite = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double v = static_cast<double>(in[i * stride + comp]);
-    const float f = static_cast<float>(v);
-    if (!std::isfinite(f))
-    {
-      ++nonFinite;
-    }
-    out[i] = f;
-  }
-  bad = nonFinite;
-}
 
 vtkSmartPointer<vtkDoubleArray> MakeField(const char* name, const double* v, int n)
 {
@@ -293,11 +279,85 @@ bool vtkProxyImageGenerator::ValidateParameters()
 }
 
 //------------------------------------------------------------------------------
+// Everything one execution of RequestData works with, passed from step to step.
+struct vtkProxyImageGenerator::Generation
+{
+  // Execution.
+  vtkMultiProcessController* Controller = nullptr;
+  vtkInformation* OutInfo = nullptr;
+  bool Distributed = false;
+  // The volume this rank samples (distributed: its piece, ghost layers included).
+  vtkImageData* Input = nullptr;
+  vtkNew<vtkImageData> EmptyPiece;
+  vtkNew<vtkImageData> Redistributed;
+  std::vector<double> RedistributedBytes;
+  vtkDataArray* Scalars = nullptr;
+  int Extent[6] = { 0, -1, 0, -1, 0, -1 };
+  int Dims[3] = { 0, 0, 0 };
+  vtkIdType Points = 0;
+  bool LocalOk = false;
+  bool LocalEmpty = false;
+  /// The voxels in their own type (Values, a VTK scalar type); FloatCopy holds a float copy only
+  /// for arrays that are not one contiguous block (e.g. structure-of-arrays).
+  const void* Values = nullptr;
+  int ValueType = VTK_FLOAT;
+  std::vector<float> FloatCopy;
+  proxyimages::ScalarStatistics LocalStatistics; ///< of this rank's voxels
+  // Statistics (global when distributed).
+  proxyimages::DistributedVolume DV;
+  vtkIdType NonFinite = 0;
+  vtkIdType TotalPoints = 0;
+  double ScalarRange[2] = { std::numeric_limits<double>::max(),
+    -std::numeric_limits<double>::max() };
+  double TableRange[2] = { 0.0, 1.0 };
+  // Geometry and camera.
+  proxyimages::GridGeometry Grid;      ///< this rank's volume (its values: Values)
+  proxyimages::GridGeometry WholeGrid; ///< the whole volume
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  double SampleDistance = 0.0;
+  proxyimages::CameraSpec Camera;
+  std::unique_ptr<proxyimages::ProxyCamera> ProxyCamera;
+  // Maps.
+  proxyimages::IntervalBinning Binning = proxyimages::IntervalBinning::Uniform(0.0, 1.0, 1);
+  proxyimages::TransferTables Tables;
+  // Proxies.
+  int Layers = 0;
+  int Intervals = 0;
+  bool WantDistortion = false, WantAttenuation = false, WantOpacity = false, WantReference = false;
+  vtkSmartPointer<vtkFloatArray> DepthArray, DistortionArray, AttenuationArray, OpacityArray,
+    ReferenceArray;
+  proxyimages::ProxyImageBuffers Buffers;
+  proxyimages::CompositionReport Composition;
+  std::string ScalarArrayName;
+
+  /// Calls f(const T* values) with the voxels in their own type; false for an unsupported type.
+  template <typename F>
+  bool DispatchValues(F&& f) const
+  {
+    switch (this->ValueType)
+    {
+      vtkTemplateMacro(f(static_cast<const VTK_TT*>(this->Values)));
+      default:
+        return false;
+    }
+    return true;
+  }
+
+  /// This rank's volume, sampled in its own type.
+  template <typename T>
+  proxyimages::VolumeSampler<T> Sampler(const T* values) const
+  {
+    proxyimages::VolumeSampler<T> s;
+    static_cast<proxyimages::GridGeometry&>(s) = this->Grid;
+    s.Values = values;
+    return s;
+  }
+};
+
+//------------------------------------------------------------------------------
 int vtkProxyImageGenerator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
-  vtkImageData* input = vtkImageData::SafeDownCast(inputObject);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   if (!output)
   {
@@ -308,22 +368,50 @@ int vtkProxyImageGenerator::RequestData(
   this->NumberOfNonFiniteVoxels = 0;
   this->NumberOfSamples = 0;
   this->TraversalSeconds = 0.0;
-  // ---- Distributed execution (pvbatch / pvserver with MPI, Documentation/scale-out.md) -----
-  // Each rank traces the part of every ray inside the cells it owns; rank 0 composes. Every rank
-  // must reach the same collective calls, so local failures are agreed on, not returned early.
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  Generation g;
+  // Distributed execution (pvbatch / pvserver with MPI, Documentation/scale-out.md): each rank
+  // traces the part of every ray inside the cells it owns; rank 0 composes. Every rank must
+  // reach the same collective calls, so local failures are agreed on, not returned early.
+  g.Controller = vtkMultiProcessController::GetGlobalController();
+  g.OutInfo = outputVector->GetInformationObject(0);
   const int requestedPieces =
-    outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    g.OutInfo && g.OutInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? g.OutInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
     : 1;
-  const bool distributed = IsDistributedRequest(controller, requestedPieces);
+  g.Distributed = IsDistributedRequest(g.Controller, requestedPieces);
+  // 1. Validation: parameters, the input volume, its statistics.
+  if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+  // 2. Framing: the grids, the camera, the maps.
+  if (!this->SetUpGeometry(g) || !this->SetUpMaps(g) || !this->AllocateProxies(g, output))
+  {
+    return 0;
+  }
+  // 3. The trace (and, distributed, the composition on rank 0).
+  const int traced = this->TraceProxies(g, output);
+  if (traced != 2)
+  {
+    return traced;
+  }
+  // 4. The output.
+  this->WriteProxyArrays(g, output);
+  this->WriteFieldData(g, output);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::CheckInput(Generation& g, vtkInformationVector** inputVector)
+{
+  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0]);
+  g.Input = vtkImageData::SafeDownCast(inputObject);
   // Distributed: a rank whose source has no data (no input, or a bare vtkDataObject from a serial
   // source that holds the volume on rank 0 only) takes part as an empty piece; any other
   // non-image input fails on all ranks together (AgreeOnPieces).
-  vtkNew<vtkImageData> emptyPiece;
-  bool inputTypeOk = input != nullptr;
-  if (!input && distributed)
+  bool inputTypeOk = g.Input != nullptr;
+  if (!g.Input && g.Distributed)
   {
     inputTypeOk = !inputObject || !inputObject->IsA("vtkDataSet") ||
       vtkDataSet::SafeDownCast(inputObject)->GetNumberOfPoints() == 0;
@@ -331,226 +419,225 @@ int vtkProxyImageGenerator::RequestData(
     {
       vtkErrorMacro("Proxy Images needs a vtkImageData volume as input.");
     }
-    input = emptyPiece;
+    g.Input = g.EmptyPiece;
   }
-  if (!input)
+  if (!g.Input)
   {
     vtkErrorMacro("Proxy Images needs a vtkImageData volume as input.");
-    return 0;
+    return false;
   }
   if (!this->ValidateParameters())
   {
-    return 0;
+    return false;
   }
-  bool localEmpty = false;
-  if (distributed)
+  if (g.Distributed)
   {
     int e[6];
-    input->GetExtent(e);
-    localEmpty = input->GetNumberOfPoints() == 0 || e[1] <= e[0] || e[3] <= e[2] || e[5] <= e[4];
+    g.Input->GetExtent(e);
+    g.LocalEmpty =
+      g.Input->GetNumberOfPoints() == 0 || e[1] <= e[0] || e[3] <= e[2] || e[5] <= e[4];
   }
+  g.LocalOk = inputTypeOk && (g.LocalEmpty || this->CheckVolume(g, inputVector));
+  return g.Distributed || g.LocalOk;
+}
 
-  // ---- Input volume checks -------------------------------------------------------------
-  int extent[6] = { 0, -1, 0, -1, 0, -1 };
-  int dims[3] = { 0, 0, 0 };
-  vtkDataArray* scalars = nullptr;
-  vtkIdType nPoints = 0;
-  auto checkInput = [&]() -> bool {
-    input->GetExtent(extent);
-    if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
-    {
-      vtkErrorMacro("The input volume is empty (extent " << extent[0] << " " << extent[1] << " "
-                                                         << extent[2] << " " << extent[3] << " "
-                                                         << extent[4] << " " << extent[5] << ").");
-      return false;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-    }
-    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-    {
-      vtkErrorMacro("Proxy Images needs a 3D volume with at least 2 points along each axis; the "
-                    "input is "
-        << dims[0] << " x " << dims[1] << " x " << dims[2]
-        << " (a 2D image has no thickness to render).");
-      return false;
-    }
-    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    scalars = this->GetInputArrayToProcess(0, inputVector, association);
-    if (scalars && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-    {
-      vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "")
-                                  << "' is not a point-data array; Proxy Images needs point data "
-                                     "(cell data can be converted with Cell Data to Point Data).");
-      return false;
-    }
-    if (!scalars)
-    {
-      scalars = input->GetPointData()->GetScalars();
-    }
-    if (!scalars)
-    {
-      vtkErrorMacro("The input volume has no point scalars to render. Proxy Images needs a "
-                    "point-data array (cell data can be converted with Cell Data to Point Data).");
-      return false;
-    }
-    nPoints = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
-    if (scalars->GetNumberOfTuples() != nPoints)
-    {
-      vtkErrorMacro("The scalar array has " << scalars->GetNumberOfTuples() << " tuples but the "
-                                            << "volume has " << nPoints << " points.");
-      return false;
-    }
-    if (scalars->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro("The scalar array '" << (scalars->GetName() ? scalars->GetName() : "")
-                                         << "' has " << scalars->GetNumberOfComponents()
-                                         << " components; Proxy Images renders one component.");
-      return false;
-    }
-    return true;
-  };
-  bool localOk = inputTypeOk && (localEmpty || checkInput());
-  if (!distributed && !localOk)
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::CheckVolume(Generation& g, vtkInformationVector** inputVector)
+{
+  int* extent = g.Extent;
+  g.Input->GetExtent(extent);
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
   {
-    return 0;
+    vtkErrorMacro("The input volume is empty (extent " << extent[0] << " " << extent[1] << " "
+                                                       << extent[2] << " " << extent[3] << " "
+                                                       << extent[4] << " " << extent[5] << ").");
+    return false;
   }
+  for (int a = 0; a < 3; ++a)
+  {
+    g.Dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+  }
+  if (g.Dims[0] < 2 || g.Dims[1] < 2 || g.Dims[2] < 2)
+  {
+    vtkErrorMacro("Proxy Images needs a 3D volume with at least 2 points along each axis; the "
+                  "input is "
+      << g.Dims[0] << " x " << g.Dims[1] << " x " << g.Dims[2]
+      << " (a 2D image has no thickness to render).");
+    return false;
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  if (scalars && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                << "' is not a point-data array; Proxy Images needs point data "
+                                   "(cell data can be converted with Cell Data to Point Data).");
+    return false;
+  }
+  if (!scalars)
+  {
+    scalars = g.Input->GetPointData()->GetScalars();
+  }
+  g.Scalars = scalars;
+  if (!scalars)
+  {
+    vtkErrorMacro("The input volume has no point scalars to render. Proxy Images needs a "
+                  "point-data array (cell data can be converted with Cell Data to Point Data).");
+    return false;
+  }
+  g.Points = static_cast<vtkIdType>(g.Dims[0]) * g.Dims[1] * g.Dims[2];
+  if (scalars->GetNumberOfTuples() != g.Points)
+  {
+    vtkErrorMacro("The scalar array has " << scalars->GetNumberOfTuples() << " tuples but the "
+                                          << "volume has " << g.Points << " points.");
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The scalar array '" << (scalars->GetName() ? scalars->GetName() : "")
+                                       << "' has " << scalars->GetNumberOfComponents()
+                                       << " components; Proxy Images renders one component.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::PrepareVolume(Generation& g)
+{
   // Distributed, volume on one rank only (a serial reader or producer): the holder scatters one
   // block per rank, with the ghost layers, and every rank traces its block
   // (Documentation/scale-out.md).
-  vtkNew<vtkImageData> redistributed;
-  std::vector<double> redistributedBytes;
-  if (distributed)
+  if (g.Distributed)
   {
     const int requestedGhosts =
-      outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
-      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      g.OutInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      ? g.OutInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
       : 0;
     std::string why;
-    const int status = RedistributeSingleHolder(controller, localEmpty ? nullptr : input,
-      localEmpty ? nullptr : scalars, localOk, this->SampleDistance, requestedGhosts,
-      redistributed, redistributedBytes, why);
+    const int status = RedistributeSingleHolder(g.Controller, g.LocalEmpty ? nullptr : g.Input,
+      g.LocalEmpty ? nullptr : g.Scalars, g.LocalOk, this->SampleDistance, requestedGhosts,
+      g.Redistributed, g.RedistributedBytes, why);
     if (status < 0)
     {
       vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
-      return 0;
+      return false;
     }
     if (status > 0)
     {
-      input = redistributed;
-      input->GetExtent(extent);
-      localEmpty = input->GetNumberOfPoints() == 0;
-      scalars = localEmpty ? nullptr : input->GetPointData()->GetScalars();
+      g.Input = g.Redistributed;
+      g.Input->GetExtent(g.Extent);
+      g.LocalEmpty = g.Input->GetNumberOfPoints() == 0;
+      g.Scalars = g.LocalEmpty ? nullptr : g.Input->GetPointData()->GetScalars();
       for (int a = 0; a < 3; ++a)
       {
-        dims[a] = localEmpty ? 0 : extent[2 * a + 1] - extent[2 * a] + 1;
+        g.Dims[a] = g.LocalEmpty ? 0 : g.Extent[2 * a + 1] - g.Extent[2 * a] + 1;
       }
-      nPoints = localEmpty ? 0 : static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+      g.Points = g.LocalEmpty ? 0 : static_cast<vtkIdType>(g.Dims[0]) * g.Dims[1] * g.Dims[2];
     }
     else
     {
-      redistributedBytes.clear();
+      g.RedistributedBytes.clear();
     }
   }
-
-  // ---- Volume as floats (when distributed: this rank's piece, ghost layers included) --------
-  std::vector<float> values;
-  vtkIdType nonFinite = 0;
-  if (localOk && !localEmpty)
+  // The voxels in their own type (when distributed: this rank's piece, ghost layers included).
+  const ScalarStatistics& local = g.LocalStatistics;
+  if (g.LocalOk && !g.LocalEmpty && !this->ReadVoxels(g))
   {
-    bool copied = true;
-    try
+    if (!g.Distributed)
     {
-      values.resize(nPoints);
+      return false;
     }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("Not enough memory for a " << nPoints << "-voxel float copy of the volume.");
-      copied = false;
-    }
-    if (copied && scalars->HasStandardMemoryLayout())
-    {
-      switch (scalars->GetDataType())
-      {
-        vtkTemplateMacro(CopyToFloat(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-          nPoints, 1, 0, values.data(), nonFinite));
-        default:
-          vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
-          copied = false;
-      }
-    }
-    else if (copied)
-    {
-      for (vtkIdType i = 0; i < nPoints; ++i)
-      {
-        values[i] = static_cast<float>(scalars->GetComponent(i, 0));
-        nonFinite += std::isfinite(values[i]) ? 0 : 1;
-      }
-    }
-    if (!copied)
-    {
-      if (!distributed)
-      {
-        return 0;
-      }
-      localOk = false;
-    }
+    g.LocalOk = false;
   }
-
   // Distributed: agree on the pieces (which rank owns which cells), then on the global
   // statistics over owned points, so that every rank bins and maps exactly as a serial run.
-  DistributedVolume dv;
-  vtkIdType totalPoints = nPoints;
-  double srange[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-  if (distributed)
+  g.TotalPoints = g.Points;
+  g.NonFinite = static_cast<vtkIdType>(local.NonFinite);
+  g.ScalarRange[0] = local.Range[0];
+  g.ScalarRange[1] = local.Range[1];
+  if (g.Distributed)
   {
     std::string why;
-    if (!AgreeOnPieces(controller, localOk ? input : nullptr, localOk, this->SampleDistance, dv, why))
+    if (!AgreeOnPieces(
+          g.Controller, g.LocalOk ? g.Input : nullptr, g.LocalOk, this->SampleDistance, g.DV, why))
     {
       vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
-      return 0;
+      return false;
     }
-    ReduceOwnedStatistics(controller, localEmpty ? nullptr : values.data(), extent, dv);
-    nonFinite = static_cast<vtkIdType>(dv.NonFinite);
-    totalPoints = static_cast<vtkIdType>(dv.Points);
-    srange[0] = dv.Range[0];
-    srange[1] = dv.Range[1];
+    ReduceOwnedStatistics(
+      g.Controller, g.LocalEmpty ? nullptr : g.Values, g.ValueType, g.Extent, g.DV);
+    g.NonFinite = static_cast<vtkIdType>(g.DV.NonFinite);
+    g.TotalPoints = static_cast<vtkIdType>(g.DV.Points);
+    g.ScalarRange[0] = g.DV.Range[0];
+    g.ScalarRange[1] = g.DV.Range[1];
   }
-  const bool reportHere = !distributed || dv.Rank == 0; // warnings once, not once per rank
-  this->NumberOfNonFiniteVoxels = nonFinite;
-  if (nonFinite == totalPoints)
+  const bool reportHere = !g.Distributed || g.DV.Rank == 0; // warnings once, not once per rank
+  this->NumberOfNonFiniteVoxels = g.NonFinite;
+  if (g.NonFinite == g.TotalPoints)
   {
     if (reportHere)
     {
       vtkErrorMacro("Every voxel of the input is NaN or infinite; there is nothing to render.");
     }
-    return 0;
+    return false;
   }
-  if (nonFinite > 0 && reportHere)
+  if (g.NonFinite > 0 && reportHere)
   {
-    vtkWarningMacro(<< nonFinite << " of " << totalPoints
+    vtkWarningMacro(<< g.NonFinite << " of " << g.TotalPoints
                     << " voxels are NaN or infinite; they are skipped (left out of the "
                        "interpolation).");
   }
-  this->UpdateProgress(0.05);
+  g.TableRange[0] = g.ScalarRange[0];
+  g.TableRange[1] = g.ScalarRange[1];
+  WidenDegenerateRange(g.TableRange[0], g.TableRange[1]);
+  return true;
+}
 
-  // Scalar range of the finite values.
-  if (!distributed)
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::ReadVoxels(Generation& g)
+{
+  ScalarStatistics& statistics = g.LocalStatistics;
+  vtkDataArray* scalars = g.Scalars;
+  if (scalars->HasStandardMemoryLayout())
   {
-    for (float v : values)
+    // Sampled in place, in the array's own type: no copy of the volume.
+    g.Values = scalars->GetVoidPointer(0);
+    g.ValueType = scalars->GetDataType();
+    const std::size_t n = static_cast<std::size_t>(g.Points);
+    if (!g.DispatchValues([&](const auto* values) { statistics.Add(values, n); }))
     {
-      if (std::isfinite(v))
-      {
-        srange[0] = std::min(srange[0], static_cast<double>(v));
-        srange[1] = std::max(srange[1], static_cast<double>(v));
-      }
+      vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+      g.Values = nullptr;
+      return false;
     }
+    return true;
   }
-  double tableRange[2] = { srange[0], srange[1] };
-  WidenDegenerateRange(tableRange[0], tableRange[1]);
+  // Not one contiguous block (structure-of-arrays, implicit arrays): a float copy.
+  try
+  {
+    g.FloatCopy.resize(g.Points);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Not enough memory for a " << g.Points << "-voxel float copy of the volume.");
+    return false;
+  }
+  for (vtkIdType i = 0; i < g.Points; ++i)
+  {
+    g.FloatCopy[i] = static_cast<float>(scalars->GetComponent(i, 0));
+  }
+  g.Values = g.FloatCopy.data();
+  g.ValueType = VTK_FLOAT;
+  statistics.Add(g.FloatCopy.data(), g.FloatCopy.size());
+  return true;
+}
 
-  // ---- Grid geometry ---------------------------------------------------------------------------
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::SetUpGeometry(Generation& g)
+{
+  const bool distributed = g.Distributed;
+  const DistributedVolume& dv = g.DV;
   double spacing[3], origin[3], direction[9];
   if (distributed)
   {
@@ -559,8 +646,8 @@ int vtkProxyImageGenerator::RequestData(
   }
   else
   {
-    input->GetSpacing(spacing);
-    input->GetOrigin(origin);
+    g.Input->GetSpacing(spacing);
+    g.Input->GetOrigin(origin);
   }
   for (int a = 0; a < 3; ++a)
   {
@@ -569,10 +656,10 @@ int vtkProxyImageGenerator::RequestData(
       vtkErrorMacro("The input spacing must be finite and non-zero and its origin finite; got "
                     "spacing "
         << spacing[0] << " " << spacing[1] << " " << spacing[2] << ".");
-      return 0;
+      return false;
     }
   }
-  vtkMatrix3x3* dirMatrix = distributed ? nullptr : input->GetDirectionMatrix();
+  vtkMatrix3x3* dirMatrix = distributed ? nullptr : g.Input->GetDirectionMatrix();
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
@@ -582,75 +669,51 @@ int vtkProxyImageGenerator::RequestData(
         : (dirMatrix ? dirMatrix->GetElement(r, c) : (r == c ? 1.0 : 0.0));
     }
   }
-  VolumeGrid grid;
-  grid.Values = values.data();
-  grid.Dims[0] = dims[0];
-  grid.Dims[1] = dims[1];
-  grid.Dims[2] = dims[2];
-  grid.HasNonFinite = nonFinite > 0;
+  GridGeometry& grid = g.Grid;
+  std::copy(g.Dims, g.Dims + 3, grid.Dims);
+  grid.HasNonFinite = g.NonFinite > 0;
   {
     // World position of index (extent min).
     double p0[3];
-    input->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], p0);
+    g.Input->TransformIndexToPhysicalPoint(g.Extent[0], g.Extent[2], g.Extent[4], p0);
     grid.SetGeometry(p0, spacing, direction);
   }
   // The whole volume: rays are cut against it, so that every piece takes the serial samples
   // (the local grid, ghost layers included, is only sampled).
-  VolumeGrid wholeGrid = grid;
-  int wdims[3] = { dims[0], dims[1], dims[2] };
+  g.WholeGrid = grid;
   if (distributed)
   {
     double p0[3];
     for (int a = 0; a < 3; ++a)
     {
-      wdims[a] = dv.WholeExtent[2 * a + 1] - dv.WholeExtent[2 * a] + 1;
-      wholeGrid.Dims[a] = wdims[a];
+      g.WholeGrid.Dims[a] = dv.WholeExtent[2 * a + 1] - dv.WholeExtent[2 * a] + 1;
       p0[a] = origin[a];
       for (int c = 0; c < 3; ++c)
       {
         p0[a] += direction[3 * a + c] * spacing[c] * dv.WholeExtent[2 * c];
       }
     }
-    if (!localEmpty)
+    if (!g.LocalEmpty)
     {
-      input->TransformIndexToPhysicalPoint(
+      g.Input->TransformIndexToPhysicalPoint(
         dv.WholeExtent[0], dv.WholeExtent[2], dv.WholeExtent[4], p0);
     }
-    wholeGrid.Values = nullptr;
-    wholeGrid.SetGeometry(p0, spacing, direction);
+    g.WholeGrid.SetGeometry(p0, spacing, direction);
   }
   // World bounds of the volume (all 8 corners).
-  double bounds[6] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-  std::vector<glm::dvec3> corners;
-  for (int c = 0; c < 8; ++c)
-  {
-    const glm::dvec3 idx((c & 1) ? wdims[0] - 1 : 0, (c & 2) ? wdims[1] - 1 : 0, (c & 4) ? wdims[2] - 1 : 0);
-    const glm::dvec3 p = wholeGrid.Origin + wholeGrid.IndexToWorld * idx;
-    corners.push_back(p);
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = std::min(bounds[2 * a], p[a]);
-      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], p[a]);
-    }
-  }
-  const glm::dvec3 center(
-    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-
-  const double ds = EffectiveSampleDistance(this->SampleDistance, spacing);
+  const std::array<glm::dvec3, 8> corners = g.WholeGrid.WorldCorners();
+  CornerBounds(corners, g.Bounds);
+  const double diagonal = BoundsDiagonal(g.Bounds);
+  g.SampleDistance = EffectiveSampleDistance(this->SampleDistance, spacing);
+  const double ds = g.SampleDistance;
   if (diagonal / ds > 1e6)
   {
     vtkErrorMacro("SampleDistance " << ds << " would take more than a million samples across the "
                                     << "volume (diagonal " << diagonal << "); use a larger one.");
-    return 0;
+    return false;
   }
-
-  // ---- Camera --------------------------------------------------------------------------------
-  CameraSpec cam;
+  // The camera, framing the volume when none is given.
+  CameraSpec& cam = g.Camera;
   cam.Model = static_cast<CameraModelType>(this->CameraModel);
   cam.Width = this->ImageSize[0];
   cam.Height = this->ImageSize[1];
@@ -662,66 +725,55 @@ int vtkProxyImageGenerator::RequestData(
   cam.FocalPoint =
     glm::dvec3(this->CameraFocalPoint[0], this->CameraFocalPoint[1], this->CameraFocalPoint[2]);
   cam.DistortionStrength = this->DistortionStrength;
-  if (cam.Position == cam.FocalPoint)
-  {
-    // Frame the volume as vtkRenderer::ResetCamera does, looking down -Z.
-    const double radius = std::max(0.5 * diagonal, 1e-12);
-    const double angle = std::isfinite(cam.ViewAngle) && cam.ViewAngle > 0 && cam.ViewAngle < 180
-      ? cam.ViewAngle
-      : 30.0;
-    const double distance = radius / std::sin(0.5 * angle * 3.14159265358979323846 / 180.0);
-    cam.FocalPoint = center;
-    cam.Position = center + glm::dvec3(0.0, 0.0, distance);
-    cam.ParallelScale = radius;
-    if (glm::length(glm::cross(cam.ViewUp, glm::dvec3(0, 0, 1))) < 1e-9)
-    {
-      cam.ViewUp = glm::dvec3(0, 1, 0);
-    }
-  }
-  {
-    // Distortion is zero at the nearest depth of the volume, so every hit has d >= 0.
-    const glm::dvec3 fwd = glm::normalize(cam.FocalPoint - cam.Position);
-    double nearest = std::numeric_limits<double>::max();
-    for (const auto& p : corners)
-    {
-      nearest = std::min(nearest, glm::dot(p - cam.Position, fwd));
-    }
-    cam.DistortionNearDepth = std::max(nearest, 1e-3 * std::max(diagonal, 1e-12));
-  }
+  ProxyCamera::FrameBounds(cam, corners);
   std::string why;
   if (!ProxyCamera::Validate(cam, &why))
   {
     vtkErrorMacro("Invalid camera: " << why << ".");
-    return 0;
+    return false;
   }
-  const ProxyCamera camera(cam);
-  if (camera.ViewUpReplaced())
+  g.ProxyCamera.reset(new ProxyCamera(cam));
+  if (g.ProxyCamera->ViewUpReplaced())
   {
     vtkWarningMacro("CameraViewUp is parallel to the view direction; another up vector was used.");
   }
+  return true;
+}
 
-  // ---- Intervals and transfer functions ---------------------------------------------------
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::SetUpMaps(Generation& g)
+{
   double irange[2] = { this->IntervalRange[0], this->IntervalRange[1] };
   if (!(irange[1] > irange[0]))
   {
-    irange[0] = srange[0];
-    irange[1] = srange[1];
+    irange[0] = g.ScalarRange[0];
+    irange[1] = g.ScalarRange[1];
   }
   WidenDegenerateRange(irange[0], irange[1]);
   const int L = this->NumberOfIntervals;
-  IntervalBinning binning = IntervalBinning::Uniform(irange[0], irange[1], L);
-  if (this->IntervalSpacing == EQUAL_COUNT && distributed)
+  g.Binning = IntervalBinning::Uniform(irange[0], irange[1], L);
+  if (this->IntervalSpacing == EQUAL_COUNT)
   {
-    // The histograms of the owned points add up to the serial one.
+    // Distributed: the histograms of the owned points add up to the serial one.
     IntervalBinning::Histogram histogram(irange[0], irange[1]);
-    ReduceHistogram(controller, localEmpty ? nullptr : values.data(), extent, dv, histogram);
-    binning = IntervalBinning::EqualCountFromHistogram(histogram, L);
+    if (g.Distributed)
+    {
+      ReduceHistogram(
+        g.Controller, g.LocalEmpty ? nullptr : g.Values, g.ValueType, g.Extent, g.DV, histogram);
+    }
+    else
+    {
+      const std::size_t n = static_cast<std::size_t>(g.Points);
+      g.DispatchValues([&](const auto* values) {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          histogram.Add(VoxelValue(values[i]));
+        }
+      });
+    }
+    g.Binning = IntervalBinning::EqualCountFromHistogram(histogram, L);
   }
-  else if (this->IntervalSpacing == EQUAL_COUNT)
-  {
-    binning = IntervalBinning::EqualCount(values.data(), values.size(), irange[0], irange[1], L);
-  }
-
+  const double* tableRange = g.TableRange;
   std::vector<float> opacityTable(TableSize), rgbTable(3 * TableSize);
   if (this->ScalarOpacityFunction && this->ScalarOpacityFunction->GetSize() > 0)
   {
@@ -747,431 +799,246 @@ int vtkProxyImageGenerator::RequestData(
     coolWarm->AddRGBPoint(tableRange[1], 0.705882, 0.0156863, 0.14902);
     coolWarm->GetTable(tableRange[0], tableRange[1], TableSize, rgbTable.data());
   }
-  TransferTables tables;
-  tables.Set(tableRange[0], tableRange[1], opacityTable, rgbTable, this->ScalarOpacityUnitDistance, ds);
+  g.Tables.Set(tableRange[0], tableRange[1], opacityTable, rgbTable,
+    this->ScalarOpacityUnitDistance, g.SampleDistance);
+  return true;
+}
 
-  // ---- Outputs ---------------------------------------------------------------------------------
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output)
+{
   const int W = this->ImageSize[0];
   const int H = this->ImageSize[1];
+  const int L = this->NumberOfIntervals;
   const vtkIdType nPixels = static_cast<vtkIdType>(W) * H;
-  const int nIso = this->GenerateDepth ? static_cast<int>(this->IsoValues.size()) : 0;
-  const bool wantDistortion = nIso > 0 && cam.Model == CameraModelType::VolumeDistortion;
-  const bool wantAtt = this->GenerateAttenuation;
-  const bool wantRef = this->GenerateReference;
-  const bool wantOpacity = wantAtt || wantRef;
+  g.Layers = this->GenerateDepth ? static_cast<int>(this->IsoValues.size()) : 0;
+  const int nIso = g.Layers;
+  g.WantDistortion = nIso > 0 && g.Camera.Model == CameraModelType::VolumeDistortion;
+  g.WantAttenuation = this->GenerateAttenuation;
+  g.WantReference = this->GenerateReference;
+  g.WantOpacity = g.WantAttenuation || g.WantReference;
+  g.Intervals = g.WantAttenuation ? L : 0;
   const double bytes = 4.0 * nPixels *
-    (nIso * (wantDistortion ? 2 : 1) + (wantAtt ? L : 0) + (wantOpacity ? 1 : 0) + (wantRef ? 4 : 0));
+    (nIso * (g.WantDistortion ? 2 : 1) + g.Intervals + (g.WantOpacity ? 1 : 0) +
+      (g.WantReference ? 4 : 0));
   if (bytes > 16.0 * 1024 * 1024 * 1024)
   {
     vtkErrorMacro("The requested proxies need " << bytes / (1024.0 * 1024 * 1024)
                                                 << " GiB; reduce ImageSize or NumberOfIntervals.");
-    return 0;
+    return false;
   }
-  if (nIso == 0 && !wantOpacity)
+  if (nIso == 0 && !g.WantOpacity)
   {
     vtkWarningMacro("No proxy requested (no isovalues for depth, and attenuation and reference "
                     "are off); the output has no arrays.");
   }
-
   output->SetExtent(0, W - 1, 0, H - 1, 0, 0);
   output->SetSpacing(1.0, 1.0, 1.0);
   output->SetOrigin(0.0, 0.0, 0.0);
-  vtkSmartPointer<vtkFloatArray> depthArr, distArr, attArr, opArr, refArr;
   try
   {
     if (nIso > 0)
     {
-      depthArr = MakeOutputArray("Depth", nIso, nPixels);
+      g.DepthArray = MakeOutputArray("Depth", nIso, nPixels);
     }
-    if (wantDistortion)
+    if (g.WantDistortion)
     {
-      distArr = MakeOutputArray("Distortion", nIso, nPixels);
+      g.DistortionArray = MakeOutputArray("Distortion", nIso, nPixels);
     }
-    if (wantAtt)
+    if (g.WantAttenuation)
     {
-      attArr = MakeOutputArray("Attenuation", L, nPixels);
+      g.AttenuationArray = MakeOutputArray("Attenuation", L, nPixels);
     }
-    if (wantOpacity)
+    if (g.WantOpacity)
     {
-      opArr = MakeOutputArray("Opacity", 1, nPixels);
+      g.OpacityArray = MakeOutputArray("Opacity", 1, nPixels);
     }
-    if (wantRef)
+    if (g.WantReference)
     {
-      refArr = MakeOutputArray("Reference", 4, nPixels);
+      g.ReferenceArray = MakeOutputArray("Reference", 4, nPixels);
     }
   }
   catch (const std::bad_alloc&)
   {
     vtkErrorMacro("Not enough memory for the proxy images.");
     output->Initialize();
-    return 0;
+    return false;
   }
+  auto pointer = [](vtkFloatArray* a) { return a ? a->GetPointer(0) : nullptr; };
+  g.Buffers.Depth = pointer(g.DepthArray);
+  g.Buffers.Distortion = pointer(g.DistortionArray);
+  g.Buffers.Attenuation = pointer(g.AttenuationArray);
+  g.Buffers.Opacity = pointer(g.OpacityArray);
+  g.Buffers.Reference = pointer(g.ReferenceArray);
+  return true;
+}
 
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
+{
+  const bool distributed = g.Distributed;
+  const vtkIdType nPixels = static_cast<vtkIdType>(this->ImageSize[0]) * this->ImageSize[1];
   IntegrationSettings settings;
-  settings.SampleDistance = ds;
-  settings.Tables = &tables;
-  settings.Binning = &binning;
+  settings.SampleDistance = g.SampleDistance;
+  settings.Tables = &g.Tables;
+  settings.Binning = &g.Binning;
   settings.IsoValues = this->IsoValues;
-  settings.ComputeAttenuation = wantAtt;
-  settings.ComputeReference = wantRef;
-  settings.ComputeDepth = nIso > 0;
-  // Min/max blocks for exact empty-space skipping (none when there are non-finite voxels).
+  settings.ComputeAttenuation = g.WantAttenuation;
+  settings.ComputeReference = g.WantReference;
+  settings.ComputeDepth = g.Layers > 0;
+  ProxyTracer tracer(*g.ProxyCamera, g.WholeGrid, settings);
+  tracer.SetOutput(g.Buffers, g.Intervals);
+  // Min/max blocks for exact empty-space skipping (none when there are non-finite voxels), and
+  // the volume, both read in the volume's own scalar type.
   MacroCellGrid emptySpace;
-  if (!localEmpty && emptySpace.Build(grid))
+  if (!g.LocalEmpty && g.Values)
   {
-    emptySpace.ClassifyOpacity(tables);
-    settings.EmptySpace = &emptySpace;
-  }
-
-  float* depthPtr = depthArr ? depthArr->GetPointer(0) : nullptr;
-  float* distPtr = distArr ? distArr->GetPointer(0) : nullptr;
-  float* attPtr = attArr ? attArr->GetPointer(0) : nullptr;
-  float* opPtr = opArr ? opArr->GetPointer(0) : nullptr;
-  float* refPtr = refArr ? refArr->GetPointer(0) : nullptr;
-
-  // Distributed: where each pixel's ray enters this rank's cells (+inf: it does not).
-  std::vector<double> entry(distributed ? nPixels : 0, std::numeric_limits<double>::infinity());
-  // Distributed with non-finite voxels: the crossing tests across non-finite runs at this
-  // piece's boundaries, left to the composition (Core/PieceComposition.h).
-  const bool needBoundary = distributed && nonFinite > 0 && nIso > 0;
-  std::vector<PieceBoundary> boundaryOf(needBoundary ? nPixels : 0);
-  auto traceRows = [&](vtkIdType rowBegin, vtkIdType rowEnd, long long& samples) {
-    PixelProxy px;
-    RayStatistics stats;
-    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
-    {
-      for (int i = 0; i < W; ++i)
+    g.DispatchValues([&](const auto* values) {
+      const auto sampler = g.Sampler(values);
+      if (emptySpace.Build(sampler))
       {
-        const vtkIdType id = j * W + i;
-        px.Reset(wantAtt ? L : 0, nIso);
-        const glm::dvec2 q(i + 0.5, j + 0.5);
-        const Ray ray = camera.PixelRay(q.x, q.y);
-        double t0, t1;
-        if (RayIntegrator::IntersectGrid(wholeGrid, ray, t0, t1))
-        {
-          double own0 = t0, own1 = std::numeric_limits<double>::infinity();
-          bool mine = true;
-          if (distributed)
-          {
-            // The part [own0, own1) of the ray in the cells this rank owns.
-            mine = !localEmpty &&
-              OwnedInterval(wholeGrid.WorldToIndex * (ray.Origin - wholeGrid.Origin),
-                wholeGrid.WorldToIndex * ray.Direction, dv.Mine, dv.Whole, own0, own1) &&
-              own1 > t0 && own0 < t1;
-            if (mine)
-            {
-              entry[id] = std::max(own0, t0);
-            }
-          }
-          if (mine)
-          {
-            RayIntegrator::Integrate(grid, ray, t0, t1, own0, own1, settings, px, &stats,
-              needBoundary ? &boundaryOf[id] : nullptr);
-          }
-        }
-        for (int l = 0; l < nIso; ++l)
-        {
-          const double t = px.Depth[l];
-          depthPtr[id * nIso + l] = static_cast<float>(t);
-          if (distPtr)
-          {
-            float d = -1.0f;
-            if (t >= 0.0)
-            {
-              const double dist = camera.Distortion(q, ray.Origin + t * ray.Direction);
-              d = dist >= 0.0 ? static_cast<float>(dist) : -1.0f;
-            }
-            distPtr[id * nIso + l] = d;
-          }
-        }
-        if (attPtr)
-        {
-          for (int k = 0; k < L; ++k)
-          {
-            attPtr[id * L + k] = static_cast<float>(px.Attenuation[k]);
-          }
-        }
-        if (opPtr)
-        {
-          opPtr[id] = static_cast<float>(px.Opacity);
-        }
-        if (refPtr)
-        {
-          for (int c = 0; c < 4; ++c)
-          {
-            refPtr[id * 4 + c] = static_cast<float>(std::min(1.0, std::max(0.0, px.Reference[c])));
-          }
-        }
+        emptySpace.ClassifyOpacity(g.Tables);
+        settings.EmptySpace = &emptySpace;
       }
-    }
-    samples += stats.Samples;
-  };
-
-  // Rows in chunks: threads inside a chunk, progress and abort between chunks (UpdateProgress
-  // must be called from this thread).
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  const int chunks = std::min(H, 40);
-  const std::string backend = vtkProxyThreading::GetParallelBackend();
-  long long totalSamples = 0;
-  for (int c = 0; c < chunks; ++c)
-  {
-    const vtkIdType r0 = static_cast<vtkIdType>(H) * c / chunks;
-    const vtkIdType r1 = static_cast<vtkIdType>(H) * (c + 1) / chunks;
-    std::vector<long long> perRow(r1 - r0, 0);
-    vtkSMPTools::LocalScope(vtkSMPTools::Config(backend), [&]() {
-      vtkSMPTools::For(r0, r1, [&](vtkIdType b, vtkIdType e) {
-        long long s = 0;
-        traceRows(b, e, s);
-        perRow[b - r0] = s;
-      });
+      tracer.SetVolume(sampler);
     });
-    for (long long s : perRow)
-    {
-      totalSamples += s;
-    }
-    this->UpdateProgress(0.1 + 0.9 * (c + 1) / chunks);
+  }
+  // Distributed: where each pixel's ray enters this rank's cells (+inf: it does not), and with
+  // non-finite voxels the crossing tests across non-finite runs at this piece's boundaries, left
+  // to the composition (Core/PieceComposition.h).
+  std::vector<double> entry(distributed ? nPixels : 0, std::numeric_limits<double>::infinity());
+  const bool needBoundary = distributed && g.NonFinite > 0 && g.Layers > 0;
+  std::vector<PieceBoundary> boundaryOf(needBoundary ? nPixels : 0);
+  if (distributed)
+  {
+    tracer.SetPiece(g.DV.Mine, g.DV.Whole, entry.data(), needBoundary ? boundaryOf.data() : nullptr);
+  }
+  // Threads inside a chunk of rows; progress and abort between chunks, on this thread.
+  const std::string backend = vtkProxyThreading::GetParallelBackend();
+  tracer.SetParallelFor([&backend](long long begin, long long end,
+                          const ProxyTracer::RowsFunction& rows) {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(backend), [&]() {
+      vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end),
+        [&](vtkIdType b, vtkIdType e) { rows(b, e); });
+    });
+  });
+  tracer.SetProgressCallback([this](double done) { this->UpdateProgress(0.1 + 0.9 * done); });
+  tracer.SetAbortCallback([this, &g]() {
     int abort = this->GetAbortExecute() ? 1 : 0;
-    if (distributed)
+    if (g.Distributed)
     {
       // Collective abort: every rank leaves after the same chunk, before the gather, so no rank
       // is left waiting (one small reduction per chunk, 40 per image at most).
       int any = 0;
-      controller->AllReduce(&abort, &any, 1, vtkCommunicator::MAX_OP);
+      g.Controller->AllReduce(&abort, &any, 1, vtkCommunicator::MAX_OP);
       abort = any;
     }
-    if (abort)
-    {
-      vtkWarningMacro("Proxy generation aborted; the output is empty.");
-      output->Initialize();
-      return 1;
-    }
-  }
+    return abort != 0;
+  });
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const bool completed = tracer.Trace();
   timer->StopTimer();
+  if (!completed)
+  {
+    vtkWarningMacro("Proxy generation aborted; the output is empty.");
+    output->Initialize();
+    return 1;
+  }
   this->TraversalSeconds = timer->GetElapsedTime();
-  this->NumberOfSamples = totalSamples;
-
-  // ---- Distributed: gather the partial proxies on rank 0 and compose them ------------------
-  std::vector<double> pieceBytes, piecePixels;
-  double composeCounts[2] = { 0.0, 0.0 }; // pixels with several pieces, of them out of rank order
-  double boundaryStats[3] = { 0.0, 0.0, 0.0 }; // crossings refined across pieces, bytes, rounds
-  int boundaryRounds = 0;
-  if (distributed)
+  this->NumberOfSamples = tracer.GetNumberOfSamples();
+  if (!distributed)
   {
-    ProxyLayout layout;
-    layout.IsoValues = nIso;
-    layout.Distortion = wantDistortion;
-    layout.Intervals = wantAtt ? L : 0;
-    layout.Opacity = wantOpacity;
-    layout.Reference = wantRef;
-    const int comps = layout.Components();
-    PartialProxyImage part;
-    for (vtkIdType id = 0; id < nPixels; ++id)
-    {
-      if (!std::isfinite(entry[id]))
-      {
-        continue;
-      }
-      // A partial proxy with no opacity and no hit is the identity of the composition: not sent.
-      bool identity = !(opPtr && opPtr[id] > 0.0f);
-      for (int l = 0; l < nIso && identity; ++l)
-      {
-        identity = depthPtr[id * nIso + l] < 0.0f;
-      }
-      const PieceBoundary* pb = needBoundary ? &boundaryOf[id] : nullptr;
-      const bool record = pb && (pb->HasFirst || pb->HasLast);
-      if (identity && !record)
-      {
-        continue;
-      }
-      if (record)
-      {
-        BoundaryRecord r;
-        r.Index = static_cast<std::int32_t>(part.Pixels.size());
-        r.Flags = (pb->HasFirst ? BoundaryRecord::First : 0) | (pb->HasLast ? BoundaryRecord::Last : 0);
-        r.FirstT = pb->FirstT;
-        r.FirstV = pb->FirstV;
-        r.LastT = pb->LastT;
-        r.LastV = pb->LastV;
-        part.Boundaries.push_back(r);
-      }
-      part.Pixels.push_back(static_cast<std::int32_t>(id));
-      part.Entry.push_back(entry[id]);
-      const std::size_t at = part.Values.size();
-      part.Values.resize(at + comps);
-      float* v = part.Values.data() + at;
-      for (int l = 0; l < nIso; ++l)
-      {
-        *v++ = depthPtr[id * nIso + l];
-      }
-      for (int l = 0; distPtr && l < nIso; ++l)
-      {
-        *v++ = distPtr[id * nIso + l];
-      }
-      for (int k = 0; attPtr && k < L; ++k)
-      {
-        *v++ = attPtr[id * L + k];
-      }
-      if (opPtr)
-      {
-        *v++ = opPtr[id];
-      }
-      for (int c = 0; refPtr && c < 4; ++c)
-      {
-        *v++ = refPtr[id * 4 + c];
-      }
-    }
-    std::vector<PartialProxyImage> parts;
-    std::string why;
-    if (!GatherPartialImages(controller, part, layout, static_cast<std::size_t>(nPixels), parts,
-          pieceBytes, why))
-    {
-      vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
-      output->Initialize();
-      return 0;
-    }
-    std::vector<BoundaryCrossing> crossings;
-    if (dv.Rank == 0)
-    {
-      ProxyImageBuffers buffers;
-      buffers.Depth = depthPtr;
-      buffers.Distortion = distPtr;
-      buffers.Attenuation = attPtr;
-      buffers.Opacity = opPtr;
-      buffers.Reference = refPtr;
-      std::size_t multi = 0, reordered = 0;
-      ComposePartialImages(parts, layout, static_cast<std::size_t>(nPixels), buffers, &multi,
-        &reordered, &this->IsoValues, needBoundary ? &crossings : nullptr);
-      composeCounts[0] = static_cast<double>(multi);
-      composeCounts[1] = static_cast<double>(reordered);
-    }
-    if (needBoundary)
-    {
-      // Crossings across non-finite runs between pieces: refined as the serial ray would, with
-      // the field sampled by the rank that owns each point (collective, at most 8 rounds).
-      auto pixelRay = [&](std::int32_t pixel) {
-        return camera.PixelRay((pixel % W) + 0.5, (pixel / W) + 0.5);
-      };
-      auto owner = [&](std::int32_t pixel, double t) {
-        const Ray ray = pixelRay(pixel);
-        const glm::dvec3 o = wholeGrid.WorldToIndex * (ray.Origin - wholeGrid.Origin);
-        const glm::dvec3 d = wholeGrid.WorldToIndex * ray.Direction;
-        int best = 0;
-        double bestGap = std::numeric_limits<double>::infinity();
-        for (int r = 0; r < dv.Size; ++r)
-        {
-          double a, b;
-          if (!OwnedInterval(o, d, dv.Owned[r], dv.Whole, a, b))
-          {
-            continue;
-          }
-          const double gap = t < a ? a - t : (t >= b ? t - b : 0.0);
-          if (gap < bestGap)
-          {
-            best = r;
-            bestGap = gap;
-          }
-        }
-        return best;
-      };
-      auto field = [&](std::int32_t pixel, double t, float& v) {
-        return !localEmpty && RayIntegrator::FieldAt(grid, pixelRay(pixel), t, v);
-      };
-      std::vector<double> refined;
-      RefineBoundaryCrossings(controller, crossings, this->IsoValues, owner, field, refined,
-        boundaryStats[1], boundaryRounds);
-      boundaryStats[0] = static_cast<double>(crossings.size());
-      for (std::size_t c = 0; c < crossings.size(); ++c)
-      {
-        const vtkIdType id = crossings[c].Pixel;
-        const int l = crossings[c].Layer;
-        const double t = refined[c];
-        depthPtr[id * nIso + l] = static_cast<float>(t);
-        if (distPtr)
-        {
-          // As traceRows: the distortion of the hit.
-          const glm::dvec2 q((id % W) + 0.5, (id / W) + 0.5);
-          const Ray ray = camera.PixelRay(q.x, q.y);
-          const double dist = camera.Distortion(q, ray.Origin + t * ray.Direction);
-          distPtr[id * nIso + l] = dist >= 0.0 ? static_cast<float>(dist) : -1.0f;
-        }
-      }
-    }
-    if (dv.Rank != 0)
-    {
-      // The full proxy image lives on rank 0. The other ranks output an empty image, so that
-      // Fetch and ParaView's delivery bring the image to the client once.
-      output->Initialize();
-      return 1;
-    }
-    for (const auto& p : parts)
-    {
-      piecePixels.push_back(static_cast<double>(p.Pixels.size()));
-    }
+    return 2;
   }
+  // Distributed: gather the partial proxies on rank 0, compose them there and refine the depth
+  // crossings hidden across piece boundaries (ProxyDistributed.h).
+  ProxyLayout layout;
+  layout.IsoValues = g.Layers;
+  layout.Distortion = g.WantDistortion;
+  layout.Intervals = g.Intervals;
+  layout.Opacity = g.WantOpacity;
+  layout.Reference = g.WantReference;
+  std::string why;
+  if (!ComposeDistributedProxies(g.Controller, g.DV, layout, g.Buffers,
+        static_cast<std::size_t>(nPixels), entry, needBoundary ? &boundaryOf : nullptr,
+        this->IsoValues, tracer, *g.ProxyCamera, g.WholeGrid, g.Composition, why))
+  {
+    vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
+    output->Initialize();
+    return 0;
+  }
+  if (g.DV.Rank != 0)
+  {
+    // The full proxy image lives on rank 0. The other ranks output an empty image, so that
+    // Fetch and ParaView's delivery bring the image to the client once.
+    output->Initialize();
+    return 1;
+  }
+  return 2;
+}
 
+//------------------------------------------------------------------------------
+void vtkProxyImageGenerator::WriteProxyArrays(Generation& g, vtkImageData* output)
+{
   vtkPointData* pd = output->GetPointData();
-  if (depthArr)
+  for (vtkFloatArray* a : { g.DepthArray.Get(), g.DistortionArray.Get(), g.AttenuationArray.Get(),
+         g.OpacityArray.Get() })
   {
-    pd->AddArray(depthArr);
-  }
-  if (distArr)
-  {
-    pd->AddArray(distArr);
-  }
-  if (attArr)
-  {
-    pd->AddArray(attArr);
-  }
-  if (opArr)
-  {
-    pd->AddArray(opArr);
+    if (a)
+    {
+      pd->AddArray(a);
+    }
   }
   // The array in the volume's scalar units, named after the volume's array and made the active
   // scalars, so that ParaView colours the proxies by it and their display shares the volume's
   // colour and opacity maps (ProxyScalarArray.h).
-  std::string scalarArrayName;
+  const char* volumeName = g.Scalars ? g.Scalars->GetName() : nullptr;
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  if ((!volumeName || !*volumeName) && arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()))
   {
-    const char* volumeName = scalars ? scalars->GetName() : nullptr;
-    vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
-    if ((!volumeName || !*volumeName) && arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME()))
-    {
-      volumeName = arrayInfo->Get(vtkDataObject::FIELD_NAME());
-    }
-    scalarArrayName = ProxyScalarArrayName(volumeName);
-    const std::vector<double> edges(binning.Edges().begin(), binning.Edges().end());
-    const std::vector<double> iso(this->IsoValues.begin(), this->IsoValues.end());
-    if (refArr)
-    {
-      pd->AddArray(refArr);
-    }
-    if (auto seen = MakeProxyScalarArray(scalarArrayName, attArr, edges, depthArr, iso, srange))
-    {
-      pd->AddArray(seen);
-    }
-    else
-    {
-      scalarArrayName.clear();
-    }
+    volumeName = arrayInfo->Get(vtkDataObject::FIELD_NAME());
   }
-  if (!scalarArrayName.empty())
+  g.ScalarArrayName = ProxyScalarArrayName(volumeName);
+  const std::vector<double> edges(g.Binning.Edges().begin(), g.Binning.Edges().end());
+  const std::vector<double> iso(this->IsoValues.begin(), this->IsoValues.end());
+  if (g.ReferenceArray)
   {
-    pd->SetActiveScalars(scalarArrayName.c_str());
+    pd->AddArray(g.ReferenceArray);
   }
-  else if (refArr)
+  if (auto seen = MakeProxyScalarArray(
+        g.ScalarArrayName, g.AttenuationArray, edges, g.DepthArray, iso, g.ScalarRange))
+  {
+    pd->AddArray(seen);
+  }
+  else
+  {
+    g.ScalarArrayName.clear();
+  }
+  if (!g.ScalarArrayName.empty())
+  {
+    pd->SetActiveScalars(g.ScalarArrayName.c_str());
+  }
+  else if (g.ReferenceArray)
   {
     pd->SetActiveScalars("Reference");
   }
-  else if (opArr)
+  else if (g.OpacityArray)
   {
     pd->SetActiveScalars("Opacity");
   }
-  else if (depthArr)
+  else if (g.DepthArray)
   {
     pd->SetActiveScalars("Depth");
   }
+}
 
-  // ---- Field data: everything a reader of the proxies needs ------------------------------
+//------------------------------------------------------------------------------
+void vtkProxyImageGenerator::WriteFieldData(Generation& g, vtkImageData* output)
+{
+  const CameraSpec& cam = g.Camera;
+  const ProxyCamera& camera = *g.ProxyCamera;
+  const int L = this->NumberOfIntervals;
   vtkNew<vtkFieldData> fd;
   vtkNew<vtkStringArray> model;
   model->SetName("CameraModel");
@@ -1187,20 +1054,21 @@ int vtkProxyImageGenerator::RequestData(
   fd->AddArray(MakeField("CameraParallelScale", &cam.ParallelScale, 1));
   fd->AddArray(MakeField("DistortionStrength", &cam.DistortionStrength, 1));
   fd->AddArray(MakeField("DistortionNearDepth", &cam.DistortionNearDepth, 1));
-  fd->AddArray(MakeField("IntervalEdges", binning.Edges().data(), L + 1));
-  fd->AddArray(MakeField("IsoValues", this->IsoValues.data(), static_cast<int>(this->IsoValues.size())));
-  fd->AddArray(MakeField("ScalarRange", srange, 2));
-  if (!scalarArrayName.empty())
+  fd->AddArray(MakeField("IntervalEdges", g.Binning.Edges().data(), L + 1));
+  fd->AddArray(
+    MakeField("IsoValues", this->IsoValues.data(), static_cast<int>(this->IsoValues.size())));
+  fd->AddArray(MakeField("ScalarRange", g.ScalarRange, 2));
+  if (!g.ScalarArrayName.empty())
   {
     vtkNew<vtkStringArray> scalarName;
     scalarName->SetName("ScalarArrayName");
-    scalarName->InsertNextValue(scalarArrayName);
+    scalarName->InsertNextValue(g.ScalarArrayName);
     fd->AddArray(scalarName);
   }
   fd->AddArray(MakeField("ScalarOpacityUnitDistance", &this->ScalarOpacityUnitDistance, 1));
-  fd->AddArray(MakeField("SampleDistance", &ds, 1));
-  fd->AddArray(MakeField("VolumeBounds", bounds, 6));
-  const double nonFiniteCount = static_cast<double>(nonFinite);
+  fd->AddArray(MakeField("SampleDistance", &g.SampleDistance, 1));
+  fd->AddArray(MakeField("VolumeBounds", g.Bounds, 6));
+  const double nonFiniteCount = static_cast<double>(g.NonFinite);
   fd->AddArray(MakeField("NonFiniteVoxels", &nonFiniteCount, 1));
   {
     // The maps used, tabulated, so that predictions and comparisons need no proxy objects.
@@ -1213,47 +1081,55 @@ int vtkProxyImageGenerator::RequestData(
     const int n = 256;
     opTab->SetNumberOfTuples(n);
     rgbTab->SetNumberOfTuples(n);
+    const double* tableRange = g.TableRange;
     for (int i = 0; i < n; ++i)
     {
       const double s = tableRange[0] + (tableRange[1] - tableRange[0]) * i / (n - 1);
-      opTab->SetValue(i, tables.Opacity(s));
+      opTab->SetValue(i, g.Tables.Opacity(s));
       float rgb[3];
-      tables.Color(s, rgb);
+      g.Tables.Color(s, rgb);
       rgbTab->SetTypedTuple(i, rgb);
     }
     fd->AddArray(opTab);
     fd->AddArray(rgbTab);
     fd->AddArray(MakeField("GenerationTableRange", tableRange, 2));
   }
-  if (distributed)
+  if (g.Distributed)
   {
-    // Distributed runs only: what each rank contributed (tests, benchmarks).
-    const int n = static_cast<int>(dv.Owned.size());
-    std::vector<double> owned(6 * n);
-    for (int r = 0; r < n; ++r)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        owned[6 * r + 2 * a] = dv.Owned[r].Lo[a];
-        owned[6 * r + 2 * a + 1] = dv.Owned[r].Hi[a];
-      }
-    }
-    fd->AddArray(MakeField("PieceOwnedExtents", owned.data(), 6 * n));
-    fd->AddArray(MakeField("PiecePixels", piecePixels.data(), n));
-    fd->AddArray(MakeField("PieceBytesSent", pieceBytes.data(), n));
-    if (!redistributedBytes.empty())
-    {
-      fd->AddArray(MakeField("PieceBytesScattered", redistributedBytes.data(), n));
-    }
-    if (nonFinite > 0 && nIso > 0)
-    {
-      boundaryStats[2] = boundaryRounds;
-      fd->AddArray(MakeField("BoundaryCrossings", boundaryStats, 3));
-    }
-    fd->AddArray(MakeField("ComposedPixelCounts", composeCounts, 2));
+    this->WritePieceFieldData(g, fd);
   }
   output->SetFieldData(fd);
-  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkProxyImageGenerator::WritePieceFieldData(Generation& g, vtkFieldData* fd)
+{
+  // Distributed runs only: what each rank contributed (tests, benchmarks).
+  const DistributedVolume& dv = g.DV;
+  CompositionReport& report = g.Composition;
+  const int n = static_cast<int>(dv.Owned.size());
+  std::vector<double> owned(6 * n);
+  for (int r = 0; r < n; ++r)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      owned[6 * r + 2 * a] = dv.Owned[r].Lo[a];
+      owned[6 * r + 2 * a + 1] = dv.Owned[r].Hi[a];
+    }
+  }
+  fd->AddArray(MakeField("PieceOwnedExtents", owned.data(), 6 * n));
+  fd->AddArray(MakeField("PiecePixels", report.PiecePixels.data(), n));
+  fd->AddArray(MakeField("PieceBytesSent", report.PieceBytes.data(), n));
+  if (!g.RedistributedBytes.empty())
+  {
+    fd->AddArray(MakeField("PieceBytesScattered", g.RedistributedBytes.data(), n));
+  }
+  if (g.NonFinite > 0 && g.Layers > 0)
+  {
+    report.BoundaryStatistics[2] = report.BoundaryRounds;
+    fd->AddArray(MakeField("BoundaryCrossings", report.BoundaryStatistics, 3));
+  }
+  fd->AddArray(MakeField("ComposedPixelCounts", report.ComposedPixelCounts, 2));
 }
 
 //------------------------------------------------------------------------------

@@ -28,6 +28,8 @@
 #include <vector> // for std::vector
 
 class vtkColorTransferFunction;
+class vtkFieldData;
+class vtkImageData;
 class vtkPiecewiseFunction;
 
 class VTKPROXYIMAGESFILTERS_EXPORT vtkProxyImageGenerator : public vtkImageAlgorithm
@@ -199,6 +201,27 @@ private:
   void operator=(const vtkProxyImageGenerator&) = delete;
 
   bool ValidateParameters();
+
+  // The steps of RequestData (each fails with an error message).
+  struct Generation;
+  /// Validation: parameters, the input's type and volume.
+  bool CheckInput(Generation& g, vtkInformationVector** inputVector);
+  bool CheckVolume(Generation& g, vtkInformationVector** inputVector);
+  /// Redistribution (distributed), the voxels, non-finite count and scalar range.
+  bool PrepareVolume(Generation& g);
+  bool ReadVoxels(Generation& g);
+  /// Framing: grids, bounds, sample distance, camera.
+  bool SetUpGeometry(Generation& g);
+  /// Intervals and transfer tables.
+  bool SetUpMaps(Generation& g);
+  bool AllocateProxies(Generation& g, vtkImageData* output);
+  /// The trace (ProxyTracer) and, distributed, the composition: 2 to go on, else the
+  /// RequestData result (aborted, failed, or a rank other than 0).
+  int TraceProxies(Generation& g, vtkImageData* output);
+  /// Output writing.
+  void WriteProxyArrays(Generation& g, vtkImageData* output);
+  void WriteFieldData(Generation& g, vtkImageData* output);
+  void WritePieceFieldData(Generation& g, vtkFieldData* fd);
 };
 
 #endif

@@ -7,7 +7,10 @@ add_library(ProxyImagesCore STATIC
   TransferTables.cxx
   RayIntegrator.cxx
   MacroCellGrid.cxx
-  ProxyScalar.cxx)
+  ProxyScalar.cxx
+  GridGeometry.cxx
+  VolumeSampler.cxx
+  ProxyTracer.cxx)
 target_include_directories(ProxyImagesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 if (TARGET glm::glm)
   target_link_libraries(ProxyImagesCore PUBLIC glm::glm)

@@ -7,7 +7,8 @@
 namespace proxyimages
 {
 
-bool MacroCellGrid::Build(const VolumeGrid& grid)
+template <typename T>
+bool MacroCellGrid::Build(const VolumeSampler<T>& grid)
 {
   this->Min.clear();
   this->Max.clear();
@@ -40,16 +41,17 @@ bool MacroCellGrid::Build(const VolumeGrid& grid)
     {
       const int cy0 = std::min(ny - 1, j / CellSize);
       const int cy1 = j >= CellSize ? (j - 1) / CellSize : 0;
-      const float* row = grid.Values + k * sz + j * sy;
+      const T* row = grid.Values + k * sz + j * sy;
       for (int cx = 0; cx < nx; ++cx)
       {
         const int i0 = cx * CellSize;
         const int i1 = std::min(i0 + CellSize, this->GridMax[0]);
-        float lo = row[i0], hi = row[i0];
+        float lo = VoxelValue(row[i0]), hi = lo;
         for (int i = i0 + 1; i <= i1; ++i)
         {
-          lo = std::min(lo, row[i]);
-          hi = std::max(hi, row[i]);
+          const float v = VoxelValue(row[i]);
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
         }
         for (int cz = cz1; cz <= cz0; ++cz)
         {
@@ -65,6 +67,11 @@ bool MacroCellGrid::Build(const VolumeGrid& grid)
   }
   return true;
 }
+
+#define PROXYIMAGES_INSTANTIATE_MACRO_CELLS(T)                                                     \
+  template bool MacroCellGrid::Build<T>(const VolumeSampler<T>&);
+PROXYIMAGES_FOR_EACH_SCALAR_TYPE(PROXYIMAGES_INSTANTIATE_MACRO_CELLS)
+#undef PROXYIMAGES_INSTANTIATE_MACRO_CELLS
 
 void MacroCellGrid::ClassifyOpacity(const TransferTables& tables)
 {

@@ -32,8 +32,10 @@ public:
 
   /// Builds the min/max of every cell. Volumes with non-finite voxels are not handled (the
   /// integrator's renormalised stencil can leave the cell range): Build returns false for them,
-  /// and the grid stays empty (no skipping).
-  bool Build(const VolumeGrid& grid);
+  /// and the grid stays empty (no skipping). The volume is read in its own scalar type
+  /// (VoxelValue), so no float copy of it is needed.
+  template <typename T>
+  bool Build(const VolumeSampler<T>& grid);
 
   bool Empty() const { return this->Min.empty(); }
 

@@ -1,6 +1,8 @@
 #include "ProxyCamera.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace proxyimages
@@ -203,6 +205,62 @@ double ProxyCamera::CameraDepth(const glm::dvec2& q, double t) const
 {
   const Ray ray = this->PixelRay(q.x, q.y);
   return glm::dot(ray.Origin + t * ray.Direction - this->S.Position, this->F);
+}
+
+void CornerBounds(const std::array<glm::dvec3, 8>& corners, double bounds[6])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = std::numeric_limits<double>::max();
+    bounds[2 * a + 1] = -std::numeric_limits<double>::max();
+  }
+  for (const glm::dvec3& p : corners)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = std::min(bounds[2 * a], p[a]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], p[a]);
+    }
+  }
+}
+
+double BoundsDiagonal(const double b[6])
+{
+  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+void ProxyCamera::FrameBounds(CameraSpec& cam, const std::array<glm::dvec3, 8>& corners)
+{
+  double bounds[6];
+  CornerBounds(corners, bounds);
+  const glm::dvec3 center(
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+  const double diagonal = BoundsDiagonal(bounds);
+  if (cam.Position == cam.FocalPoint)
+  {
+    // Frame the volume as vtkRenderer::ResetCamera does, looking down -Z.
+    const double radius = std::max(0.5 * diagonal, 1e-12);
+    const double angle = std::isfinite(cam.ViewAngle) && cam.ViewAngle > 0 && cam.ViewAngle < 180
+      ? cam.ViewAngle
+      : 30.0;
+    const double distance = radius / std::sin(0.5 * angle * 3.14159265358979323846 / 180.0);
+    cam.FocalPoint = center;
+    cam.Position = center + glm::dvec3(0.0, 0.0, distance);
+    cam.ParallelScale = radius;
+    if (glm::length(glm::cross(cam.ViewUp, glm::dvec3(0, 0, 1))) < 1e-9)
+    {
+      cam.ViewUp = glm::dvec3(0, 1, 0);
+    }
+  }
+  // Distortion is zero at the nearest depth of the volume, so every hit has d >= 0.
+  const glm::dvec3 fwd = glm::normalize(cam.FocalPoint - cam.Position);
+  double nearest = std::numeric_limits<double>::max();
+  for (const auto& p : corners)
+  {
+    nearest = std::min(nearest, glm::dot(p - cam.Position, fwd));
+  }
+  cam.DistortionNearDepth = std::max(nearest, 1e-3 * std::max(diagonal, 1e-12));
 }
 
 } // namespace proxyimages

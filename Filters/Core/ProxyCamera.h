@@ -27,6 +27,7 @@
 #ifndef ProxyCamera_h
 #define ProxyCamera_h
 
+#include <array>
 #include <glm/glm.hpp>
 #include <string>
 
@@ -63,9 +64,24 @@ struct Ray
   glm::dvec3 Direction; ///< unit length
 };
 
+/// Axis-aligned world bounds (x min, x max, y min, y max, z min, z max) of a volume's corners.
+void CornerBounds(const std::array<glm::dvec3, 8>& corners, double bounds[6]);
+
+/// Length of the diagonal of axis-aligned bounds.
+double BoundsDiagonal(const double bounds[6]);
+
 class ProxyCamera
 {
 public:
+  /// Frames a volume whose world corners are `corners`. When spec.Position equals
+  /// spec.FocalPoint (no camera given), places the camera as vtkRenderer::ResetCamera does:
+  /// looking down -Z at the centre of the bounds, at the distance where the bounding sphere fills
+  /// the view angle (30 degrees when ViewAngle is not in (0, 180)), ParallelScale the sphere's
+  /// radius, ViewUp +Y when it was parallel to Z. Always sets DistortionNearDepth to the nearest
+  /// camera depth of the corners (at least 1e-3 of the diagonal), so that every hit has a
+  /// non-negative distortion.
+  static void FrameBounds(CameraSpec& spec, const std::array<glm::dvec3, 8>& corners);
+
   /// Checks that a camera can be built; on failure says why in `why`.
   static bool Validate(const CameraSpec& spec, std::string* why);
 

@@ -8,66 +8,7 @@
 namespace proxyimages
 {
 
-void VolumeGrid::SetGeometry(
-  const double origin[3], const double spacing[3], const double direction[9])
-{
-  glm::dmat3 m(1.0);
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      // glm is column-major: m[c][r] is row r, column c.
-      m[c][r] = direction[3 * r + c] * spacing[c];
-    }
-  }
-  this->IndexToWorld = m;
-  this->WorldToIndex = glm::inverse(m);
-  this->Origin = glm::dvec3(origin[0], origin[1], origin[2]);
-}
-
-bool VolumeGrid::SampleSkippingNonFinite(float v000, float v100, float v010, float v110,
-  float v001, float v101, float v011, float v111, const double f[3], float& value)
-{
-  const float v[8] = { v000, v100, v010, v110, v001, v101, v011, v111 };
-  double sum = 0.0, weight = 0.0;
-  for (int k = 0; k < 8; ++k)
-  {
-    if (!std::isfinite(v[k]))
-    {
-      continue;
-    }
-    const double wx = (k & 1) ? f[0] : 1.0 - f[0];
-    const double wy = (k & 2) ? f[1] : 1.0 - f[1];
-    const double wz = (k & 4) ? f[2] : 1.0 - f[2];
-    const double w = wx * wy * wz;
-    sum += w * v[k];
-    weight += w;
-  }
-  if (weight > 1e-12)
-  {
-    value = static_cast<float>(sum / weight);
-    return true;
-  }
-  // The finite corners have zero weight here: take their plain mean if there are any.
-  int n = 0;
-  sum = 0.0;
-  for (int k = 0; k < 8; ++k)
-  {
-    if (std::isfinite(v[k]))
-    {
-      sum += v[k];
-      ++n;
-    }
-  }
-  if (n == 0)
-  {
-    return false;
-  }
-  value = static_cast<float>(sum / n);
-  return true;
-}
-
-bool RayIntegrator::IntersectGrid(const VolumeGrid& grid, const Ray& ray, double& t0, double& t1)
+bool RayIntegrator::IntersectGrid(const GridGeometry& grid, const Ray& ray, double& t0, double& t1)
 {
   const glm::dvec3 o = grid.WorldToIndex * (ray.Origin - grid.Origin);
   const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
@@ -107,7 +48,8 @@ bool RayIntegrator::IntersectGrid(const VolumeGrid& grid, const Ray& ray, double
 namespace
 {
 /// Value of the field at ray parameter t; false if it cannot be sampled.
-inline bool ValueAt(const VolumeGrid& grid, const glm::dvec3& o, const glm::dvec3& d, double t,
+template <typename T>
+inline bool ValueAt(const VolumeSampler<T>& grid, const glm::dvec3& o, const glm::dvec3& d, double t,
   float& value)
 {
   return grid.Sample(o + t * d, value);
@@ -115,7 +57,8 @@ inline bool ValueAt(const VolumeGrid& grid, const glm::dvec3& o, const glm::dvec
 
 /// Illinois regula falsi for value(t) = iso in [ta, tb], with fa, fb = value - iso of opposite
 /// signs (or one of them zero).
-double RefineCrossing(const VolumeGrid& grid, const glm::dvec3& o, const glm::dvec3& d,
+template <typename T>
+double RefineCrossing(const VolumeSampler<T>& grid, const glm::dvec3& o, const glm::dvec3& d,
   double iso, double ta, double fa, double tb, double fb)
 {
   CrossingRefinement r(iso, ta, fa, tb, fb);
@@ -197,22 +140,86 @@ void CrossingRefinement::Give(bool ok, float v)
   this->Propose();
 }
 
-bool RayIntegrator::FieldAt(const VolumeGrid& grid, const Ray& ray, double t, float& value)
+template <typename T>
+bool RayIntegrator::FieldAt(const VolumeSampler<T>& grid, const Ray& ray, double t, float& value)
 {
   const glm::dvec3 o = grid.WorldToIndex * (ray.Origin - grid.Origin);
   const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
   return ValueAt(grid, o, d, t, value);
 }
 
-void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0, double t1,
+
+namespace
+{
+/// Adds the sample (value v, cut length `length`) to attenuation and reference, and lowers the
+/// transmittance T.
+inline void AccumulateColor(const IntegrationSettings& s, float v, double length, double& T,
+  double* att, PixelProxy& out)
+{
+  const double ds = s.SampleDistance;
+  const TransferTables& tables = *s.Tables;
+  const double alpha =
+    std::fabs(length - ds) <= 1e-9 * ds ? tables.AlphaFull(v) : tables.Alpha(v, length);
+  if (alpha > 0.0)
+  {
+    const double w = T * alpha;
+    if (s.ComputeAttenuation)
+    {
+      att[s.Binning->Bin(v)] += w;
+    }
+    if (s.ComputeReference)
+    {
+      float rgb[3];
+      tables.Color(v, rgb);
+      out.Reference[0] += w * rgb[0];
+      out.Reference[1] += w * rgb[1];
+      out.Reference[2] += w * rgb[2];
+      out.Reference[3] += w;
+    }
+    T *= (1.0 - alpha);
+    if (T < 1e-300)
+    {
+      T = 0.0; // saturated: no underflow into denormals
+    }
+  }
+}
+
+/// Empty space (MacroCellGrid.h): the sample index the loop goes on from after sample n at tm
+/// (n itself when nothing is jumped); the jumped samples are added to `samples` and `jumped`.
+inline long long JumpEmptySpace(const IntegrationSettings& s, const glm::dvec3& o,
+  const glm::dvec3& d, long long n, long long nEnd, double tm, double own1, int nIso,
+  bool colorMatters, const PixelProxy& out, double& noRunBefore, long long& samples,
+  long long& jumped)
+{
+  const double ds = s.SampleDistance;
+  double tExit;
+  if (!s.EmptySpace->EmptyRunExit(
+        o, d, tm, s.IsoValues.data(), out.Depth.data(), nIso, colorMatters, tExit))
+  {
+    noRunBefore = tExit; // the rest of this sample's cell is not empty
+    return n;
+  }
+  const double last = std::min(
+    std::floor(std::min(tExit, own1) / ds - 0.5 - 1e-3), static_cast<double>(nEnd - 2));
+  const long long m = static_cast<long long>(last);
+  if (m > n + 1)
+  {
+    samples += m - n - 1;
+    jumped += m - n - 1;
+    return m - 1;
+  }
+  return n;
+}
+}
+
+template <typename Scalar>
+void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray, double t0, double t1,
   double own0, double own1, const IntegrationSettings& s, PixelProxy& out, RayStatistics* stats,
   PieceBoundary* boundary)
 {
   const double ds = s.SampleDistance;
   const glm::dvec3 o = grid.WorldToIndex * (ray.Origin - grid.Origin);
   const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
-  const TransferTables& tables = *s.Tables;
-  const IntervalBinning& binning = *s.Binning;
   const int nIso = s.ComputeDepth ? static_cast<int>(s.IsoValues.size()) : 0;
   const bool needColor = s.ComputeAttenuation || s.ComputeReference;
 
@@ -338,31 +345,7 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
 
     if (needColor && T > 0.0)
     {
-      const double length = b - a;
-      const double alpha = std::fabs(length - ds) <= 1e-9 * ds ? tables.AlphaFull(v)
-                                                                : tables.Alpha(v, length);
-      if (alpha > 0.0)
-      {
-        const double w = T * alpha;
-        if (s.ComputeAttenuation)
-        {
-          att[binning.Bin(v)] += w;
-        }
-        if (s.ComputeReference)
-        {
-          float rgb[3];
-          tables.Color(v, rgb);
-          out.Reference[0] += w * rgb[0];
-          out.Reference[1] += w * rgb[1];
-          out.Reference[2] += w * rgb[2];
-          out.Reference[3] += w;
-        }
-        T *= (1.0 - alpha);
-        if (T < 1e-300)
-        {
-          T = 0.0; // saturated: no underflow into denormals
-        }
-      }
+      AccumulateColor(s, v, b - a, T, att, out);
     }
     if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance))
     {
@@ -373,24 +356,8 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
     // identical; the jumped samples still count in Samples.
     if (s.EmptySpace && n + 2 < nEnd && tm >= noRunBefore)
     {
-      double tExit;
-      if (!s.EmptySpace->EmptyRunExit(
-            o, d, tm, s.IsoValues.data(), out.Depth.data(), nIso, needColor && T > 0.0, tExit))
-      {
-        noRunBefore = tExit; // the rest of this sample's cell is not empty
-      }
-      else
-      {
-        const double last = std::min(
-          std::floor(std::min(tExit, own1) / ds - 0.5 - 1e-3), static_cast<double>(nEnd - 2));
-        const long long m = static_cast<long long>(last);
-        if (m > n + 1)
-        {
-          samples += m - n - 1;
-          emptySkipped += m - n - 1;
-          n = m - 1;
-        }
-      }
+      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && T > 0.0, out,
+        noRunBefore, samples, emptySkipped);
     }
   }
   if (remainingIso > 0 && havePrev && !leftToNext && prevT < t1)
@@ -422,5 +389,12 @@ void RayIntegrator::Integrate(const VolumeGrid& grid, const Ray& ray, double t0,
     stats->EmptySpaceSamples += emptySkipped;
   }
 }
+
+#define PROXYIMAGES_INSTANTIATE_INTEGRATOR(T)                                                      \
+  template void RayIntegrator::Integrate<T>(const VolumeSampler<T>&, const Ray&, double, double,    \
+    double, double, const IntegrationSettings&, PixelProxy&, RayStatistics*, PieceBoundary*);      \
+  template bool RayIntegrator::FieldAt<T>(const VolumeSampler<T>&, const Ray&, double, float&);
+PROXYIMAGES_FOR_EACH_SCALAR_TYPE(PROXYIMAGES_INSTANTIATE_INTEGRATOR)
+#undef PROXYIMAGES_INSTANTIATE_INTEGRATOR
 
 } // namespace proxyimages

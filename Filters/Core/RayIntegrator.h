@@ -32,6 +32,7 @@
 #include "ProxyCamera.h"
 #include "ProxyCompositing.h"
 #include "TransferTables.h"
+#include "VolumeSampler.h"
 
 #include <cmath>
 #include <glm/glm.hpp>
@@ -41,62 +42,6 @@ namespace proxyimages
 {
 
 class MacroCellGrid;
-
-/// A scalar volume on a regular grid, values as float, x fastest.
-struct VolumeGrid
-{
-  const float* Values = nullptr;
-  int Dims[3] = { 0, 0, 0 };
-  /// world = Origin + IndexToWorld * index, index in [0, Dims - 1] on each axis.
-  glm::dvec3 Origin{ 0.0 };
-  glm::dmat3 IndexToWorld{ 1.0 };
-  glm::dmat3 WorldToIndex{ 1.0 };
-  bool HasNonFinite = false;
-
-  /// Sets the affine map from spacing, a direction matrix (rows as in vtkImageData) and the
-  /// world position of index 0.
-  void SetGeometry(const double origin[3], const double spacing[3], const double direction[9]);
-
-  /// Trilinear value at a continuous index position (clamped to the grid). Returns false when
-  /// no corner is finite.
-  bool Sample(const glm::dvec3& p, float& value) const
-  {
-    double c[3];
-    int i0[3];
-    double f[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const double maxIndex = this->Dims[a] - 1;
-      c[a] = p[a] < 0.0 ? 0.0 : (p[a] > maxIndex ? maxIndex : p[a]);
-      int i = static_cast<int>(c[a]);
-      if (i >= this->Dims[a] - 1)
-      {
-        i = this->Dims[a] - 2;
-      }
-      i0[a] = i;
-      f[a] = c[a] - i;
-    }
-    const long long sx = 1, sy = this->Dims[0], sz = static_cast<long long>(this->Dims[0]) * this->Dims[1];
-    const float* v = this->Values + i0[0] * sx + i0[1] * sy + i0[2] * sz;
-    const float v000 = v[0], v100 = v[sx], v010 = v[sy], v110 = v[sx + sy];
-    const float v001 = v[sz], v101 = v[sx + sz], v011 = v[sy + sz], v111 = v[sx + sy + sz];
-    if (!this->HasNonFinite)
-    {
-      const double x00 = v000 + f[0] * (v100 - v000);
-      const double x10 = v010 + f[0] * (v110 - v010);
-      const double x01 = v001 + f[0] * (v101 - v001);
-      const double x11 = v011 + f[0] * (v111 - v011);
-      const double y0 = x00 + f[1] * (x10 - x00);
-      const double y1 = x01 + f[1] * (x11 - x01);
-      value = static_cast<float>(y0 + f[2] * (y1 - y0));
-      return true;
-    }
-    return SampleSkippingNonFinite(v000, v100, v010, v110, v001, v101, v011, v111, f, value);
-  }
-
-  static bool SampleSkippingNonFinite(float v000, float v100, float v010, float v110, float v001,
-    float v101, float v011, float v111, const double f[3], float& value);
-};
 
 struct IntegrationSettings
 {
@@ -167,20 +112,23 @@ class RayIntegrator
 public:
   /// Intersects a world ray with the grid's bounding box; returns the parameter range, clipped
   /// to t >= 0. Rays parallel to a face that lie on it count as inside (grazing rays).
-  static bool IntersectGrid(const VolumeGrid& grid, const Ray& ray, double& t0, double& t1);
+  static bool IntersectGrid(const GridGeometry& grid, const Ray& ray, double& t0, double& t1);
 
   /// Integrates the part of the ray that the caller owns, [own0, own1), of the whole segment
   /// [t0, t1]. `out` must be Reset() first; its Distortion is left for the caller.
   /// `boundary` (optional, distributed runs) gets what the composition needs to test crossings
   /// across non-finite runs at this piece's boundaries; left empty unless the grid has
-  /// non-finite voxels and depth is computed.
-  static void Integrate(const VolumeGrid& grid, const Ray& ray, double t0, double t1, double own0,
+  /// non-finite voxels and depth is computed. The volume is read in its own scalar type T
+  /// (instantiated for PROXYIMAGES_FOR_EACH_SCALAR_TYPE).
+  template <typename T>
+  static void Integrate(const VolumeSampler<T>& grid, const Ray& ray, double t0, double t1, double own0,
     double own1, const IntegrationSettings& settings, PixelProxy& out, RayStatistics* stats,
     PieceBoundary* boundary = nullptr);
 
   /// The field at ray parameter t, computed as Integrate computes its samples; false when the
   /// point has no finite corner.
-  static bool FieldAt(const VolumeGrid& grid, const Ray& ray, double t, float& value);
+  template <typename T>
+  static bool FieldAt(const VolumeSampler<T>& grid, const Ray& ray, double t, float& value);
 };
 
 } // namespace proxyimages
