@@ -134,6 +134,144 @@ long long ExtentPoints(const int e[6])
   }
   return static_cast<long long>(e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1);
 }
+
+/// The holder's redistribution header (HeaderLength values: ok flag, VTK type of the values as
+/// sent, extent, spacing, origin, direction, name length) and the array name; returns the array
+/// to send (the scalars, or a float copy when they are not one contiguous block).
+vtkSmartPointer<vtkDataArray> PrepareHolderHeader(vtkImageData* input, vtkDataArray* scalars,
+  const int e[6], double* header, std::vector<char>& name)
+{
+  vtkSmartPointer<vtkDataArray> sendArray = scalars;
+  header[0] = 1.0;
+  if (!scalars->HasStandardMemoryLayout() || scalars->GetDataTypeSize() <= 0)
+  {
+    auto f = vtkSmartPointer<vtkFloatArray>::New();
+    try
+    {
+      f->DeepCopy(scalars);
+    }
+    catch (const std::bad_alloc&)
+    {
+      header[0] = 0.0;
+    }
+    sendArray = f;
+  }
+  header[1] = sendArray->GetDataType();
+  for (int i = 0; i < 6; ++i)
+  {
+    header[2 + i] = e[i];
+  }
+  input->GetSpacing(header + 8);
+  input->GetOrigin(header + 11);
+  vtkMatrix3x3* m = input->GetDirectionMatrix();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      header[14 + 3 * r + c] = m ? m->GetElement(r, c) : (r == c ? 1.0 : 0.0);
+    }
+  }
+  const char* n = scalars->GetName() ? scalars->GetName() : "";
+  name.assign(n, n + std::strlen(n));
+  header[23] = static_cast<double>(name.size());
+  return sendArray;
+}
+
+/// Allocates this rank's block (`points` values of VTK type `type` over the point extent
+/// `ghost`) and its ghost-cell array (cells outside `owned` marked DUPLICATECELL); false when
+/// out of memory.
+bool AllocateBlock(int type, long long points, const int ghost[6], const int owned[6],
+  vtkSmartPointer<vtkDataArray>& block, vtkSmartPointer<vtkUnsignedCharArray>& ghostCells)
+{
+  block.TakeReference(vtkDataArray::CreateDataArray(type));
+  try
+  {
+    if (!block)
+    {
+      throw std::bad_alloc();
+    }
+    block->SetNumberOfComponents(1);
+    if (!block->SetNumberOfValues(static_cast<vtkIdType>(points)))
+    {
+      throw std::bad_alloc();
+    }
+    ghostCells = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    const int cx = ghost[1] - ghost[0], cy = ghost[3] - ghost[2], cz = ghost[5] - ghost[4];
+    if (!ghostCells->SetNumberOfValues(static_cast<vtkIdType>(cx) * cy * cz))
+    {
+      throw std::bad_alloc();
+    }
+    unsigned char* gc = ghostCells->GetPointer(0);
+    for (int k = 0; k < cz; ++k)
+    {
+      for (int j = 0; j < cy; ++j)
+      {
+        for (int i = 0; i < cx; ++i)
+        {
+          const int c[3] = { ghost[0] + i, ghost[2] + j, ghost[4] + k };
+          bool isOwned = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            isOwned = isOwned && c[a] >= owned[2 * a] && c[a] < owned[2 * a + 1];
+          }
+          *gc++ = isOwned ? 0 : vtkDataSetAttributes::DUPLICATECELL;
+        }
+      }
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The holder: sends every other rank its block (ghostExt: 6 per rank) of `sendArray` (laid out
+/// over extent `e`) and copies its own into `block`. A receiver whose buffer could not be made
+/// still gets a 1-byte message (it is waiting); returns false then.
+bool SendBlocks(vtkMultiProcessController* controller, vtkDataArray* sendArray, const int e[6],
+  const std::vector<int>& ghostExt, std::size_t elementSize, vtkDataArray* block)
+{
+  const int N = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  const char* values = static_cast<const char*>(sendArray->GetVoidPointer(0));
+  std::vector<char> buffer;
+  bool ok = true;
+  for (int r = 0; r < N; ++r)
+  {
+    const long long n = ExtentPoints(ghostExt.data() + 6 * r);
+    if (n == 0)
+    {
+      continue;
+    }
+    if (r == rank)
+    {
+      CopyBlock(values, e, ghostExt.data() + 6 * r, elementSize,
+        static_cast<char*>(block->GetVoidPointer(0)));
+      continue;
+    }
+    try
+    {
+      buffer.resize(static_cast<std::size_t>(n) * elementSize);
+    }
+    catch (const std::bad_alloc&)
+    {
+      ok = false;
+    }
+    if (ok)
+    {
+      CopyBlock(values, e, ghostExt.data() + 6 * r, elementSize, buffer.data());
+      controller->Send(buffer.data(), static_cast<vtkIdType>(buffer.size()), r, RedistributeTag);
+    }
+    else
+    {
+      // Still release the receiver (it is waiting): an empty message, then fail everywhere.
+      char none = 0;
+      controller->Send(&none, 1, r, RedistributeTag);
+    }
+  }
+  return ok;
+}
 }
 
 int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData* input,
@@ -177,38 +315,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   std::vector<char> name;
   if (rank == holder)
   {
-    header[0] = 1.0;
-    if (!scalars->HasStandardMemoryLayout() || scalars->GetDataTypeSize() <= 0)
-    {
-      auto f = vtkSmartPointer<vtkFloatArray>::New();
-      try
-      {
-        f->DeepCopy(scalars);
-      }
-      catch (const std::bad_alloc&)
-      {
-        header[0] = 0.0;
-      }
-      sendArray = f;
-    }
-    header[1] = sendArray->GetDataType();
-    for (int i = 0; i < 6; ++i)
-    {
-      header[2 + i] = e[i];
-    }
-    input->GetSpacing(header + 8);
-    input->GetOrigin(header + 11);
-    vtkMatrix3x3* m = input->GetDirectionMatrix();
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        header[14 + 3 * r + c] = m ? m->GetElement(r, c) : (r == c ? 1.0 : 0.0);
-      }
-    }
-    const char* n = scalars->GetName() ? scalars->GetName() : "";
-    name.assign(n, n + std::strlen(n));
-    header[23] = static_cast<double>(name.size());
+    sendArray = PrepareHolderHeader(input, scalars, e, header, name);
   }
   controller->Broadcast(header, HeaderLength, holder);
   if (header[0] == 0.0)
@@ -263,46 +370,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   vtkSmartPointer<vtkUnsignedCharArray> ghostCells;
   if (myPoints > 0)
   {
-    block.TakeReference(vtkDataArray::CreateDataArray(type));
-    try
-    {
-      if (!block)
-      {
-        throw std::bad_alloc();
-      }
-      block->SetNumberOfComponents(1);
-      if (!block->SetNumberOfValues(static_cast<vtkIdType>(myPoints)))
-      {
-        throw std::bad_alloc();
-      }
-      ghostCells = vtkSmartPointer<vtkUnsignedCharArray>::New();
-      const int cx = myGhost[1] - myGhost[0], cy = myGhost[3] - myGhost[2], cz = myGhost[5] - myGhost[4];
-      if (!ghostCells->SetNumberOfValues(static_cast<vtkIdType>(cx) * cy * cz))
-      {
-        throw std::bad_alloc();
-      }
-      unsigned char* gc = ghostCells->GetPointer(0);
-      for (int k = 0; k < cz; ++k)
-      {
-        for (int j = 0; j < cy; ++j)
-        {
-          for (int i = 0; i < cx; ++i)
-          {
-            const int c[3] = { myGhost[0] + i, myGhost[2] + j, myGhost[4] + k };
-            bool owned = true;
-            for (int a = 0; a < 3; ++a)
-            {
-              owned = owned && c[a] >= myOwned[2 * a] && c[a] < myOwned[2 * a + 1];
-            }
-            *gc++ = owned ? 0 : vtkDataSetAttributes::DUPLICATECELL;
-          }
-        }
-      }
-    }
-    catch (const std::bad_alloc&)
-    {
-      ready = 0;
-    }
+    ready = AllocateBlock(type, myPoints, myGhost, myOwned, block, ghostCells) ? 1 : 0;
   }
   std::vector<int> readyAll(N);
   controller->AllGather(&ready, readyAll.data(), 1);
@@ -324,40 +392,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   double received = 0.0;
   if (rank == holder)
   {
-    const char* values = static_cast<const char*>(sendArray->GetVoidPointer(0));
-    std::vector<char> buffer;
-    for (int r = 0; r < N; ++r)
-    {
-      const long long n = ExtentPoints(ghostExt.data() + 6 * r);
-      if (n == 0)
-      {
-        continue;
-      }
-      if (r == rank)
-      {
-        CopyBlock(values, e, myGhost, elementSize, static_cast<char*>(block->GetVoidPointer(0)));
-        continue;
-      }
-      try
-      {
-        buffer.resize(static_cast<std::size_t>(n) * elementSize);
-      }
-      catch (const std::bad_alloc&)
-      {
-        ok = 0;
-      }
-      if (ok)
-      {
-        CopyBlock(values, e, ghostExt.data() + 6 * r, elementSize, buffer.data());
-        controller->Send(buffer.data(), static_cast<vtkIdType>(buffer.size()), r, RedistributeTag);
-      }
-      else
-      {
-        // Still release the receiver (it is waiting): an empty message, then fail everywhere.
-        char none = 0;
-        controller->Send(&none, 1, r, RedistributeTag);
-      }
-    }
+    ok = SendBlocks(controller, sendArray, e, ghostExt, elementSize, block) ? 1 : 0;
   }
   else if (myPoints > 0)
   {
