@@ -607,6 +607,8 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
   return true;
 }
 
+namespace
+{
 /// Calls f(const T* values) with the values in their own VTK scalar type (nothing for null or an
 /// unsupported type).
 template <typename F>
@@ -623,6 +625,7 @@ void DispatchValues(const void* values, int valueType, F&& f)
       break;
   }
 }
+}
 
 void ReduceOwnedStatistics(vtkMultiProcessController* controller, const void* values,
   int valueType, const int localExtent[6], DistributedVolume& dv)
@@ -630,16 +633,16 @@ void ReduceOwnedStatistics(vtkMultiProcessController* controller, const void* va
   double counts[2] = { 0.0, 0.0 }; // points, non-finite
   double range[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
   DispatchValues(values, valueType, [&](const auto* typed) {
-  ForOwnedPoints(dv, typed, localExtent, [&](float v) {
-    counts[0] += 1.0;
-    if (!std::isfinite(v))
-    {
-      counts[1] += 1.0;
-      return;
-    }
-    range[0] = std::min(range[0], static_cast<double>(v));
-    range[1] = std::max(range[1], static_cast<double>(v));
-  });
+    ForOwnedPoints(dv, typed, localExtent, [&](float v) {
+      counts[0] += 1.0;
+      if (!std::isfinite(v))
+      {
+        counts[1] += 1.0;
+        return;
+      }
+      range[0] = std::min(range[0], static_cast<double>(v));
+      range[1] = std::max(range[1], static_cast<double>(v));
+    });
   });
   double gcounts[2], gmin, gmax;
   controller->AllReduce(counts, gcounts, 2, vtkCommunicator::SUM_OP);
