@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #define PROXYIMAGES_FOR_EACH_SCALAR_TYPE(X)                                                        \
   X(char)                                                                                          \
@@ -42,11 +43,20 @@
 namespace proxyimages
 {
 
-/// The value the generator works with for a voxel holding x.
+/// The value the generator works with for a voxel holding x: float(double(x)). For floats and
+/// integers of up to 32 bits the double is exact, so that is float(x) (one rounding); 64-bit
+/// integers are rounded to double first, as the float copy did.
 template <typename T>
 inline float VoxelValue(T x)
 {
-  return static_cast<float>(static_cast<double>(x));
+  if constexpr (std::is_integral<T>::value && sizeof(T) > 4)
+  {
+    return static_cast<float>(static_cast<double>(x));
+  }
+  else
+  {
+    return static_cast<float>(x);
+  }
 }
 
 /// Renormalised trilinear interpolation of the finite corners (v: the 8 corners, x fastest);

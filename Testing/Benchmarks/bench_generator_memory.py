@@ -27,6 +27,7 @@ import argparse
 import hashlib
 import json
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -122,9 +123,11 @@ def child(args):
     with open("/proc/self/clear_refs", "w") as f:
         f.write("5")
     rss_before = status_kib("VmRSS")
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), resource.getrusage(resource.RUSAGE_SELF)
     gen.UpdatePipeline()
     seconds = time.perf_counter() - start
+    cpu_end = resource.getrusage(resource.RUSAGE_SELF)
+    cpu_seconds = (cpu_end.ru_utime - cpu.ru_utime) + (cpu_end.ru_stime - cpu.ru_stime)
     peak = status_kib("VmHWM")
     out = gen.GetClientSideObject().GetOutputDataObject(0)
     pd = out.GetPointData()
@@ -137,7 +140,7 @@ def child(args):
         case=args.child, dims="x".join(str(d) for d in image.GetDimensions()),
         volume_bytes=volume_bytes, proxy_bytes=proxy_bytes,
         rss_before_volume_kib=rss_before_volume, rss_before_kib=rss_before, peak_kib=peak,
-        generation_s=seconds,
+        generation_s=seconds, generation_cpu_s=cpu_seconds,
         hashes=hashes)))
     sys.stdout.flush()
 
@@ -183,7 +186,8 @@ def main():
             results[(label, case)] = run_child(args, case, libs)
     lines = ["| build | volume | volume MiB | proxies MiB | RSS before generation MiB | peak growth "
              "during generation MiB | growth / proxies | peak over RSS before the volume / "
-             "(volume + proxies) | generation s |", "|---|---|---|---|---|---|---|---|---|"]
+             "(volume + proxies) | generation s (wall) | generation s (CPU, all threads) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for label, _ in builds:
         r = results.get((label, "mni152-x3"))
         if not r:
@@ -191,9 +195,9 @@ def main():
         growth = (r["peak_kib"] - r["rss_before_kib"]) / 1024.0
         total = (r["peak_kib"] - r["rss_before_volume_kib"]) / 1024.0
         vol, prox = r["volume_bytes"] / MIB, r["proxy_bytes"] / MIB
-        lines.append("| %s | %s uint8 | %.0f | %.0f | %.0f | %.0f | %.2f | %.2f | %.2f |" % (
+        lines.append("| %s | %s uint8 | %.0f | %.0f | %.0f | %.0f | %.2f | %.2f | %.2f | %.2f |" % (
             label, r["dims"], vol, prox, r["rss_before_kib"] / 1024.0, growth, growth / prox,
-            total / (vol + prox), r["generation_s"]))
+            total / (vol + prox), r["generation_s"], r["generation_cpu_s"]))
     table = "\n".join(lines)
     print(table)
     identical = True
