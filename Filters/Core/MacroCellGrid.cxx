@@ -90,7 +90,7 @@ bool MacroCellGrid::EmptyRunExit(const glm::dvec3& o, const glm::dvec3& d, doubl
   {
     return false;
   }
-  // The cell of the sample (its position clamped to the grid, as VolumeGrid::Sample does).
+  // The cell of the sample (its position clamped to the grid, as VolumeSampler::Sample does).
   const glm::dvec3 p = o + t * d;
   int c[3];
   for (int a = 0; a < 3; ++a)

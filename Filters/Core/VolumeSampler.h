@@ -6,7 +6,7 @@
  * Every voxel is read as VoxelValue(x) = float(double(x)): exactly the value a float copy of the
  * volume would hold, so the samples (and with them the proxies) are the same for every scalar
  * type as for that copy, bit for bit, and a double too large for a float counts as infinite,
- * as it did in the copy. The arithmetic of the stencil is the one of VolumeGrid (the float case).
+ * as it did in the copy. The stencil works on those floats (weights in double) for every type.
  *
  * Non-finite voxels (NaN, Inf) are left out of the stencil and the remaining weights
  * renormalised; a point with no finite corner cannot be sampled (Sample returns false).
