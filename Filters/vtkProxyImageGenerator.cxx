@@ -55,6 +55,9 @@ using namespace proxyimages;
 /// Size of the tabulated transfer functions.
 constexpr int TableSize = 4096;
 
+/// TraceProxies' result when the output is to be written (0 and 1 are RequestData results).
+constexpr int WriteTheOutput = 2;
+
 vtkSmartPointer<vtkDoubleArray> MakeField(const char* name, const double* v, int n)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
@@ -392,9 +395,9 @@ int vtkProxyImageGenerator::RequestData(
   }
   // 3. The trace (and, distributed, the composition on rank 0).
   const int traced = this->TraceProxies(g, output);
-  if (traced != 2)
+  if (traced != WriteTheOutput)
   {
-    return traced;
+    return traced; // aborted (1), failed (0), or a rank other than 0 (1, empty output)
   }
   // 4. The output.
   this->WriteProxyArrays(g, output);
@@ -949,7 +952,7 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
   this->NumberOfSamples = tracer.GetNumberOfSamples();
   if (!distributed)
   {
-    return 2;
+    return WriteTheOutput;
   }
   // Distributed: gather the partial proxies on rank 0, compose them there and refine the depth
   // crossings hidden across piece boundaries (ProxyDistributed.h).
@@ -975,7 +978,7 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
     output->Initialize();
     return 1;
   }
-  return 2;
+  return WriteTheOutput;
 }
 
 //------------------------------------------------------------------------------

@@ -215,8 +215,8 @@ private:
   /// Intervals and transfer tables.
   bool SetUpMaps(Generation& g);
   bool AllocateProxies(Generation& g, vtkImageData* output);
-  /// The trace (ProxyTracer) and, distributed, the composition: 2 to go on, else the
-  /// RequestData result (aborted, failed, or a rank other than 0).
+  /// The trace (ProxyTracer) and, distributed, the composition: 2 to write the output, else
+  /// the RequestData result (aborted, failed, or a rank other than 0).
   int TraceProxies(Generation& g, vtkImageData* output);
   /// Output writing.
   void WriteProxyArrays(Generation& g, vtkImageData* output);
