@@ -1,5 +1,8 @@
 #include "ProxyDistributed.h"
 
+#include "ProxyTracer.h"
+#include "VolumeSampler.h"
+
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -12,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cstring>
@@ -77,8 +81,8 @@ bool OwnedPointRange(const DistributedVolume& dv, const int localExtent[6], int 
   return true;
 }
 
-template <typename F>
-void ForOwnedPoints(const DistributedVolume& dv, const float* values, const int e[6], F&& f)
+template <typename T, typename F>
+void ForOwnedPoints(const DistributedVolume& dv, const T* values, const int e[6], F&& f)
 {
   int lo[3], hi[3];
   if (!values || !OwnedPointRange(dv, e, lo, hi))
@@ -90,10 +94,10 @@ void ForOwnedPoints(const DistributedVolume& dv, const float* values, const int 
   {
     for (int j = lo[1]; j <= hi[1]; ++j)
     {
-      const float* row = values + ((k - e[4]) * ny + (j - e[2])) * nx - e[0];
+      const T* row = values + ((k - e[4]) * ny + (j - e[2])) * nx - e[0];
       for (int i = lo[0]; i <= hi[0]; ++i)
       {
-        f(row[i]);
+        f(VoxelValue(row[i]));
       }
     }
   }
@@ -129,6 +133,144 @@ long long ExtentPoints(const int e[6])
     return 0;
   }
   return static_cast<long long>(e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1);
+}
+
+/// The holder's redistribution header (HeaderLength values: ok flag, VTK type of the values as
+/// sent, extent, spacing, origin, direction, name length) and the array name; returns the array
+/// to send (the scalars, or a float copy when they are not one contiguous block).
+vtkSmartPointer<vtkDataArray> PrepareHolderHeader(vtkImageData* input, vtkDataArray* scalars,
+  const int e[6], double* header, std::vector<char>& name)
+{
+  vtkSmartPointer<vtkDataArray> sendArray = scalars;
+  header[0] = 1.0;
+  if (!scalars->HasStandardMemoryLayout() || scalars->GetDataTypeSize() <= 0)
+  {
+    auto f = vtkSmartPointer<vtkFloatArray>::New();
+    try
+    {
+      f->DeepCopy(scalars);
+    }
+    catch (const std::bad_alloc&)
+    {
+      header[0] = 0.0;
+    }
+    sendArray = f;
+  }
+  header[1] = sendArray->GetDataType();
+  for (int i = 0; i < 6; ++i)
+  {
+    header[2 + i] = e[i];
+  }
+  input->GetSpacing(header + 8);
+  input->GetOrigin(header + 11);
+  vtkMatrix3x3* m = input->GetDirectionMatrix();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      header[14 + 3 * r + c] = m ? m->GetElement(r, c) : (r == c ? 1.0 : 0.0);
+    }
+  }
+  const char* n = scalars->GetName() ? scalars->GetName() : "";
+  name.assign(n, n + std::strlen(n));
+  header[23] = static_cast<double>(name.size());
+  return sendArray;
+}
+
+/// Allocates this rank's block (`points` values of VTK type `type` over the point extent
+/// `ghost`) and its ghost-cell array (cells outside `owned` marked DUPLICATECELL); false when
+/// out of memory.
+bool AllocateBlock(int type, long long points, const int ghost[6], const int owned[6],
+  vtkSmartPointer<vtkDataArray>& block, vtkSmartPointer<vtkUnsignedCharArray>& ghostCells)
+{
+  block.TakeReference(vtkDataArray::CreateDataArray(type));
+  try
+  {
+    if (!block)
+    {
+      throw std::bad_alloc();
+    }
+    block->SetNumberOfComponents(1);
+    if (!block->SetNumberOfValues(static_cast<vtkIdType>(points)))
+    {
+      throw std::bad_alloc();
+    }
+    ghostCells = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    const int cx = ghost[1] - ghost[0], cy = ghost[3] - ghost[2], cz = ghost[5] - ghost[4];
+    if (!ghostCells->SetNumberOfValues(static_cast<vtkIdType>(cx) * cy * cz))
+    {
+      throw std::bad_alloc();
+    }
+    unsigned char* gc = ghostCells->GetPointer(0);
+    for (int k = 0; k < cz; ++k)
+    {
+      for (int j = 0; j < cy; ++j)
+      {
+        for (int i = 0; i < cx; ++i)
+        {
+          const int c[3] = { ghost[0] + i, ghost[2] + j, ghost[4] + k };
+          bool isOwned = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            isOwned = isOwned && c[a] >= owned[2 * a] && c[a] < owned[2 * a + 1];
+          }
+          *gc++ = isOwned ? 0 : vtkDataSetAttributes::DUPLICATECELL;
+        }
+      }
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The holder: sends every other rank its block (ghostExt: 6 per rank) of `sendArray` (laid out
+/// over extent `e`) and copies its own into `block`. A receiver whose buffer could not be made
+/// still gets a 1-byte message (it is waiting); returns false then.
+bool SendBlocks(vtkMultiProcessController* controller, vtkDataArray* sendArray, const int e[6],
+  const std::vector<int>& ghostExt, std::size_t elementSize, vtkDataArray* block)
+{
+  const int N = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  const char* values = static_cast<const char*>(sendArray->GetVoidPointer(0));
+  std::vector<char> buffer;
+  bool ok = true;
+  for (int r = 0; r < N; ++r)
+  {
+    const long long n = ExtentPoints(ghostExt.data() + 6 * r);
+    if (n == 0)
+    {
+      continue;
+    }
+    if (r == rank)
+    {
+      CopyBlock(values, e, ghostExt.data() + 6 * r, elementSize,
+        static_cast<char*>(block->GetVoidPointer(0)));
+      continue;
+    }
+    try
+    {
+      buffer.resize(static_cast<std::size_t>(n) * elementSize);
+    }
+    catch (const std::bad_alloc&)
+    {
+      ok = false;
+    }
+    if (ok)
+    {
+      CopyBlock(values, e, ghostExt.data() + 6 * r, elementSize, buffer.data());
+      controller->Send(buffer.data(), static_cast<vtkIdType>(buffer.size()), r, RedistributeTag);
+    }
+    else
+    {
+      // Still release the receiver (it is waiting): an empty message, then fail everywhere.
+      char none = 0;
+      controller->Send(&none, 1, r, RedistributeTag);
+    }
+  }
+  return ok;
 }
 }
 
@@ -173,38 +315,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   std::vector<char> name;
   if (rank == holder)
   {
-    header[0] = 1.0;
-    if (!scalars->HasStandardMemoryLayout() || scalars->GetDataTypeSize() <= 0)
-    {
-      auto f = vtkSmartPointer<vtkFloatArray>::New();
-      try
-      {
-        f->DeepCopy(scalars);
-      }
-      catch (const std::bad_alloc&)
-      {
-        header[0] = 0.0;
-      }
-      sendArray = f;
-    }
-    header[1] = sendArray->GetDataType();
-    for (int i = 0; i < 6; ++i)
-    {
-      header[2 + i] = e[i];
-    }
-    input->GetSpacing(header + 8);
-    input->GetOrigin(header + 11);
-    vtkMatrix3x3* m = input->GetDirectionMatrix();
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        header[14 + 3 * r + c] = m ? m->GetElement(r, c) : (r == c ? 1.0 : 0.0);
-      }
-    }
-    const char* n = scalars->GetName() ? scalars->GetName() : "";
-    name.assign(n, n + std::strlen(n));
-    header[23] = static_cast<double>(name.size());
+    sendArray = PrepareHolderHeader(input, scalars, e, header, name);
   }
   controller->Broadcast(header, HeaderLength, holder);
   if (header[0] == 0.0)
@@ -259,46 +370,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   vtkSmartPointer<vtkUnsignedCharArray> ghostCells;
   if (myPoints > 0)
   {
-    block.TakeReference(vtkDataArray::CreateDataArray(type));
-    try
-    {
-      if (!block)
-      {
-        throw std::bad_alloc();
-      }
-      block->SetNumberOfComponents(1);
-      if (!block->SetNumberOfValues(static_cast<vtkIdType>(myPoints)))
-      {
-        throw std::bad_alloc();
-      }
-      ghostCells = vtkSmartPointer<vtkUnsignedCharArray>::New();
-      const int cx = myGhost[1] - myGhost[0], cy = myGhost[3] - myGhost[2], cz = myGhost[5] - myGhost[4];
-      if (!ghostCells->SetNumberOfValues(static_cast<vtkIdType>(cx) * cy * cz))
-      {
-        throw std::bad_alloc();
-      }
-      unsigned char* gc = ghostCells->GetPointer(0);
-      for (int k = 0; k < cz; ++k)
-      {
-        for (int j = 0; j < cy; ++j)
-        {
-          for (int i = 0; i < cx; ++i)
-          {
-            const int c[3] = { myGhost[0] + i, myGhost[2] + j, myGhost[4] + k };
-            bool owned = true;
-            for (int a = 0; a < 3; ++a)
-            {
-              owned = owned && c[a] >= myOwned[2 * a] && c[a] < myOwned[2 * a + 1];
-            }
-            *gc++ = owned ? 0 : vtkDataSetAttributes::DUPLICATECELL;
-          }
-        }
-      }
-    }
-    catch (const std::bad_alloc&)
-    {
-      ready = 0;
-    }
+    ready = AllocateBlock(type, myPoints, myGhost, myOwned, block, ghostCells) ? 1 : 0;
   }
   std::vector<int> readyAll(N);
   controller->AllGather(&ready, readyAll.data(), 1);
@@ -320,40 +392,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   double received = 0.0;
   if (rank == holder)
   {
-    const char* values = static_cast<const char*>(sendArray->GetVoidPointer(0));
-    std::vector<char> buffer;
-    for (int r = 0; r < N; ++r)
-    {
-      const long long n = ExtentPoints(ghostExt.data() + 6 * r);
-      if (n == 0)
-      {
-        continue;
-      }
-      if (r == rank)
-      {
-        CopyBlock(values, e, myGhost, elementSize, static_cast<char*>(block->GetVoidPointer(0)));
-        continue;
-      }
-      try
-      {
-        buffer.resize(static_cast<std::size_t>(n) * elementSize);
-      }
-      catch (const std::bad_alloc&)
-      {
-        ok = 0;
-      }
-      if (ok)
-      {
-        CopyBlock(values, e, ghostExt.data() + 6 * r, elementSize, buffer.data());
-        controller->Send(buffer.data(), static_cast<vtkIdType>(buffer.size()), r, RedistributeTag);
-      }
-      else
-      {
-        // Still release the receiver (it is waiting): an empty message, then fail everywhere.
-        char none = 0;
-        controller->Send(&none, 1, r, RedistributeTag);
-      }
-    }
+    ok = SendBlocks(controller, sendArray, e, ghostExt, elementSize, block) ? 1 : 0;
   }
   else if (myPoints > 0)
   {
@@ -568,20 +607,42 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
   return true;
 }
 
-void ReduceOwnedStatistics(vtkMultiProcessController* controller, const float* values,
-  const int localExtent[6], DistributedVolume& dv)
+namespace
+{
+/// Calls f(const T* values) with the values in their own VTK scalar type (nothing for null or an
+/// unsupported type).
+template <typename F>
+void DispatchValues(const void* values, int valueType, F&& f)
+{
+  if (!values)
+  {
+    return;
+  }
+  switch (valueType)
+  {
+    vtkTemplateMacro(f(static_cast<const VTK_TT*>(values)));
+    default:
+      break;
+  }
+}
+}
+
+void ReduceOwnedStatistics(vtkMultiProcessController* controller, const void* values,
+  int valueType, const int localExtent[6], DistributedVolume& dv)
 {
   double counts[2] = { 0.0, 0.0 }; // points, non-finite
   double range[2] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-  ForOwnedPoints(dv, values, localExtent, [&](float v) {
-    counts[0] += 1.0;
-    if (!std::isfinite(v))
-    {
-      counts[1] += 1.0;
-      return;
-    }
-    range[0] = std::min(range[0], static_cast<double>(v));
-    range[1] = std::max(range[1], static_cast<double>(v));
+  DispatchValues(values, valueType, [&](const auto* typed) {
+    ForOwnedPoints(dv, typed, localExtent, [&](float v) {
+      counts[0] += 1.0;
+      if (!std::isfinite(v))
+      {
+        counts[1] += 1.0;
+        return;
+      }
+      range[0] = std::min(range[0], static_cast<double>(v));
+      range[1] = std::max(range[1], static_cast<double>(v));
+    });
   });
   double gcounts[2], gmin, gmax;
   controller->AllReduce(counts, gcounts, 2, vtkCommunicator::SUM_OP);
@@ -593,10 +654,12 @@ void ReduceOwnedStatistics(vtkMultiProcessController* controller, const float* v
   dv.Range[1] = gmax;
 }
 
-void ReduceHistogram(vtkMultiProcessController* controller, const float* values,
+void ReduceHistogram(vtkMultiProcessController* controller, const void* values, int valueType,
   const int localExtent[6], const DistributedVolume& dv, IntervalBinning::Histogram& histogram)
 {
-  ForOwnedPoints(dv, values, localExtent, [&](float v) { histogram.Add(v); });
+  DispatchValues(values, valueType, [&](const auto* typed) {
+    ForOwnedPoints(dv, typed, localExtent, [&](float v) { histogram.Add(v); });
+  });
   std::vector<double> sums(histogram.Counts.size() + 1);
   std::vector<double> local(histogram.Counts);
   local.push_back(histogram.Total);
@@ -775,6 +838,168 @@ void RefineBoundaryCrossings(vtkMultiProcessController* controller,
   {
     depth.push_back(w.Result());
   }
+}
+
+PartialProxyImage PackPartialImage(const ProxyLayout& layout, const ProxyImageBuffers& buffers,
+  std::size_t numberOfPixels, const std::vector<double>& entry,
+  const std::vector<PieceBoundary>* boundaries)
+{
+  const int nIso = layout.IsoValues;
+  const int L = layout.Intervals;
+  const int comps = layout.Components();
+  const float* depthPtr = buffers.Depth;
+  const float* distPtr = buffers.Distortion;
+  const float* attPtr = buffers.Attenuation;
+  const float* opPtr = buffers.Opacity;
+  const float* refPtr = buffers.Reference;
+  PartialProxyImage part;
+  for (std::size_t id = 0; id < numberOfPixels; ++id)
+  {
+    if (!std::isfinite(entry[id]))
+    {
+      continue;
+    }
+    // A partial proxy with no opacity and no hit is the identity of the composition: not sent.
+    bool identity = !(opPtr && opPtr[id] > 0.0f);
+    for (int l = 0; l < nIso && identity; ++l)
+    {
+      identity = depthPtr[id * nIso + l] < 0.0f;
+    }
+    const PieceBoundary* pb = boundaries ? &(*boundaries)[id] : nullptr;
+    const bool record = pb && (pb->HasFirst || pb->HasLast);
+    if (identity && !record)
+    {
+      continue;
+    }
+    if (record)
+    {
+      BoundaryRecord r;
+      r.Index = static_cast<std::int32_t>(part.Pixels.size());
+      r.Flags =
+        (pb->HasFirst ? BoundaryRecord::First : 0) | (pb->HasLast ? BoundaryRecord::Last : 0);
+      r.FirstT = pb->FirstT;
+      r.FirstV = pb->FirstV;
+      r.LastT = pb->LastT;
+      r.LastV = pb->LastV;
+      part.Boundaries.push_back(r);
+    }
+    part.Pixels.push_back(static_cast<std::int32_t>(id));
+    part.Entry.push_back(entry[id]);
+    const std::size_t at = part.Values.size();
+    part.Values.resize(at + comps);
+    float* v = part.Values.data() + at;
+    for (int l = 0; l < nIso; ++l)
+    {
+      *v++ = depthPtr[id * nIso + l];
+    }
+    for (int l = 0; distPtr && l < nIso; ++l)
+    {
+      *v++ = distPtr[id * nIso + l];
+    }
+    for (int k = 0; attPtr && k < L; ++k)
+    {
+      *v++ = attPtr[id * L + k];
+    }
+    if (opPtr)
+    {
+      *v++ = opPtr[id];
+    }
+    for (int c = 0; refPtr && c < 4; ++c)
+    {
+      *v++ = refPtr[id * 4 + c];
+    }
+  }
+  return part;
+}
+
+namespace
+{
+/// Collective: the refinement of the crossings the composition found across non-finite runs
+/// between pieces, written into the depth (and distortion) buffers on rank 0.
+void RefineBoundaryDepths(vtkMultiProcessController* controller, const DistributedVolume& dv,
+  const std::vector<BoundaryCrossing>& crossings, const std::vector<double>& isoValues,
+  const ProxyTracer& tracer, const ProxyCamera& camera, const GridGeometry& whole,
+  const ProxyImageBuffers& buffers, int nIso, CompositionReport& report)
+{
+  // Crossings across non-finite runs between pieces: refined as the serial ray would, with the
+  // field sampled by the rank that owns each point (collective, at most 8 rounds).
+  const int W = camera.Spec().Width;
+  auto owner = [&](std::int32_t pixel, double t) {
+    const Ray ray = camera.PixelRay((pixel % W) + 0.5, (pixel / W) + 0.5);
+    const glm::dvec3 o = whole.WorldToIndex * (ray.Origin - whole.Origin);
+    const glm::dvec3 d = whole.WorldToIndex * ray.Direction;
+    int best = 0;
+    double bestGap = std::numeric_limits<double>::infinity();
+    for (int r = 0; r < dv.Size; ++r)
+    {
+      double a, b;
+      if (!OwnedInterval(o, d, dv.Owned[r], dv.Whole, a, b))
+      {
+        continue;
+      }
+      const double gap = t < a ? a - t : (t >= b ? t - b : 0.0);
+      if (gap < bestGap)
+      {
+        best = r;
+        bestGap = gap;
+      }
+    }
+    return best;
+  };
+  auto field = [&](std::int32_t pixel, double t, float& v) { return tracer.FieldAt(pixel, t, v); };
+  std::vector<double> refined;
+  RefineBoundaryCrossings(controller, crossings, isoValues, owner, field, refined,
+    report.BoundaryStatistics[1], report.BoundaryRounds);
+  report.BoundaryStatistics[0] = static_cast<double>(crossings.size());
+  for (std::size_t c = 0; c < crossings.size(); ++c)
+  {
+    const std::size_t id = static_cast<std::size_t>(crossings[c].Pixel);
+    const int l = crossings[c].Layer;
+    const double t = refined[c];
+    buffers.Depth[id * nIso + l] = static_cast<float>(t);
+    if (buffers.Distortion)
+    {
+      // As the tracer writes it: the distortion of the hit.
+      buffers.Distortion[id * nIso + l] = tracer.HitDistortion(crossings[c].Pixel, t);
+    }
+  }
+}
+}
+
+bool ComposeDistributedProxies(vtkMultiProcessController* controller, const DistributedVolume& dv,
+  const ProxyLayout& layout, const ProxyImageBuffers& buffers, std::size_t numberOfPixels,
+  const std::vector<double>& entry, const std::vector<PieceBoundary>* boundaries,
+  const std::vector<double>& isoValues, const ProxyTracer& tracer, const ProxyCamera& camera,
+  const GridGeometry& whole, CompositionReport& report, std::string& why)
+{
+  const PartialProxyImage part =
+    PackPartialImage(layout, buffers, numberOfPixels, entry, boundaries);
+  std::vector<PartialProxyImage> parts;
+  if (!GatherPartialImages(
+        controller, part, layout, numberOfPixels, parts, report.PieceBytes, why))
+  {
+    return false;
+  }
+  std::vector<BoundaryCrossing> crossings;
+  if (dv.Rank == 0)
+  {
+    std::size_t multi = 0, reordered = 0;
+    ComposePartialImages(parts, layout, numberOfPixels, buffers, &multi, &reordered, &isoValues,
+      boundaries ? &crossings : nullptr);
+    report.ComposedPixelCounts[0] = static_cast<double>(multi);
+    report.ComposedPixelCounts[1] = static_cast<double>(reordered);
+  }
+  if (boundaries)
+  {
+    RefineBoundaryDepths(controller, dv, crossings, isoValues, tracer, camera, whole, buffers,
+      layout.IsoValues, report);
+  }
+  report.PiecePixels.clear();
+  for (const auto& p : parts)
+  {
+    report.PiecePixels.push_back(static_cast<double>(p.Pixels.size()));
+  }
+  return true;
 }
 
 } // namespace proxyimages
