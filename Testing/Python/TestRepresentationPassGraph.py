@@ -199,7 +199,7 @@ T.check(volume_runs() - v0 == 1 and delta["SynthesisPassRuns"] == 1,
 d.VolumeSteps = 64  # the thickness: volume synthesis and composite only
 v0 = volume_runs()
 delta = frame()
-T.check(volume_runs() - v0 == 1 and ran(delta) == ["CompositePassRuns"],
+T.check(volume_runs() - v0 == 1 and ran(delta) == ["CompositePassRuns", "VolumeSynthesisPassRuns"],
         "VolumeSteps change: volume synthesis and composite only (%s)" % ran(delta))
 d.VolumeSynthesis = 0
 v0 = volume_runs()

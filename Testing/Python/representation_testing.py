@@ -5,9 +5,11 @@ import numpy as np
 
 import proxyimages_testing as T
 
-# Counter properties of the representation, in pass order (see vtkProxyImageMapper::Pass).
+# Counter properties of the representation, in the order of the stable pass indices (see
+# vtkProxyImageMapper::Pass and proxyimages::render::PassId): bit i of LastFramePasses is pass i.
 PASS_COUNTERS = ["SynthesisPassRuns", "NormalsPassRuns", "AmbientOcclusionPassRuns",
-                 "LightingPassRuns", "EnhancementPassRuns", "CompositePassRuns"]
+                 "LightingPassRuns", "EnhancementPassRuns", "CompositePassRuns",
+                 "VolumeSynthesisPassRuns", "PredictionPassRuns"]
 
 
 def setup(ns):
