@@ -84,9 +84,11 @@ bool PassGraph::Run(FrameContext& ctx, std::string& error)
       start = std::chrono::steady_clock::now();
     }
     pass->Valid = false;
+    ctx.Shaders.ClearError();
     if (!pass->Run(ctx))
     {
-      error = std::string("the ") + pass->Name + " pass could not run: " + ctx.Shaders.Error();
+      const std::string why = ctx.Shaders.Error();
+      error = std::string("the ") + pass->Name + " pass could not run" + (why.empty() ? "" : ": " + why);
       ok = false;
       continue;
     }

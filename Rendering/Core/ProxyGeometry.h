@@ -1,6 +1,6 @@
 /**
  * The CPU geometry of the pass graph, VTK- and GL-free (unit tested on its own in
- * TestCoreProxyGeometry): the layer meshes the synthesis pass draws, the radiality of the front
+ * TestCoreRenderingGeometry): the layer meshes the synthesis pass draws, the radiality of the front
  * layer (the rotation warning), the columns and back face of the volume synthesis shell, and the
  * view boxes the later passes are scissored to.
  */
@@ -49,7 +49,7 @@ double PredictedRotationError(const std::vector<double>& angles, double degrees)
 /// cover (not all eight triangles of its four blocks kept), as columns of four vertices
 /// (pinhole pixel x, y, pinhole distance, index k, or -1-k when a corner leaves `bounds`) and
 /// two triangles each; Lo/Hi: the shell's world box (front and pushed-back points, widened by
-/// half a texel at the far end).
+/// a texel at the far end).
 struct ShellColumns
 {
   std::vector<float> Vertices;

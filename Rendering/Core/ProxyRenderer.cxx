@@ -331,6 +331,11 @@ void ProxyRenderer::ResetCounters()
   this->Impl->Shaders.ResetCounters();
 }
 
+void ProxyRenderer::OverrideShader(const std::string& file, const std::string& text)
+{
+  this->Impl->Shaders.OverrideText(file, text);
+}
+
 const char* ProxyRenderer::PassName(int pass)
 {
   static const char* names[NumberOfPasses] = { "layer synthesis", "normals", "ambient occlusion",

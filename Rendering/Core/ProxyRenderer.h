@@ -81,6 +81,9 @@ public:
   int ShadersCompiled() const;
   void ResetCounters();
   static const char* PassName(int pass);
+  /// Tests: draw with `text` instead of the shader file `file` (e.g. one that does not compile:
+  /// its pass must not count as run); empty text restores the file.
+  void OverrideShader(const std::string& file, const std::string& text);
   ///@}
 
 private:

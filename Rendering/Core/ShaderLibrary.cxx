@@ -81,6 +81,26 @@ std::string ExpandShader(const std::string& text, const ShaderConstants& constan
   return s;
 }
 
+void ShaderLibrary::OverrideText(const std::string& file, const std::string& text)
+{
+  if (text.empty())
+  {
+    this->Overrides.erase(file);
+  }
+  else
+  {
+    this->Overrides[file] = text;
+  }
+  this->Programs.clear();
+  this->Failures.clear();
+}
+
+const std::string& ShaderLibrary::Text(const std::string& file) const
+{
+  const auto it = this->Overrides.find(file);
+  return it == this->Overrides.end() ? ShaderText(file) : it->second;
+}
+
 gl::Program* ShaderLibrary::Get(
   const std::string& vertexFile, const std::string& fragmentFile, const ShaderConstants& constants)
 {
@@ -94,19 +114,28 @@ gl::Program* ShaderLibrary::Get(
   {
     return it->second.get();
   }
-  const std::string& vs = ShaderText(vertexFile);
-  const std::string& fs = ShaderText(fragmentFile);
+  // A program that failed is not built again every frame.
+  const auto failed = this->Failures.find(key);
+  if (failed != this->Failures.end())
+  {
+    this->LastError = failed->second;
+    return nullptr;
+  }
+  const std::string& vs = this->Text(vertexFile);
+  const std::string& fs = this->Text(fragmentFile);
   auto program = std::make_unique<gl::Program>();
   const bool specialised = !constants.empty();
   if (vs.empty() || fs.empty())
   {
     this->LastError = "no shader file " + (vs.empty() ? vertexFile : fragmentFile);
+    this->Failures[key] = this->LastError;
     return nullptr;
   }
   if (!program->Build(
         ExpandShader(vs, constants, specialised), ExpandShader(fs, constants, specialised)))
   {
-    this->LastError = fragmentFile + ": " + program->Log();
+    this->LastError = vertexFile + " + " + fragmentFile + ": " + program->Log();
+    this->Failures[key] = this->LastError;
     return nullptr;
   }
   ++this->CompiledCount;

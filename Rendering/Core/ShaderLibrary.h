@@ -42,13 +42,24 @@ public:
   gl::Program* Get(
     const std::string& vertexFile, const std::string& fragmentFile, const ShaderConstants& constants);
   const std::string& Error() const { return this->LastError; }
+  void ClearError() { this->LastError.clear(); }
   /// Programs built since the last ResetCounters().
   int Compiled() const { return this->CompiledCount; }
   void ResetCounters() { this->CompiledCount = 0; }
-  void Release() { this->Programs.clear(); }
+  void Release()
+  {
+    this->Programs.clear();
+    this->Failures.clear();
+  }
+  /// Tests: use `text` instead of the embedded file `file` (empty text: the embedded one
+  /// again); the programs built so far are dropped.
+  void OverrideText(const std::string& file, const std::string& text);
 
 private:
+  const std::string& Text(const std::string& file) const;
   std::map<std::string, std::unique_ptr<gl::Program>> Programs;
+  std::map<std::string, std::string> Overrides;
+  std::map<std::string, std::string> Failures; ///< programs that did not build, and why
   std::string LastError;
   int CompiledCount = 0;
 };
