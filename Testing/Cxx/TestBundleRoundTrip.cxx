@@ -153,8 +153,9 @@ void CheckRoundTrip(vtkImageData* src, int precision, int compression, const std
     }
     if (dwaa && name == "Reference")
     {
-      // DWAA is lossy here, but it must stay close (8-bit-level errors at most).
-      CHECK(maxErr < 0.05);
+      // DWAA is lossy here, but it must stay close: measured 0.0132-0.0155 over the three
+      // cameras (both precisions), bound 0.02 (30 % margin on the worst).
+      CHECK(maxErr < 0.02);
       std::cout << tag << ": DWAA reference max error " << maxErr << std::endl;
     }
   }

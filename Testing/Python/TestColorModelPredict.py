@@ -22,6 +22,9 @@ ColorModel = ns["ColorModel"]
 # measured at 128x128: Nested Shells 39.3, Asymmetric Blobs 44.3, MNI152 47.3 dB (3 dB margin)
 FLOORS = {"Nested Shells": 36.0, "Asymmetric Blobs": 41.0, "MNI152": 44.0}
 SIZE = 128
+# Largest |predicted alpha - true opacity|: measured 0.144, 0.063, 0.070 (Nested Shells, Blobs,
+# MNI152), plus a margin of 0.02.
+ALPHA_ERR = {"Nested Shells": 0.165, "Asymmetric Blobs": 0.085, "MNI152": 0.09}
 
 for volume, floor in FLOORS.items():
     src, rng, cam = cmt.make_volume(volume)
@@ -44,7 +47,8 @@ for volume, floor in FLOORS.items():
     pit.check(np.all(pred >= 0.0) and np.all(pred <= 1.0), "%s: Predicted in [0, 1]" % volume)
     pit.check(np.all(pred[..., :3] <= 1.0), "%s: colours clamped" % volume)
     alpha_err = np.abs(pred[..., 3] - ref[..., 3]).max()
-    pit.check(alpha_err < 0.2, "%s: predicted alpha near the true opacity (max err %.3f)" % (volume, alpha_err))
+    pit.check(alpha_err < ALPHA_ERR[volume], "%s: predicted alpha near the true opacity (max err %.3f < %.3f)"
+              % (volume, alpha_err, ALPHA_ERR[volume]))
     pred_lin, _, _, _ = cmt.predict(model, volume, 0.75, rng, propagation=0)
     _, psnr_lin = cmt.metrics(pred_lin, ref)
     print("%s: paper's linear propagation: %.2f dB" % (volume, psnr_lin))

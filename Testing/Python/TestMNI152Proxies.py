@@ -141,16 +141,35 @@ for irange in ([0.0, 0.0], [10.0, hi]):
     r = (lo, hi) if irange[1] <= irange[0] else tuple(irange)
     inside = values[(values >= r[0]) & (values <= r[1])]
     n = inside.size
-    # Voxels of one value cannot be split: the largest tie bounds how far a quantile edge can be.
-    _, tie_counts = np.unique(inside, return_counts=True)
-    max_tie = tie_counts.max()
+    # Voxels of one value cannot be split, so an edge may miss its quantile by the tie AT that
+    # quantile (the voxels of the value there), not by the largest tie anywhere: over the full
+    # range the zero background (6.8 M voxels) would excuse every edge.
+    values_u, tie_counts = np.unique(inside, return_counts=True)
+    ordered = np.sort(inside)
     cumulative = np.array([(inside < e).sum() for e in edges[1:-1]])
     targets = n * np.arange(1, L) / L
-    worst = np.abs(cumulative - targets).max()
+
+    def tie_at(v):
+        k = np.searchsorted(values_u, v)
+        return tie_counts[k] if k < len(values_u) and values_u[k] == v else 0
+
+    allowed = np.array([max(tie_at(ordered[min(n - 1, int(t))]), tie_at(e)) + 0.01 * n / L
+                        for t, e in zip(targets, edges[1:-1])])
+    excess = np.abs(cumulative - targets) - allowed
+    k_worst = int(np.argmax(excess))
     print("Equal Count over %s: edges %s" % (r, np.round(edges, 2)))
-    check(worst <= max_tie + 0.01 * n / L,
-          "Equal Count over [%.0f, %.0f]: each edge is within the largest tie (%d voxels) of its "
-          "quantile (worst %d of %d per interval)" % (r[0], r[1], max_tie, worst, n // L))
+    check(excess.max() <= 0.0,
+          "Equal Count over [%.0f, %.0f]: each edge is within the tie at its quantile (worst edge %d: "
+          "off by %d voxels, allowed %d; %d per interval)"
+          % (r[0], r[1], k_worst + 1, abs(cumulative[k_worst] - targets[k_worst]), allowed[k_worst], n // L))
+    # Not vacuous: every edge whose quantile lies past the largest tie (the background, over the
+    # full range) is held to less than half an interval.
+    big = values_u[np.argmax(tie_counts)]
+    past = int(((targets < (inside < big).sum()) | (targets > (inside <= big).sum())).sum())
+    held = int((allowed < 0.5 * n / L).sum())
+    check(held >= past and past >= 3,
+          "Equal Count over [%.0f, %.0f]: %d edges held to less than half an interval, of the %d "
+          "whose quantile is outside the largest tie" % (r[0], r[1], held, past))
     if irange[1] > irange[0]:
         counts = counts_per_interval(edges, inside)
         uniform = counts_per_interval(np.linspace(r[0], r[1], L + 1), inside)

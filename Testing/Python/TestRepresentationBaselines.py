@@ -1,8 +1,12 @@
 """Regression images of the Proxy Image representation (issue 3): each effect alone and all
 together, at the generating view and at a view rotated by 30 degrees. Compared with the committed
 baselines Testing/Data/Baseline/Representation*.png by vtkTesting (threshold 10, VTK's
-default), with the PSNR against the baseline printed too. PROXYIMAGES_WRITE_BASELINES=1 writes
-the baselines instead (review them before committing).
+default) and by PSNR: at least PSNR_FLOOR (40 dB) against the baseline, since vtkTesting's
+threshold passes visible changes (it passed a rotated Reference 19.8 dB from a stale baseline).
+Measured at the pass-library rewrite: 11 of 14 identical (inf dB), AO 96.0, AO Unsharp 96.0,
+Enhancement 87.0 dB (last-bit rounding). PROXYIMAGES_WRITE_BASELINES=1 writes the baselines
+instead: regenerate them only in a commit of their own whose message gives the old and new PSNR
+and why.
 """
 import os
 
@@ -10,6 +14,8 @@ import numpy as np
 
 import proxyimages_testing as T
 import representation_testing as R
+
+PSNR_FLOOR = 40.0  # dB against the committed baseline
 from paraview.simple import *
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 from vtkmodules.vtkTestingRendering import vtkTesting
@@ -87,8 +93,8 @@ for view_name, angle in [("Generating", 0.0), ("Rotated", 30.0)]:
             testing.AddArgument(arg)
         result = testing.RegressionTest(w2i, 10.0)
         print("%-36s vtkTesting %s  PSNR vs baseline %.2f dB" % (name, "passed" if result == 1 else "FAILED", p))
-        if result != 1:
-            failures.append(name)
+        if result != 1 or p < PSNR_FLOOR:
+            failures.append("%s (%.2f dB)" % (name, p))
     # The effects change the picture: each differs from the plain one.
 T.check(not failures, "all regression images match their baselines (failures: %s)" % failures)
 

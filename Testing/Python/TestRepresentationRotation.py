@@ -21,14 +21,14 @@ R.setup(globals())
 
 W, H = 192, 160
 ANGLES = [0, 15, 30, 45, 60]
-# Floors on the depth correlation (measured minus a margin; see the user guide table).
-FLOORS = {15: 0.97, 30: 0.93}
-# Floors on MNI152's Reference PSNR with volume synthesis (paper 4.3.1), set when it was a ray
-# march, measured 21.5 dB at 15 and 18.3 dB at 30 degrees, minus 1.5 dB (now 22.4 and 19.0 dB:
-# the hits are exact); and the gain over the layer-mesh colouring (measured +3.2 and +2.7 dB,
-# now +4.1 and +3.4), asserted at >= 1.5 dB.
-PSNR_FLOORS = {15: 20.0, 30: 16.8}
-PSNR_GAIN = 1.5
+# Floors: the values measured at the pass-library rewrite (llvmpipe, deterministic) minus a
+# stated margin, so that a real loss fails. Depth correlation: MNI152 0.9935 (15 deg) and 0.9864
+# (30 deg), sphere and blobs 1.0000; margin 0.004. MNI152 Reference PSNR with volume synthesis
+# (paper 4.3.1): 22.43 and 18.97 dB; gain over the layer-mesh colouring +4.13 and +3.37 dB;
+# margin 0.5 dB.
+FLOORS = {15: 0.9895, 30: 0.9824}
+PSNR_FLOORS = {15: 21.9, 30: 18.4}
+PSNR_GAINS = {15: 3.6, 30: 2.8}
 
 
 def scene_sphere():
@@ -103,8 +103,8 @@ def run(scene):
         if name == "MNI152" and angle in PSNR_FLOORS:
             T.check(p >= PSNR_FLOORS[angle], "MNI152 %d deg: volume synthesis Reference PSNR %.2f >= %.1f dB"
                     % (angle, p, PSNR_FLOORS[angle]))
-            T.check(p >= pm + PSNR_GAIN, "MNI152 %d deg: volume synthesis gains %.2f dB >= %.1f over the mesh"
-                    % (angle, p - pm, PSNR_GAIN))
+            T.check(p >= pm + PSNR_GAINS[angle], "MNI152 %d deg: volume synthesis gains %.2f dB >= %.1f over the mesh"
+                    % (angle, p - pm, PSNR_GAINS[angle]))
         T.check(np.all(np.isfinite(color)) and color.min() >= 0 and color.max() <= 255,
                 "%s %d deg: the image is finite" % (name, angle))
         if angle == 0:
