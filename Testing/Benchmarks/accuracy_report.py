@@ -298,8 +298,12 @@ def check_report(out, doc=None, images=None):
             if st not in stages:
                 problems.append("points.csv has no %s rows" % st)
         meta = json.load(open(os.path.join(out, "meta.json")))
-        if "colour model" not in stages and not meta.get("colour_model_note"):
-            problems.append("no colour-model rows and no note saying why")
+        # Every stage must have rows: a note saying why one is missing is not a pass.
+        if "colour model" not in stages:
+            problems.append("no colour-model rows (%s)" % (meta.get("colour_model_note") or "no note"))
+        datasets = {r.get("dataset") for r in rows}
+        if "MNI152" not in datasets:
+            problems.append("no MNI152 rows (the real data must be measured)")
         for k in ("machine", "date", "commit", "load_average"):
             if k not in meta:
                 problems.append("meta.json lacks %s" % k)

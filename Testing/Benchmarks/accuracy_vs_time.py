@@ -381,6 +381,8 @@ def colour_model_available():
 
 
 def stage_colour_model(scene, cfg, rows):
+    if os.environ.get("PROXYIMAGES_BENCH_FAIL_STAGE") == "colour model":
+        raise RuntimeError("forced failure (PROXYIMAGES_BENCH_FAIL_STAGE, a test of the smoke test)")
     size, L = cfg["cm_size"], 16
     src, rng, cam = CM.make_volume(scene.name, cfg["analytic_dims"])
     gens, gen_times, nbytes = [], [], []
@@ -482,10 +484,14 @@ def main():
     scenes = {}
     for name in cfg["datasets"]:
         if name == "MNI152" and not os.path.exists(os.path.join(os.environ["PROXYIMAGES_DATA"], T.MNI152_FILE)):
+            if a.check:  # the smoke test must not pass without the real data
+                raise SystemExit("accuracy_vs_time: MNI152 missing: %s not found in %s (scripts/fetch-data.sh)"
+                                 % (T.MNI152_FILE, os.environ["PROXYIMAGES_DATA"]))
             notes.append("MNI152 skipped: %s not found (scripts/fetch-data.sh)" % T.MNI152_FILE)
             continue
         scenes[name] = make_scene(name, cfg["analytic_dims"])
     cm_note = ""
+    failed = []  # stages that raised: the run still writes its report, then exits non-zero
     for name, scene in scenes.items():
         log("\n## %s (%s %s, %.2f MiB)" % (name, scene.dims, scene.vtype, scene.volume_bytes / 2 ** 20))
         for stage in ("generation", "rotation", "storage", "effects"):
@@ -501,14 +507,16 @@ def main():
             t0 = time.perf_counter()
             try:
                 stage_colour_model(scene, cfg, rows)
-            except Exception as e:  # the model is young: report, do not lose the rest of the run
+            except Exception as e:  # report, do not lose the rest of the run, but fail at the end
                 cm_note = cm_note + "colour-model stage failed on %s: %s. " % (name, e)
                 log("  colour model failed on %s: %s" % (name, e))
+                failed.append("colour model on %s: %s" % (name, e))
             log("  [colour model %s: %.0f s]" % (name, time.perf_counter() - t0))
     else:
         cm_note = ("colour-model stage skipped: the plugin has no ColorModel / PredictColors proxies "
                    "(issue 4 not built in)")
         log(cm_note)
+        failed.append(cm_note)
     if cm_note:
         notes.append(cm_note)
     if cfg["scaling_dataset"] in scenes:
@@ -571,6 +579,8 @@ def main():
     AR.print_recommendation(AR.read_csv(os.path.join(a.out, "points.csv")), 35.0, 30.0)
     if a.check:
         AR.check_report(a.out, a.doc, a.images)
+    if failed:
+        raise SystemExit("accuracy_vs_time: %d stage(s) failed: %s" % (len(failed), "; ".join(failed)))
 
 
 if __name__ == "__main__":

@@ -59,16 +59,45 @@ if not same(d.LookupTable, lut, vd.LookupTable):
     problems.append("the display does not share the volume's colour map")
 if not same(d.ScalarOpacityFunction, lut.ScalarOpacityFunction, pwf):
     problems.append("the display does not read the editor's opacity map")
+def pixels():
+    """The GUI view's colour buffer (H, W, 3) as it is on screen."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    Render(view)
+    w2i = vtkWindowToImageFilter()
+    w2i.SetInput(view.GetRenderWindow())
+    w2i.ReadFrontBufferOff()
+    w2i.SetInputBufferTypeToRGB()
+    w2i.ShouldRerenderOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    w, h, _ = img.GetDimensions()
+    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(float)
+
+
+d.Visibility = 0  # the view without the proxies
+background = pixels()
+d.Visibility = 1
 pwf.Points = ramp(0.2)
-Render(view)
+stored = pixels()
 if prediction_active(d) != 0:
     problems.append("the generating map predicts")
+drawn = int((abs(stored - background).max(axis=2) > 8).sum())
+print("GUI: %d pixels of the view drawn by the Proxy Image display" % drawn)
+if drawn < 200:
+    problems.append("the Proxy Image display draws %d pixels in the GUI's view" % drawn)
 pwf.Points = ramp(0.5)  # what the editor does when a point is dragged
-Render(view)
+predicted = pixels()
 if prediction_active(d) != 1:
     problems.append("an edited map does not predict")
+changed = int((abs(predicted - stored).max(axis=2) > 8).sum())
+print("GUI: %d pixels changed by the prediction" % changed)
+if changed < 50:
+    problems.append("the prediction changes only %d pixels of the GUI's view" % changed)
 pwf.Points = ramp(0.2)
 Render(view)
 if prediction_active(d) != 0:
     problems.append("the restored map still predicts")
 print("GUI-MAPS-OK" if not problems else "GUI-MAPS-BAD %s" % problems)
+import sys  # noqa: E402
+sys.stdout.flush()

@@ -14,7 +14,30 @@ else:
     proxies = ProxyImages(Input=volume, ImageSize=[40, 30], IsoValues=[0.5])
     proxies.UpdatePipeline()
     info = proxies.GetDataInformation()
-    if info.GetNumberOfPoints() == 40 * 30 and "Reference" in proxies.PointData.keys():
-        print("GUI-PLUGIN-OK", info.GetNumberOfPoints(), proxies.PointData.keys())
-    else:
-        print("GUI-PLUGIN-BAD-OUTPUT", info.GetNumberOfPoints(), proxies.PointData.keys())
+    # Drawn in the GUI's own render view as a Proxy Image display: lit pixels where the proxies
+    # are, the background elsewhere.
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    view = GetActiveViewOrCreate("RenderView")
+    d = Show(proxies, view)
+    d.SetRepresentationType("Proxy Image")
+    view.CameraPosition = [11.5, 11.5, 11.5 + 80.0]
+    view.CameraFocalPoint = [11.5, 11.5, 11.5]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    Render(view)
+    w2i = vtkWindowToImageFilter()
+    w2i.SetInput(view.GetRenderWindow())
+    w2i.ReadFrontBufferOff()
+    w2i.SetInputBufferTypeToRGB()
+    w2i.ShouldRerenderOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    w, h, _ = img.GetDimensions()
+    px = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(float)
+    corner = px[2, 2]
+    drawn = int((abs(px - corner).max(axis=2) > 8).sum())
+    centre = px[h // 2, w // 2]
+    ok = info.GetNumberOfPoints() == 40 * 30 and "Reference" in proxies.PointData.keys()
+    ok = ok and drawn > 100 and abs(centre - corner).max() > 8
+    print("GUI-PLUGIN-OK" if ok else "GUI-PLUGIN-BAD-OUTPUT", info.GetNumberOfPoints(),
+          proxies.PointData.keys(), "drawn pixels", drawn, "centre", list(centre), "corner", list(corner))
