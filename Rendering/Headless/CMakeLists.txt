@@ -14,7 +14,11 @@ add_executable(proxyimages-render
   EglContext.cxx
   HeadlessOptions.cxx
   HeadlessView.cxx
-  OpacityMap.cxx)
+  OpacityMap.cxx
+  JsonParser.cxx
+  ConsoleMessages.cxx
+  OutputTarget.cxx
+  RenderSession.cxx)
 target_include_directories(proxyimages-render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(proxyimages-render PRIVATE
   PROXYIMAGES_VERSION="${PROJECT_VERSION}"

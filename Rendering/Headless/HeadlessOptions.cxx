@@ -1,5 +1,6 @@
 #include "HeadlessOptions.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace proxyimages
 {
@@ -104,6 +106,328 @@ bool InUnit(const std::vector<double>& v)
   }
   return true;
 }
+
+// The option table: options with a value (the handler checks and stores it) and flags.
+using ValueHandler = std::function<bool(const std::string&)>;
+struct OptionTable
+{
+  std::map<std::string, ValueHandler> Valued;
+  std::map<std::string, std::function<void()>> Flags;
+};
+
+// Handlers of a number option that store a value within bounds.
+ValueHandler Positive(double& target)
+{
+  return [&target](const std::string& v) {
+    double x;
+    if (!Number(v, x) || x <= 0.0)
+    {
+      return false;
+    }
+    target = x;
+    return true;
+  };
+}
+
+ValueHandler NonNegative(double& target)
+{
+  return [&target](const std::string& v) {
+    double x;
+    if (!Number(v, x) || x < 0.0)
+    {
+      return false;
+    }
+    target = x;
+    return true;
+  };
+}
+
+ValueHandler AnyNumber(double& target)
+{
+  return [&target](const std::string& v) { return Number(v, target); };
+}
+
+// A handler that stores the value of the word given, one of `words`.
+template <typename T>
+ValueHandler Choice(T& target, std::vector<std::pair<std::string, T>> words)
+{
+  return [&target, words](const std::string& v) {
+    for (const auto& w : words)
+    {
+      if (v == w.first)
+      {
+        target = w.second;
+        return true;
+      }
+    }
+    return false;
+  };
+}
+
+// A handler of a list of numbers in [0, 1] whose length `fits`; stores them as floats.
+ValueHandler UnitList(std::vector<float>& target, std::function<bool(size_t)> fits)
+{
+  return [&target, fits](const std::string& v) {
+    std::vector<double> c;
+    if (!NumberList(v, c) || !fits(c.size()) || !InUnit(c))
+    {
+      return false;
+    }
+    target.assign(c.begin(), c.end());
+    return true;
+  };
+}
+
+// A handler that stores a non-empty text.
+ValueHandler Text(std::string& target)
+{
+  return [&target](const std::string& v) {
+    target = v;
+    return !v.empty();
+  };
+}
+
+// Output and view (--help's first group).
+void AddViewOptions(OptionTable& t, Options& o)
+{
+  CameraRequest& c = o.Camera;
+  t.Valued["--output"] = Text(o.Output);
+  t.Valued["--size"] = [&o](const std::string& v) {
+    const auto x = v.find_first_of("xX");
+    return x != std::string::npos && Integer(v.substr(0, x), o.Width) &&
+      Integer(v.substr(x + 1), o.Height) && o.Width >= 2 && o.Height >= 2 && o.Width <= 16384 &&
+      o.Height <= 16384;
+  };
+  t.Valued["--azimuth"] = AnyNumber(c.Azimuth);
+  t.Valued["--elevation"] = AnyNumber(c.Elevation);
+  t.Valued["--zoom"] = Positive(c.Zoom);
+  t.Valued["--position"] = [&c](const std::string& v) {
+    return c.HasPosition = Triple(v, c.Position);
+  };
+  t.Valued["--focal-point"] = [&c](const std::string& v) {
+    return c.HasFocalPoint = Triple(v, c.FocalPoint);
+  };
+  t.Valued["--view-up"] = [&c](const std::string& v) {
+    return c.HasViewUp =
+             Triple(v, c.ViewUp) && (c.ViewUp[0] != 0 || c.ViewUp[1] != 0 || c.ViewUp[2] != 0);
+  };
+  t.Valued["--view-angle"] = [&c](const std::string& v) {
+    return c.HasViewAngle = Number(v, c.ViewAngle) && c.ViewAngle > 0 && c.ViewAngle < 180;
+  };
+  t.Valued["--parallel-scale"] = [&c](const std::string& v) {
+    return c.HasParallelScale = Number(v, c.ParallelScale) && c.ParallelScale > 0;
+  };
+  t.Valued["--background"] = [&o](const std::string& v) {
+    std::vector<double> c3;
+    if (!NumberList(v, c3) || c3.size() != 3 || !InUnit(c3))
+    {
+      return false;
+    }
+    std::copy(c3.begin(), c3.end(), o.Background);
+    return true;
+  };
+  t.Valued["--orbit"] = [&o](const std::string& v) {
+    return Integer(v, o.Orbit) && o.Orbit >= 1;
+  };
+}
+
+// Display: the Proxy Image representation's properties.
+void AddDisplayOptions(OptionTable& t, Options& o)
+{
+  render::FrameSettings& s = o.Settings;
+  const ValueHandler coloring = Choice(s.Colors,
+    { { "layers", render::Coloring::Layers }, { "reference", render::Coloring::Reference } });
+  t.Valued["--coloring"] = [&o, coloring](const std::string& v) {
+    o.ColoringGiven = true;
+    return coloring(v);
+  };
+  const size_t maxLayers = static_cast<size_t>(render::MaxLayers);
+  t.Valued["--layer-colors"] = UnitList(
+    o.LayerColors, [maxLayers](size_t n) { return n % 3 == 0 && n <= 3 * maxLayers; });
+  t.Valued["--layer-opacities"] =
+    UnitList(o.LayerOpacities, [maxLayers](size_t n) { return n <= maxLayers; });
+  t.Valued["--lights"] = Choice(
+    o.Lights, { { "lightkit", LightsMode::LightKit }, { "headlight", LightsMode::Headlight } });
+  t.Valued["--ambient"] = NonNegative(s.Ambient);
+  t.Valued["--diffuse"] = NonNegative(s.Diffuse);
+  t.Valued["--specular"] = NonNegative(s.Specular);
+  t.Valued["--specular-power"] = NonNegative(s.SpecularPower);
+  t.Valued["--ao-method"] = Choice(s.AO,
+    { { "anisotropic", render::AOMethod::Anisotropic },
+      { "unsharp", render::AOMethod::UnsharpMask } });
+  t.Valued["--ao-radius"] = Positive(s.AORadius);
+  t.Valued["--ao-strength"] = NonNegative(s.AOStrength);
+  t.Valued["--enhance-strength"] = NonNegative(s.EnhancementStrength);
+  t.Valued["--enhance-contrast"] = Positive(s.EnhancementContrast);
+  t.Valued["--enhance-radius"] = Positive(s.EnhancementRadius);
+  t.Valued["--silhouette-threshold"] = Positive(s.SilhouetteThreshold);
+  t.Valued["--volume-synthesis"] = [&s](const std::string& v) {
+    return OnOff(v, s.VolumeSynthesis);
+  };
+  t.Valued["--volume-steps"] = [&s](const std::string& v) {
+    return Integer(v, s.VolumeSteps) && s.VolumeSteps >= 1;
+  };
+  t.Flags["--lighting"] = [&s] {
+    s.Relighting = true;
+    s.RelightReference = true;
+  };
+  t.Flags["--ao"] = [&s] { s.AmbientOcclusion = true; };
+  t.Flags["--enhance"] = [&s] { s.Enhancement = true; };
+}
+
+// Colour prediction under a new opacity map.
+void AddPredictionOptions(OptionTable& t, Options& o)
+{
+  t.Valued["--prediction"] = [&o](const std::string& v) {
+    return OnOff(v, o.Settings.ColorPrediction);
+  };
+  t.Valued["--opacity-map"] = Text(o.OpacityMap);
+  t.Valued["--preset-name"] = Text(o.PresetName);
+  t.Valued["--opacity-points"] = [&o](const std::string& v) {
+    std::vector<double> p;
+    if (!NumberList(v, p) || p.size() % 2 != 0)
+    {
+      return false;
+    }
+    o.OpacityPoints.clear();
+    for (size_t i = 0; i < p.size(); i += 2)
+    {
+      if (p[i + 1] < 0.0 || p[i + 1] > 1.0)
+      {
+        return false;
+      }
+      o.OpacityPoints.insert(o.OpacityPoints.end(), { p[i], p[i + 1], 0.5, 0.0 });
+    }
+    return o.HasOpacityPoints = true;
+  };
+  t.Flags["--rescale-map"] = [&o] { o.RescaleMap = true; };
+}
+
+// Benchmark, diagnostics, the EGL display, and the requests that render nothing.
+void AddDiagnosticOptions(OptionTable& t, Options& o)
+{
+  t.Valued["--egl-platform"] = Choice(o.EglPlatform,
+    { { "auto", EglContext::Kind::Any }, { "device", EglContext::Kind::Device },
+      { "surfaceless", EglContext::Kind::Surfaceless },
+      { "default", EglContext::Kind::Default } });
+  t.Valued["--bench-frames"] = [&o](const std::string& v) {
+    return Integer(v, o.BenchFrames) && o.BenchFrames >= 1;
+  };
+  t.Valued["--bench-step"] = AnyNumber(o.BenchStep);
+  t.Valued["--device"] = [&o](const std::string& v) {
+    if (v == "list")
+    {
+      return o.ListDevices = true;
+    }
+    return Integer(v, o.Device) && o.Device >= 0;
+  };
+  t.Flags["--help"] = [&o] { o.Help = true; };
+  t.Flags["--version"] = [&o] { o.Version = true; };
+  t.Flags["--bench"] = [&o] { o.Bench = true; };
+  t.Flags["--check-targets"] = [&o] { o.CheckTargets = true; };
+  t.Flags["--print-view"] = [&o] { o.PrintView = true; };
+  t.Flags["--quiet"] = [&o] { o.Quiet = true; };
+}
+
+OptionTable MakeOptionTable(Options& o)
+{
+  OptionTable t;
+  AddViewOptions(t, o);
+  AddDisplayOptions(t, o);
+  AddPredictionOptions(t, o);
+  AddDiagnosticOptions(t, o);
+  return t;
+}
+
+// Runs the handler of the option argv[i] (its value: after '=' or the next argument, then
+// i moves past it).
+bool ApplyOption(
+  const OptionTable& t, int argc, char** argv, int& i, std::string& error)
+{
+  std::string arg = argv[i];
+  if (arg == "-h")
+    arg = "--help";
+  else if (arg == "-o")
+    arg = "--output";
+  std::string value;
+  bool hasValue = false;
+  const auto eq = arg.find('=');
+  if (arg.compare(0, 2, "--") == 0 && eq != std::string::npos)
+  {
+    value = arg.substr(eq + 1);
+    arg = arg.substr(0, eq);
+    hasValue = true;
+  }
+  const auto f = t.Flags.find(arg);
+  if (f != t.Flags.end())
+  {
+    if (hasValue)
+    {
+      error = "option " + arg + " takes no value";
+      return false;
+    }
+    f->second();
+    return true;
+  }
+  const auto h = t.Valued.find(arg);
+  if (h == t.Valued.end())
+  {
+    error = "unknown option '" + std::string(argv[i]) + "' (see --help)";
+    return false;
+  }
+  if (!hasValue)
+  {
+    if (i + 1 >= argc)
+    {
+      error = "option " + arg + " needs a value (see --help)";
+      return false;
+    }
+    value = argv[++i];
+  }
+  if (!h->second(value))
+  {
+    error = "malformed value '" + value + "' for " + arg + " (see --help)";
+    return false;
+  }
+  return true;
+}
+
+// The checks across options once all are read: one bundle, an output, no conflicts.
+bool CheckOptions(const std::vector<std::string>& positional, Options& o, std::string& error)
+{
+  if (o.Help || o.Version || o.ListDevices)
+  {
+    return true;
+  }
+  if (positional.size() != 1)
+  {
+    error = positional.empty() ? "no bundle given (usage: proxyimages-render BUNDLE -o OUT.png; see --help)"
+                               : "more than one bundle given: '" + positional[1] + "' (see --help)";
+    return false;
+  }
+  o.Bundle = positional[0];
+  if (o.Output.empty())
+  {
+    error = "no output given (-o OUT.png or OUT.exr)";
+    return false;
+  }
+  if (!o.OpacityMap.empty() && o.HasOpacityPoints)
+  {
+    error = "give either --opacity-map or --opacity-points, not both";
+    return false;
+  }
+  if (!o.PresetName.empty() && o.OpacityMap.empty())
+  {
+    error = "--preset-name needs --opacity-map";
+    return false;
+  }
+  if (o.Bench && o.Orbit > 0)
+  {
+    error = "--bench and --orbit cannot be combined";
+    return false;
+  }
+  return true;
+}
 } // namespace
 
 std::string HelpText()
@@ -173,207 +497,12 @@ Benchmark and diagnostics:
 
 bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
 {
-  using Handler = std::function<bool(const std::string&)>;
-  render::FrameSettings& s = o.Settings;
-  auto positive = [](double& target) {
-    return [&target](const std::string& v) {
-      double x;
-      if (!Number(v, x) || x <= 0.0)
-      {
-        return false;
-      }
-      target = x;
-      return true;
-    };
-  };
-  auto nonNegative = [](double& target) {
-    return [&target](const std::string& v) {
-      double x;
-      if (!Number(v, x) || x < 0.0)
-      {
-        return false;
-      }
-      target = x;
-      return true;
-    };
-  };
-  auto any = [](double& target) {
-    return [&target](const std::string& v) { return Number(v, target); };
-  };
-  const std::map<std::string, Handler> valued = {
-    { "--output", [&](const std::string& v) { o.Output = v; return !v.empty(); } },
-    { "--size",
-      [&](const std::string& v) {
-        const auto x = v.find_first_of("xX");
-        return x != std::string::npos && Integer(v.substr(0, x), o.Width) &&
-          Integer(v.substr(x + 1), o.Height) && o.Width >= 2 && o.Height >= 2 &&
-          o.Width <= 16384 && o.Height <= 16384;
-      } },
-    { "--azimuth", any(o.Camera.Azimuth) },
-    { "--elevation", any(o.Camera.Elevation) },
-    { "--zoom", positive(o.Camera.Zoom) },
-    { "--position",
-      [&](const std::string& v) { return o.Camera.HasPosition = Triple(v, o.Camera.Position); } },
-    { "--focal-point",
-      [&](const std::string& v) {
-        return o.Camera.HasFocalPoint = Triple(v, o.Camera.FocalPoint);
-      } },
-    { "--view-up",
-      [&](const std::string& v) {
-        return o.Camera.HasViewUp = Triple(v, o.Camera.ViewUp) &&
-          (o.Camera.ViewUp[0] != 0 || o.Camera.ViewUp[1] != 0 || o.Camera.ViewUp[2] != 0);
-      } },
-    { "--view-angle",
-      [&](const std::string& v) {
-        return o.Camera.HasViewAngle = Number(v, o.Camera.ViewAngle) && o.Camera.ViewAngle > 0 &&
-          o.Camera.ViewAngle < 180;
-      } },
-    { "--parallel-scale",
-      [&](const std::string& v) {
-        return o.Camera.HasParallelScale =
-                 Number(v, o.Camera.ParallelScale) && o.Camera.ParallelScale > 0;
-      } },
-    { "--background",
-      [&](const std::string& v) {
-        std::vector<double> c;
-        if (!NumberList(v, c) || c.size() != 3 || !InUnit(c))
-        {
-          return false;
-        }
-        std::copy(c.begin(), c.end(), o.Background);
-        return true;
-      } },
-    { "--orbit", [&](const std::string& v) { return Integer(v, o.Orbit) && o.Orbit >= 1; } },
-    { "--coloring",
-      [&](const std::string& v) {
-        o.ColoringGiven = true;
-        if (v == "layers")
-          s.Colors = render::Coloring::Layers;
-        else if (v == "reference")
-          s.Colors = render::Coloring::Reference;
-        else
-          return false;
-        return true;
-      } },
-    { "--layer-colors",
-      [&](const std::string& v) {
-        std::vector<double> c;
-        if (!NumberList(v, c) || c.size() % 3 != 0 ||
-          c.size() > 3 * static_cast<size_t>(render::MaxLayers) || !InUnit(c))
-        {
-          return false;
-        }
-        o.LayerColors.assign(c.begin(), c.end());
-        return true;
-      } },
-    { "--layer-opacities",
-      [&](const std::string& v) {
-        std::vector<double> c;
-        if (!NumberList(v, c) || c.size() > static_cast<size_t>(render::MaxLayers) || !InUnit(c))
-        {
-          return false;
-        }
-        o.LayerOpacities.assign(c.begin(), c.end());
-        return true;
-      } },
-    { "--lights",
-      [&](const std::string& v) {
-        if (v == "lightkit")
-          o.Lights = LightsMode::LightKit;
-        else if (v == "headlight")
-          o.Lights = LightsMode::Headlight;
-        else
-          return false;
-        return true;
-      } },
-    { "--ambient", nonNegative(s.Ambient) },
-    { "--diffuse", nonNegative(s.Diffuse) },
-    { "--specular", nonNegative(s.Specular) },
-    { "--specular-power", nonNegative(s.SpecularPower) },
-    { "--ao-method",
-      [&](const std::string& v) {
-        if (v == "anisotropic")
-          s.AO = render::AOMethod::Anisotropic;
-        else if (v == "unsharp")
-          s.AO = render::AOMethod::UnsharpMask;
-        else
-          return false;
-        return true;
-      } },
-    { "--ao-radius", positive(s.AORadius) },
-    { "--ao-strength", nonNegative(s.AOStrength) },
-    { "--enhance-strength", nonNegative(s.EnhancementStrength) },
-    { "--enhance-contrast", positive(s.EnhancementContrast) },
-    { "--enhance-radius", positive(s.EnhancementRadius) },
-    { "--silhouette-threshold", positive(s.SilhouetteThreshold) },
-    { "--volume-synthesis", [&](const std::string& v) { return OnOff(v, s.VolumeSynthesis); } },
-    { "--volume-steps",
-      [&](const std::string& v) { return Integer(v, s.VolumeSteps) && s.VolumeSteps >= 1; } },
-    { "--prediction", [&](const std::string& v) { return OnOff(v, s.ColorPrediction); } },
-    { "--opacity-map", [&](const std::string& v) { o.OpacityMap = v; return !v.empty(); } },
-    { "--preset-name", [&](const std::string& v) { o.PresetName = v; return !v.empty(); } },
-    { "--opacity-points",
-      [&](const std::string& v) {
-        std::vector<double> p;
-        if (!NumberList(v, p) || p.size() % 2 != 0)
-        {
-          return false;
-        }
-        o.OpacityPoints.clear();
-        for (size_t i = 0; i < p.size(); i += 2)
-        {
-          if (p[i + 1] < 0.0 || p[i + 1] > 1.0)
-          {
-            return false;
-          }
-          o.OpacityPoints.insert(o.OpacityPoints.end(), { p[i], p[i + 1], 0.5, 0.0 });
-        }
-        return o.HasOpacityPoints = true;
-      } },
-    { "--egl-platform",
-      [&](const std::string& v) {
-        if (v == "auto")
-          o.EglPlatform = EglContext::Kind::Any;
-        else if (v == "device")
-          o.EglPlatform = EglContext::Kind::Device;
-        else if (v == "surfaceless")
-          o.EglPlatform = EglContext::Kind::Surfaceless;
-        else if (v == "default")
-          o.EglPlatform = EglContext::Kind::Default;
-        else
-          return false;
-        return true;
-      } },
-    { "--bench-frames",
-      [&](const std::string& v) { return Integer(v, o.BenchFrames) && o.BenchFrames >= 1; } },
-    { "--bench-step", any(o.BenchStep) },
-    { "--device",
-      [&](const std::string& v) {
-        if (v == "list")
-        {
-          return o.ListDevices = true;
-        }
-        return Integer(v, o.Device) && o.Device >= 0;
-      } },
-  };
-  const std::map<std::string, std::function<void()>> flags = {
-    { "--help", [&] { o.Help = true; } },
-    { "--version", [&] { o.Version = true; } },
-    { "--lighting", [&] { s.Relighting = true; s.RelightReference = true; } },
-    { "--ao", [&] { s.AmbientOcclusion = true; } },
-    { "--enhance", [&] { s.Enhancement = true; } },
-    { "--bench", [&] { o.Bench = true; } },
-    { "--rescale-map", [&] { o.RescaleMap = true; } },
-    { "--check-targets", [&] { o.CheckTargets = true; } },
-    { "--print-view", [&] { o.PrintView = true; } },
-    { "--quiet", [&] { o.Quiet = true; } },
-  };
-
+  const OptionTable table = MakeOptionTable(o);
   std::vector<std::string> positional;
   bool onlyPositional = false;
   for (int i = 1; i < argc; ++i)
   {
-    std::string arg = argv[i];
+    const std::string arg = argv[i];
     if (onlyPositional || arg.size() < 2 || arg[0] != '-')
     {
       positional.push_back(arg);
@@ -384,83 +513,12 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
       onlyPositional = true;
       continue;
     }
-    if (arg == "-h")
-      arg = "--help";
-    else if (arg == "-o")
-      arg = "--output";
-    std::string value;
-    bool hasValue = false;
-    const auto eq = arg.find('=');
-    if (arg.compare(0, 2, "--") == 0 && eq != std::string::npos)
+    if (!ApplyOption(table, argc, argv, i, error))
     {
-      value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-      hasValue = true;
-    }
-    const auto f = flags.find(arg);
-    if (f != flags.end())
-    {
-      if (hasValue)
-      {
-        error = "option " + arg + " takes no value";
-        return false;
-      }
-      f->second();
-      continue;
-    }
-    const auto h = valued.find(arg);
-    if (h == valued.end())
-    {
-      error = "unknown option '" + std::string(argv[i]) + "' (see --help)";
-      return false;
-    }
-    if (!hasValue)
-    {
-      if (i + 1 >= argc)
-      {
-        error = "option " + arg + " needs a value (see --help)";
-        return false;
-      }
-      value = argv[++i];
-    }
-    if (!h->second(value))
-    {
-      error = "malformed value '" + value + "' for " + arg + " (see --help)";
       return false;
     }
   }
-  if (o.Help || o.Version || o.ListDevices)
-  {
-    return true;
-  }
-  if (positional.size() != 1)
-  {
-    error = positional.empty() ? "no bundle given (usage: proxyimages-render BUNDLE -o OUT.png; see --help)"
-                               : "more than one bundle given: '" + positional[1] + "' (see --help)";
-    return false;
-  }
-  o.Bundle = positional[0];
-  if (o.Output.empty())
-  {
-    error = "no output given (-o OUT.png or OUT.exr)";
-    return false;
-  }
-  if (!o.OpacityMap.empty() && o.HasOpacityPoints)
-  {
-    error = "give either --opacity-map or --opacity-points, not both";
-    return false;
-  }
-  if (!o.PresetName.empty() && o.OpacityMap.empty())
-  {
-    error = "--preset-name needs --opacity-map";
-    return false;
-  }
-  if (o.Bench && o.Orbit > 0)
-  {
-    error = "--bench and --orbit cannot be combined";
-    return false;
-  }
-  return true;
+  return CheckOptions(positional, o, error);
 }
 } // namespace headless
 } // namespace proxyimages
