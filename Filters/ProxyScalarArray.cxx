@@ -1,5 +1,6 @@
 #include "ProxyScalarArray.h"
 
+#include "ProxyContract.h"
 #include "ProxyScalar.h"
 
 #include "vtkFloatArray.h"
@@ -11,12 +12,14 @@ namespace proxyimages
 {
 std::string ProxyScalarArrayName(const char* volumeArrayName)
 {
-  const std::string name = volumeArrayName && *volumeArrayName ? volumeArrayName : "Scalars";
-  for (const char* own : { "Depth", "Distortion", "Attenuation", "Opacity", "Reference", "Predicted" })
+  namespace arrays = contract::arrays;
+  const std::string name =
+    volumeArrayName && *volumeArrayName ? volumeArrayName : arrays::DefaultScalars;
+  for (const char* own : arrays::Reserved)
   {
     if (name == own)
     {
-      return name + " (volume)";
+      return name + arrays::ReservedSuffix;
     }
   }
   return name;

@@ -6,7 +6,9 @@
 #include "ProxyCompositing.h"
 #include "MacroCellGrid.h"
 #include "PieceComposition.h"
+#include "ProxyContract.h"
 #include "ProxyDistributed.h"
+#include "ProxyFieldData.h"
 #include "ProxyScalarArray.h"
 #include "ProxyTracer.h"
 #include "RayIntegrator.h"
@@ -17,7 +19,6 @@
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -32,7 +33,6 @@
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
@@ -57,19 +57,6 @@ constexpr int TableSize = 4096;
 
 /// TraceProxies' result when the output is to be written (0 and 1 are RequestData results).
 constexpr int WriteTheOutput = 2;
-
-vtkSmartPointer<vtkDoubleArray> MakeField(const char* name, const double* v, int n)
-{
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(1);
-  a->SetNumberOfTuples(n);
-  for (int i = 0; i < n; ++i)
-  {
-    a->SetValue(i, v[i]);
-  }
-  return a;
-}
 
 vtkSmartPointer<vtkFloatArray> MakeOutputArray(const char* name, int comps, vtkIdType tuples)
 {
@@ -842,23 +829,23 @@ bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output
   {
     if (nIso > 0)
     {
-      g.DepthArray = MakeOutputArray("Depth", nIso, nPixels);
+      g.DepthArray = MakeOutputArray(contract::arrays::Depth, nIso, nPixels);
     }
     if (g.WantDistortion)
     {
-      g.DistortionArray = MakeOutputArray("Distortion", nIso, nPixels);
+      g.DistortionArray = MakeOutputArray(contract::arrays::Distortion, nIso, nPixels);
     }
     if (g.WantAttenuation)
     {
-      g.AttenuationArray = MakeOutputArray("Attenuation", L, nPixels);
+      g.AttenuationArray = MakeOutputArray(contract::arrays::Attenuation, L, nPixels);
     }
     if (g.WantOpacity)
     {
-      g.OpacityArray = MakeOutputArray("Opacity", 1, nPixels);
+      g.OpacityArray = MakeOutputArray(contract::arrays::Opacity, 1, nPixels);
     }
     if (g.WantReference)
     {
-      g.ReferenceArray = MakeOutputArray("Reference", 4, nPixels);
+      g.ReferenceArray = MakeOutputArray(contract::arrays::Reference, 4, nPixels);
     }
   }
   catch (const std::bad_alloc&)
@@ -1024,79 +1011,48 @@ void vtkProxyImageGenerator::WriteProxyArrays(Generation& g, vtkImageData* outpu
   }
   else if (g.ReferenceArray)
   {
-    pd->SetActiveScalars("Reference");
+    pd->SetActiveScalars(contract::arrays::Reference);
   }
   else if (g.OpacityArray)
   {
-    pd->SetActiveScalars("Opacity");
+    pd->SetActiveScalars(contract::arrays::Opacity);
   }
   else if (g.DepthArray)
   {
-    pd->SetActiveScalars("Depth");
+    pd->SetActiveScalars(contract::arrays::Depth);
   }
 }
 
 //------------------------------------------------------------------------------
 void vtkProxyImageGenerator::WriteFieldData(Generation& g, vtkImageData* output)
 {
-  const CameraSpec& cam = g.Camera;
-  const ProxyCamera& camera = *g.ProxyCamera;
-  const int L = this->NumberOfIntervals;
+  // Everything the generator records, written by the contract's one writer in its order
+  // (Contract/ProxyFieldData.h, WriteGeneratorFields).
+  fielddata::GeneratorFields f;
+  f.Camera = g.Camera;
+  f.Camera.ViewUp = g.ProxyCamera->Up(); // the orthogonalised up that the rays used
+  f.IntervalEdges = g.Binning.Edges();   // L + 1 edges (NumberOfIntervals >= 1)
+  f.IsoValues = this->IsoValues;
+  std::copy(g.ScalarRange, g.ScalarRange + 2, f.ScalarRange);
+  f.ScalarArrayName = g.ScalarArrayName; // empty: not written
+  f.ScalarOpacityUnitDistance = this->ScalarOpacityUnitDistance;
+  f.SampleDistance = g.SampleDistance;
+  std::copy(g.Bounds, g.Bounds + 6, f.VolumeBounds);
+  f.NonFiniteVoxels = static_cast<double>(g.NonFinite);
+  // The maps used, tabulated, so that predictions and comparisons need no proxy objects.
+  const int n = contract::GenerationTableSize;
+  const double* tableRange = g.TableRange;
+  f.Maps.Opacity.resize(n);
+  f.Maps.Color.resize(3 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    const double s = tableRange[0] + (tableRange[1] - tableRange[0]) * i / (n - 1);
+    f.Maps.Opacity[i] = g.Tables.Opacity(s);
+    g.Tables.Color(s, f.Maps.Color.data() + 3 * static_cast<std::size_t>(i));
+  }
+  std::copy(tableRange, tableRange + 2, f.Maps.Range);
   vtkNew<vtkFieldData> fd;
-  vtkNew<vtkStringArray> model;
-  model->SetName("CameraModel");
-  model->InsertNextValue(CameraModelName(cam.Model));
-  fd->AddArray(model);
-  const double pos[3] = { cam.Position.x, cam.Position.y, cam.Position.z };
-  const double foc[3] = { cam.FocalPoint.x, cam.FocalPoint.y, cam.FocalPoint.z };
-  const double up[3] = { camera.Up().x, camera.Up().y, camera.Up().z };
-  fd->AddArray(MakeField("CameraPosition", pos, 3));
-  fd->AddArray(MakeField("CameraFocalPoint", foc, 3));
-  fd->AddArray(MakeField("CameraViewUp", up, 3));
-  fd->AddArray(MakeField("CameraViewAngle", &cam.ViewAngle, 1));
-  fd->AddArray(MakeField("CameraParallelScale", &cam.ParallelScale, 1));
-  fd->AddArray(MakeField("DistortionStrength", &cam.DistortionStrength, 1));
-  fd->AddArray(MakeField("DistortionNearDepth", &cam.DistortionNearDepth, 1));
-  fd->AddArray(MakeField("IntervalEdges", g.Binning.Edges().data(), L + 1));
-  fd->AddArray(
-    MakeField("IsoValues", this->IsoValues.data(), static_cast<int>(this->IsoValues.size())));
-  fd->AddArray(MakeField("ScalarRange", g.ScalarRange, 2));
-  if (!g.ScalarArrayName.empty())
-  {
-    vtkNew<vtkStringArray> scalarName;
-    scalarName->SetName("ScalarArrayName");
-    scalarName->InsertNextValue(g.ScalarArrayName);
-    fd->AddArray(scalarName);
-  }
-  fd->AddArray(MakeField("ScalarOpacityUnitDistance", &this->ScalarOpacityUnitDistance, 1));
-  fd->AddArray(MakeField("SampleDistance", &g.SampleDistance, 1));
-  fd->AddArray(MakeField("VolumeBounds", g.Bounds, 6));
-  const double nonFiniteCount = static_cast<double>(g.NonFinite);
-  fd->AddArray(MakeField("NonFiniteVoxels", &nonFiniteCount, 1));
-  {
-    // The maps used, tabulated, so that predictions and comparisons need no proxy objects.
-    vtkNew<vtkFloatArray> opTab;
-    opTab->SetName("GenerationOpacityTable");
-    opTab->SetNumberOfComponents(1);
-    vtkNew<vtkFloatArray> rgbTab;
-    rgbTab->SetName("GenerationColorTable");
-    rgbTab->SetNumberOfComponents(3);
-    const int n = 256;
-    opTab->SetNumberOfTuples(n);
-    rgbTab->SetNumberOfTuples(n);
-    const double* tableRange = g.TableRange;
-    for (int i = 0; i < n; ++i)
-    {
-      const double s = tableRange[0] + (tableRange[1] - tableRange[0]) * i / (n - 1);
-      opTab->SetValue(i, g.Tables.Opacity(s));
-      float rgb[3];
-      g.Tables.Color(s, rgb);
-      rgbTab->SetTypedTuple(i, rgb);
-    }
-    fd->AddArray(opTab);
-    fd->AddArray(rgbTab);
-    fd->AddArray(MakeField("GenerationTableRange", tableRange, 2));
-  }
+  fielddata::WriteGeneratorFields(fd, f);
   if (g.Distributed)
   {
     this->WritePieceFieldData(g, fd);
@@ -1108,6 +1064,7 @@ void vtkProxyImageGenerator::WriteFieldData(Generation& g, vtkImageData* output)
 void vtkProxyImageGenerator::WritePieceFieldData(Generation& g, vtkFieldData* fd)
 {
   // Distributed runs only: what each rank contributed (tests, benchmarks).
+  namespace fields = contract::fields;
   const DistributedVolume& dv = g.DV;
   CompositionReport& report = g.Composition;
   const int n = static_cast<int>(dv.Owned.size());
@@ -1120,19 +1077,19 @@ void vtkProxyImageGenerator::WritePieceFieldData(Generation& g, vtkFieldData* fd
       owned[6 * r + 2 * a + 1] = dv.Owned[r].Hi[a];
     }
   }
-  fd->AddArray(MakeField("PieceOwnedExtents", owned.data(), 6 * n));
-  fd->AddArray(MakeField("PiecePixels", report.PiecePixels.data(), n));
-  fd->AddArray(MakeField("PieceBytesSent", report.PieceBytes.data(), n));
+  fielddata::WriteDoubles(fd, fields::PieceOwnedExtents, owned.data(), 6 * n);
+  fielddata::WriteDoubles(fd, fields::PiecePixels, report.PiecePixels.data(), n);
+  fielddata::WriteDoubles(fd, fields::PieceBytesSent, report.PieceBytes.data(), n);
   if (!g.RedistributedBytes.empty())
   {
-    fd->AddArray(MakeField("PieceBytesScattered", g.RedistributedBytes.data(), n));
+    fielddata::WriteDoubles(fd, fields::PieceBytesScattered, g.RedistributedBytes.data(), n);
   }
   if (g.NonFinite > 0 && g.Layers > 0)
   {
     report.BoundaryStatistics[2] = report.BoundaryRounds;
-    fd->AddArray(MakeField("BoundaryCrossings", report.BoundaryStatistics, 3));
+    fielddata::WriteDoubles(fd, fields::BoundaryCrossings, report.BoundaryStatistics, 3);
   }
-  fd->AddArray(MakeField("ComposedPixelCounts", report.ComposedPixelCounts, 2));
+  fielddata::WriteDoubles(fd, fields::ComposedPixelCounts, report.ComposedPixelCounts, 2);
 }
 
 //------------------------------------------------------------------------------

@@ -10,16 +10,7 @@ namespace proxyimages
 
 const char* CameraModelName(CameraModelType model)
 {
-  switch (model)
-  {
-    case CameraModelType::Perspective:
-      return "Perspective";
-    case CameraModelType::Orthographic:
-      return "Orthographic";
-    case CameraModelType::VolumeDistortion:
-      return "Volume Distortion";
-  }
-  return "Unknown";
+  return CameraModelString(model); // the contract's names (ProxyContract.h)
 }
 
 namespace

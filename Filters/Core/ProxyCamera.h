@@ -38,7 +38,8 @@ namespace proxyimages
 
 // proxyimages::CameraModelType: the one camera-model enum is the contract's (ProxyContract.h).
 
-/// Name of a camera model as used in field data and the server-manager XML.
+/// Name of a camera model as used in field data and the server-manager XML: the contract's
+/// CameraModelString (ProxyContract.h).
 const char* CameraModelName(CameraModelType model);
 
 struct CameraSpec
