@@ -9,8 +9,8 @@
  * append new ones at the end, so writing the generator's records in WriteGeneratorFields' order
  * gives the field-data order of the generator (and so of bundles).
  *
- * Used by ProxyImages::Model, the representation and the C++ tests; the generator will switch
- * to the writers. `ProxyModelFieldData.h` (namespace proxyimages::modeldata) forwards here.
+ * Used by the generator (WriteGeneratorFields), ProxyImages::Model, the proxy-set import of both
+ * renderers (Rendering/ProxySetImport), the representation and the C++ tests.
  */
 #ifndef ProxyFieldData_h
 #define ProxyFieldData_h

@@ -48,9 +48,11 @@ target_link_libraries(ProxyImagesRendering PUBLIC ProxyImagesCore ProxyImagesCol
   PkgConfig::EPOXY)
 set_target_properties(ProxyImagesRendering PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The proxy image data set -> ProxySet import (VTK side), shared by both clients.
+# The proxy image data set -> ProxySet import (VTK side), shared by both clients; the field data
+# is read by the contract module (ProxyImages::Contract, Contract/ProxyFieldData.h), defined
+# later by the plugin build (the name is resolved at generate time).
 add_library(ProxyImagesProxySetImport STATIC ProxySetImport.cxx)
 target_include_directories(ProxyImagesProxySetImport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ProxyImagesProxySetImport PUBLIC ProxyImagesRendering
-  ProxyImagesModelFieldData VTK::CommonDataModel)
+  ProxyImages::Contract VTK::CommonDataModel)
 set_target_properties(ProxyImagesProxySetImport PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,12 +1,12 @@
 #include "ProxySetImport.h"
 
-#include "ProxyModelFieldData.h"
+#include "ProxyContract.h"
+#include "ProxyFieldData.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
-#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +17,9 @@ namespace render
 {
 namespace
 {
+namespace arrays = contract::arrays;
+namespace fields = contract::fields;
+
 // Four floats a pixel from `comps` components of `a` (pad where missing).
 void FillRGBA(vtkDataArray* a, int comps, float pad, vtkIdType n, std::vector<float>& out)
 {
@@ -34,35 +37,20 @@ void FillRGBA(vtkDataArray* a, int comps, float pad, vtkIdType n, std::vector<fl
   }
 }
 
-std::vector<double> AllValues(vtkFieldData* fd, const char* name)
-{
-  std::vector<double> v;
-  vtkDataArray* a = fd ? vtkArrayDownCast<vtkDataArray>(fd->GetAbstractArray(name)) : nullptr;
-  if (a)
-  {
-    const int nc = a->GetNumberOfComponents();
-    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-    {
-      v.push_back(a->GetComponent(i / nc, i % nc));
-    }
-  }
-  return v;
-}
-
 // The colour model, when the proxies carry one fitted on their own intervals.
 void ImportModel(vtkImageData* proxies, ProxySet& set, std::string& warning)
 {
   vtkFieldData* fd = proxies->GetFieldData();
   set.HasModel = false;
-  if (!fd || !fd->GetAbstractArray("ColorModel"))
+  if (!fd || !fd->GetAbstractArray(fields::ColorModel))
   {
     return;
   }
-  modeldata::GenerationMaps maps;
+  fielddata::GenerationMaps maps;
   std::vector<double> modelEdges;
   std::string error;
-  bool ok = modeldata::ReadGenerationMaps(fd, maps, error) &&
-    modeldata::ReadModel(fd, set.Model, modelEdges, error);
+  bool ok = fielddata::ReadGenerationMaps(fd, maps, error) &&
+    fielddata::ReadModel(fd, set.Model, modelEdges, error);
   bool same = ok && modelEdges.size() == maps.Edges.size();
   for (std::size_t i = 0; same && i < modelEdges.size(); ++i)
   {
@@ -75,7 +63,7 @@ void ImportModel(vtkImageData* proxies, ProxySet& set, std::string& warning)
     error = "the colour model was fitted on other intervals than these proxies'";
   }
   const int L = static_cast<int>(maps.Edges.size()) - 1;
-  const float* att = ok ? modeldata::Attenuation(proxies, L, error) : nullptr;
+  const float* att = ok ? fielddata::Attenuation(proxies, L, error) : nullptr;
   if (!att)
   {
     warning = "Colour prediction is off for these proxies: " + error + ".";
@@ -88,25 +76,15 @@ void ImportModel(vtkImageData* proxies, ProxySet& set, std::string& warning)
   set.Edges = maps.Edges;
   set.PropagationMethod = 2;
   double method = 2.0;
-  if (ReadFieldValues(proxies, "ColorModelPropagation", &method, 1) && method >= 0.0 &&
-    method <= 2.0)
+  std::string ignored;
+  if (fielddata::ReadScalar(fd, fields::ColorModelPropagation, method, ignored) &&
+    method >= 0.0 && method <= 2.0)
   {
     set.PropagationMethod = static_cast<int>(method);
   }
   set.Attenuation.assign(att, att + static_cast<size_t>(proxies->GetNumberOfPoints()) * L);
 }
 } // namespace
-
-bool ReadFieldValues(vtkImageData* proxies, const char* name, double* out, int n)
-{
-  const std::vector<double> v = AllValues(proxies ? proxies->GetFieldData() : nullptr, name);
-  if (static_cast<int>(v.size()) < n)
-  {
-    return false;
-  }
-  std::copy(v.begin(), v.begin() + n, out);
-  return true;
-}
 
 bool ImportProxySet(vtkImageData* proxies, ProxySet& set, std::string& error, std::string& warning)
 {
@@ -118,7 +96,7 @@ bool ImportProxySet(vtkImageData* proxies, ProxySet& set, std::string& error, st
   {
     proxies->GetDimensions(dims);
   }
-  if (!proxies || !modeldata::ReadCamera(proxies, set.Camera, error) || dims[0] < 2 ||
+  if (!proxies || !fielddata::ReadCamera(proxies, set.Camera, error) || dims[0] < 2 ||
     dims[1] < 2)
   {
     error = "input is not a proxy image data set (camera field data missing)";
@@ -127,13 +105,14 @@ bool ImportProxySet(vtkImageData* proxies, ProxySet& set, std::string& error, st
   set.Width = dims[0];
   set.Height = dims[1];
   vtkFieldData* fd = proxies->GetFieldData();
-  set.HasBounds = ReadFieldValues(proxies, "VolumeBounds", set.VolumeBounds, 6);
+  std::string ignored; // the entries below are optional
+  set.HasBounds = fielddata::ReadVolumeBounds(fd, set.VolumeBounds, ignored);
 
   const vtkIdType n = static_cast<vtkIdType>(dims[0]) * dims[1];
   vtkPointData* pd = proxies->GetPointData();
-  vtkDataArray* depth = pd->GetArray("Depth");
-  vtkDataArray* dist = pd->GetArray("Distortion");
-  vtkDataArray* ref = pd->GetArray("Reference");
+  vtkDataArray* depth = pd->GetArray(arrays::Depth);
+  vtkDataArray* dist = pd->GetArray(arrays::Distortion);
+  vtkDataArray* ref = pd->GetArray(arrays::Reference);
   set.NumLayers = depth ? std::min(depth->GetNumberOfComponents(), MaxLayers) : 0;
   set.HasDistortion =
     dist && set.NumLayers > 0 && set.Camera.Model == CameraModelType::VolumeDistortion;
@@ -142,17 +121,26 @@ bool ImportProxySet(vtkImageData* proxies, ProxySet& set, std::string& error, st
   FillRGBA(set.HasDistortion ? dist : nullptr, set.NumLayers, 0.0f, n, set.Distortion);
   FillRGBA(set.HasReference ? ref : nullptr, 4, 0.0f, n, set.Reference);
 
-  set.IsoValues = AllValues(fd, "IsoValues");
-  if (auto* sn = vtkStringArray::SafeDownCast(fd->GetAbstractArray("ScalarArrayName")))
+  if (!fielddata::ReadIsoValues(fd, set.IsoValues, ignored))
   {
-    if (sn->GetNumberOfValues() > 0)
-    {
-      set.ScalarArrayName = sn->GetValue(0);
-    }
+    set.IsoValues.clear();
   }
-  set.GenerationColors = AllValues(fd, "GenerationColorTable");
-  if (!ReadFieldValues(proxies, "GenerationTableRange", set.GenerationRange, 2))
+  if (!fielddata::ReadScalarArrayName(fd, set.ScalarArrayName, ignored))
   {
+    set.ScalarArrayName.clear();
+  }
+  // The generating colour map (GenerationColorTable over GenerationTableRange), for the layer
+  // colours of a Solid Color display.
+  fielddata::GenerationMaps maps;
+  if (fielddata::ReadGenerationMaps(fd, maps, ignored))
+  {
+    set.GenerationColors.assign(maps.Color.begin(), maps.Color.end());
+    set.GenerationRange[0] = maps.Range[0];
+    set.GenerationRange[1] = maps.Range[1];
+  }
+  else
+  {
+    set.GenerationColors.clear();
     set.GenerationRange[0] = 0.0;
     set.GenerationRange[1] = 1.0;
   }

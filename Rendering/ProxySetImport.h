@@ -1,7 +1,8 @@
 /**
  * Fills the pass library's ProxySet from a proxy image data set (the contract of
  * Documentation/architecture.md), for both clients: the ParaView mapper and the headless
- * renderer. The same reader and checks as Predict Colors for the colour model.
+ * renderer. The field data is read by the contract's one reader (Contract/ProxyFieldData.h, the
+ * same reader and checks as Predict Colors for the colour model), the names are the contract's.
  */
 #ifndef ProxyImages_ProxySetImport_h
 #define ProxyImages_ProxySetImport_h
@@ -20,9 +21,6 @@ namespace render
 /// data set is not proxies (no camera field data, under 2x2 pixels). A colour model that cannot
 /// be used (other intervals, no Attenuation) leaves HasModel false and says why in `warning`.
 bool ImportProxySet(vtkImageData* proxies, ProxySet& set, std::string& error, std::string& warning);
-
-/// Reads field data `name` (n values, row-major over components); false when missing or short.
-bool ReadFieldValues(vtkImageData* proxies, const char* name, double* out, int n);
 } // namespace render
 } // namespace proxyimages
 

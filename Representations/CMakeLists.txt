@@ -8,6 +8,5 @@ vtk_module_add_module(ProxyImages::Representations
 vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesCore ProxyImagesRendering
   ProxyImagesProxySetImport)
 # The colour model (GLSL prediction pass: propagation ratios, and the C++ reference of the
-# CheckRenderTargets comparison).
-vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesColorModelCore
-  ProxyImagesModelFieldData)
+# CheckRenderTargets comparison). The field data is read by ProxyImages::Contract (vtk.module).
+vtk_module_link(ProxyImages::Representations PRIVATE ProxyImagesColorModelCore)

@@ -17,6 +17,7 @@
 #include "vtkTextProperty.h"
 #include "vtk_glew.h"
 
+#include "ProxyFieldData.h"
 #include "ProxyGeometry.h"
 #include "ProxyRenderer.h"
 #include "ProxySetImport.h"
@@ -331,7 +332,8 @@ double* vtkProxyImageMapper::GetBounds()
 {
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
   double b[6];
-  if (input && render::ReadFieldValues(input, "VolumeBounds", b, 6))
+  std::string error;
+  if (input && proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), b, error))
   {
     std::copy(b, b + 6, this->Bounds);
   }

@@ -1,5 +1,7 @@
 #include "vtkProxyImageRepresentation.h"
 
+#include "ProxyFieldData.h"
+
 #include "vtkActor.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -68,17 +70,8 @@ int vtkProxyImageRepresentation::RequestData(
     {
       this->Cache = vtkSmartPointer<vtkImageData>::New();
       this->Cache->ShallowCopy(input);
-      vtkDataArray* b = vtkArrayDownCast<vtkDataArray>(
-        input->GetFieldData() ? input->GetFieldData()->GetAbstractArray("VolumeBounds") : nullptr);
-      if (b && b->GetNumberOfValues() >= 6)
-      {
-        for (int i = 0; i < 6; ++i)
-        {
-          this->DataBounds[i] =
-            b->GetComponent(i / b->GetNumberOfComponents(), i % b->GetNumberOfComponents());
-        }
-      }
-      else
+      std::string error;
+      if (!proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), this->DataBounds, error))
       {
         vtkWarningMacro("the input has no VolumeBounds field data: is it a proxy image data set?");
         input->GetBounds(this->DataBounds);

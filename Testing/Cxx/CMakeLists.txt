@@ -19,9 +19,9 @@ foreach (src IN LISTS test_sources)
     find_package(OpenEXR 3.1 REQUIRED CONFIG)
     target_link_libraries(${name} PRIVATE ProxyImages::IO VTK::IOCore OpenEXR::OpenEXR)
   endif ()
-  # TestGenerator*: the proxies' field-data reader (the camera they were made with).
-  if (name MATCHES "^TestGenerator" AND TARGET ProxyImagesModelFieldData)
-    target_link_libraries(${name} PRIVATE ProxyImagesModelFieldData)
+  # TestGenerator*: the contract's field-data reader (the camera they were made with).
+  if (name MATCHES "^TestGenerator" AND TARGET ProxyImages::Contract)
+    target_link_libraries(${name} PRIVATE ProxyImages::Contract)
   endif ()
   # TestCoreRendering*: the pass library's GL-free parts (CPU geometry, pass graph); no GL
   # context, so they must not call anything that issues GL calls.

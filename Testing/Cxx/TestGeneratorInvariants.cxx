@@ -15,7 +15,7 @@
  *   and values: IntervalEdges L+1 strictly increasing, VolumeBounds the input's bounds, etc.
  */
 #include "ProxyCamera.h"
-#include "ProxyModelFieldData.h"
+#include "ProxyFieldData.h"
 #include "TestHelpers.h"
 #include "VtkTestHelpers.h"
 #include "vtkProxyImageGenerator.h"
@@ -258,7 +258,7 @@ void Run(const Case& c)
 
   CameraSpec spec;
   std::string why;
-  CHECK(proxyimages::modeldata::ReadCamera(out, spec, why));
+  CHECK(proxyimages::fielddata::ReadCamera(out, spec, why));
   CHECK(spec.Model == static_cast<CameraModelType>(c.Model));
   CHECK(spec.Width == c.W && spec.Height == c.H);
   CHECK(ProxyCamera::Validate(spec, &why));

@@ -26,7 +26,7 @@
  */
 #include "IntervalBinning.h"
 #include "ProxyCamera.h"
-#include "ProxyModelFieldData.h"
+#include "ProxyFieldData.h"
 #include "TestHelpers.h"
 #include "VtkTestHelpers.h"
 #include "vtkProxyImageGenerator.h"
@@ -82,7 +82,7 @@ ProxyCamera CameraOf(vtkImageData* out)
 {
   CameraSpec s;
   std::string error;
-  CHECK(proxyimages::modeldata::ReadCamera(out, s, error));
+  CHECK(proxyimages::fielddata::ReadCamera(out, s, error));
   CHECK(s.Model == CameraModelType::Orthographic);
   return ProxyCamera(s);
 }

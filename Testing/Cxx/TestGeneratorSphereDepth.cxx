@@ -18,7 +18,7 @@
  * the depth error stays near 0.02 voxel.
  */
 #include "ProxyCamera.h"
-#include "ProxyModelFieldData.h"
+#include "ProxyFieldData.h"
 #include "TestHelpers.h"
 #include "VtkTestHelpers.h"
 #include "vtkProxyImageGenerator.h"
@@ -50,7 +50,7 @@ CameraSpec SpecFromFieldData(vtkImageData* out)
 {
   CameraSpec s;
   std::string error;
-  CHECK(proxyimages::modeldata::ReadCamera(out, s, error));
+  CHECK(proxyimages::fielddata::ReadCamera(out, s, error));
   return s;
 }
 
