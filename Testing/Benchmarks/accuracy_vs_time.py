@@ -577,10 +577,10 @@ def main():
     log("\nwrote %s, plots in %s, tables in %s (%.0f s)" % (a.doc, a.images, a.out, meta["wall_s"]))
     log("")
     AR.print_recommendation(AR.read_csv(os.path.join(a.out, "points.csv")), 35.0, 30.0)
-    if a.check:
-        AR.check_report(a.out, a.doc, a.images)
     if failed:
         raise SystemExit("accuracy_vs_time: %d stage(s) failed: %s" % (len(failed), "; ".join(failed)))
+    if a.check:
+        AR.check_report(a.out, a.doc, a.images)
 
 
 if __name__ == "__main__":

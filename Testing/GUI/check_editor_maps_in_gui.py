@@ -7,6 +7,19 @@ predict, restoring them shows the stored Reference. Prints GUI-MAPS-OK on succes
 from paraview.simple import *  # noqa: F401,F403
 
 
+def screenshot(view):
+    """The view as File > Save Screenshot writes it (SaveScreenshot), read back as image data."""
+    import os
+    import tempfile
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    path = os.path.join(tempfile.mkdtemp(), "view.png")
+    SaveScreenshot(path, view, ImageResolution=[320, 240], OverrideColorPalette="BlackBackground")
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
 def same(*proxies):
     ids = {p.SMProxy.GetGlobalIDAsString() if p is not None else None for p in proxies}
     return len(ids) == 1 and None not in ids
@@ -50,6 +63,7 @@ Hide(volume, view)
 d = Show(model, view)
 d.SetRepresentationType("Proxy Image")
 d.ProxyColoring = "Reference"
+Render(view)  # the first render resets the camera: set it after
 view.CameraPosition = cam["CameraPosition"]
 view.CameraFocalPoint = cam["CameraFocalPoint"]
 view.CameraViewUp = cam["CameraViewUp"]
@@ -60,19 +74,13 @@ if not same(d.LookupTable, lut, vd.LookupTable):
 if not same(d.ScalarOpacityFunction, lut.ScalarOpacityFunction, pwf):
     problems.append("the display does not read the editor's opacity map")
 def pixels():
-    """The GUI view's colour buffer (H, W, 3) as it is on screen."""
+    """The GUI view's image (H, W, 3), rendered as ParaView captures a screenshot."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
     Render(view)
-    w2i = vtkWindowToImageFilter()
-    w2i.SetInput(view.GetRenderWindow())
-    w2i.ReadFrontBufferOff()
-    w2i.SetInputBufferTypeToRGB()
-    w2i.ShouldRerenderOff()
-    w2i.Update()
-    img = w2i.GetOutput()
+    img = screenshot(view)
     w, h, _ = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(float)
+    a = vtk_to_numpy(img.GetPointData().GetScalars())
+    return a.reshape(h, w, a.shape[1])[..., :3].astype(float)
 
 
 d.Visibility = 0  # the view without the proxies
@@ -83,6 +91,8 @@ stored = pixels()
 if prediction_active(d) != 0:
     problems.append("the generating map predicts")
 drawn = int((abs(stored - background).max(axis=2) > 8).sum())
+print("GUI: view %s, background levels %g..%g, with the proxies %g..%g" % (
+    stored.shape, background.min(), background.max(), stored.min(), stored.max()))
 print("GUI: %d pixels of the view drawn by the Proxy Image display" % drawn)
 if drawn < 200:
     problems.append("the Proxy Image display draws %d pixels in the GUI's view" % drawn)

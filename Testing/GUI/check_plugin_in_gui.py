@@ -2,6 +2,19 @@
 plugin: the plugin auto-loads like Tools > Manage Plugins would load it, the Proxy Images filter
 and the analytic source exist, and they produce proxies. Prints GUI-PLUGIN-OK on success."""
 from paraview.simple import *  # noqa: F401,F403
+
+
+def screenshot(view):
+    """The view as File > Save Screenshot writes it (SaveScreenshot), read back as image data."""
+    import os
+    import tempfile
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    path = os.path.join(tempfile.mkdtemp(), "view.png")
+    SaveScreenshot(path, view, ImageResolution=[320, 240], OverrideColorPalette="BlackBackground")
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
 from paraview import servermanager
 
 pxm = servermanager.ProxyManager()
@@ -17,7 +30,6 @@ else:
     # Drawn in the GUI's own render view as a Proxy Image display: lit pixels where the proxies
     # are, the background elsewhere.
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
     view = GetActiveViewOrCreate("RenderView")
     d = Show(proxies, view)
     d.SetRepresentationType("Proxy Image")
@@ -25,15 +37,10 @@ else:
     view.CameraFocalPoint = [11.5, 11.5, 11.5]
     view.CameraViewUp = [0.0, 1.0, 0.0]
     Render(view)
-    w2i = vtkWindowToImageFilter()
-    w2i.SetInput(view.GetRenderWindow())
-    w2i.ReadFrontBufferOff()
-    w2i.SetInputBufferTypeToRGB()
-    w2i.ShouldRerenderOff()
-    w2i.Update()
-    img = w2i.GetOutput()
+    img = screenshot(view)  # as ParaView captures a screenshot of the GUI's view
     w, h, _ = img.GetDimensions()
-    px = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(float)
+    a = vtk_to_numpy(img.GetPointData().GetScalars())
+    px = a.reshape(h, w, a.shape[1])[..., :3].astype(float)
     corner = px[2, 2]
     drawn = int((abs(px - corner).max(axis=2) > 8).sum())
     centre = px[h // 2, w // 2]
