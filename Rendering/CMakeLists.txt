@@ -51,8 +51,9 @@ set_target_properties(ProxyImagesRendering PROPERTIES POSITION_INDEPENDENT_CODE 
 # The proxy image data set -> ProxySet import (VTK side), shared by both clients; the field data
 # is read by the contract module (ProxyImages::Contract, Contract/ProxyFieldData.h), defined
 # later by the plugin build (the name is resolved at generate time).
-add_library(ProxyImagesProxySetImport STATIC ProxySetImport.cxx)
+# ... and the FrameView from VTK's camera and lights (VtkFrameView).
+add_library(ProxyImagesProxySetImport STATIC ProxySetImport.cxx VtkFrameView.cxx)
 target_include_directories(ProxyImagesProxySetImport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ProxyImagesProxySetImport PUBLIC ProxyImagesRendering
-  ProxyImages::Contract VTK::CommonDataModel)
+  ProxyImages::Contract VTK::CommonDataModel VTK::RenderingCore)
 set_target_properties(ProxyImagesProxySetImport PROPERTIES POSITION_INDEPENDENT_CODE ON)

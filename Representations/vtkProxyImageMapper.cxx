@@ -21,6 +21,7 @@
 #include "ProxyGeometry.h"
 #include "ProxyRenderer.h"
 #include "ProxySetImport.h"
+#include "VtkFrameView.h"
 
 #include <algorithm>
 #include <cmath>
@@ -106,44 +107,10 @@ bool vtkProxyImageMapper::vtkInternals::MakeView(vtkRenderer* ren, render::Frame
   {
     return false;
   }
-  vtkCamera* cam = ren->GetActiveCamera();
-  CameraSpec& vs = view.Camera;
-  vs.Model =
-    cam->GetParallelProjection() ? CameraModelType::Orthographic : CameraModelType::Perspective;
-  double p[3], f[3], u[3], range[2];
-  cam->GetPosition(p);
-  cam->GetFocalPoint(f);
-  cam->GetViewUp(u);
-  cam->GetClippingRange(range);
-  vs.Position = glm::dvec3(p[0], p[1], p[2]);
-  vs.FocalPoint = glm::dvec3(f[0], f[1], f[2]);
-  vs.ViewUp = glm::dvec3(u[0], u[1], u[2]);
-  vs.ViewAngle = cam->GetViewAngle();
-  vs.ParallelScale = cam->GetParallelScale();
-  vs.Width = vw;
-  vs.Height = vh;
-  view.Near = range[0];
-  view.Far = range[1];
+  render::CameraFromVTK(ren->GetActiveCamera(), vw, vh, view);
   // ParaView's lights as the view uses them: the light kit (key, fill, back and head lights,
-  // camera lights) and the headlight, each a direction towards the light in world coordinates
-  // and an intensity (times the mean of its colour).
-  vtkLightCollection* lights = ren->GetLights();
-  vtkCollectionSimpleIterator lit;
-  lights->InitTraversal(lit);
-  while (vtkLight* light = lights->GetNextLight(lit))
-  {
-    double lp[3], lf[3], c[3];
-    light->GetTransformedPosition(lp);
-    light->GetTransformedFocalPoint(lf);
-    light->GetDiffuseColor(c);
-    glm::dvec3 dir(lp[0] - lf[0], lp[1] - lf[1], lp[2] - lf[2]);
-    const double len = glm::length(dir);
-    if (!light->GetSwitch() || len <= 0.0 || view.Lights.size() >= 8)
-    {
-      continue;
-    }
-    view.Lights.push_back({ dir / len, light->GetIntensity() * (c[0] + c[1] + c[2]) / 3.0 });
-  }
+  // camera lights) and the headlight.
+  render::LightsFromVTK(ren, view.Lights);
   // The composite draws into ParaView's framebuffer, within its tile's scissor box.
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkOpenGLState* ostate = renWin->GetState();

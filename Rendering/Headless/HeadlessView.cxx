@@ -1,5 +1,7 @@
 #include "HeadlessView.h"
 
+#include "VtkFrameView.h"
+
 #include "ProxyCamera.h"
 
 #include "vtkCamera.h"
@@ -118,24 +120,8 @@ void MakeFrameView(const render::ProxySet& set, const CameraRequest& req, double
   ClippingBounds(set, bounds);
   ren->ResetCameraClippingRange(bounds);
 
-  CameraSpec& v = view.Camera;
-  v = CameraSpec();
-  v.Model = cam->GetParallelProjection() ? CameraModelType::Orthographic
-                                         : CameraModelType::Perspective;
-  cam->GetPosition(p);
-  cam->GetFocalPoint(f);
-  cam->GetViewUp(u);
-  v.Position = glm::dvec3(p[0], p[1], p[2]);
-  v.FocalPoint = glm::dvec3(f[0], f[1], f[2]);
-  v.ViewUp = glm::dvec3(u[0], u[1], u[2]);
-  v.ViewAngle = cam->GetViewAngle();
-  v.ParallelScale = cam->GetParallelScale();
-  v.Width = width;
-  v.Height = height;
-  double range[2];
-  cam->GetClippingRange(range);
-  view.Near = range[0];
-  view.Far = range[1];
+  render::CameraFromVTK(cam, width, height, view);
+  const CameraSpec& v = view.Camera;
   view.ViewportX = view.ViewportY = 0;
   view.HasScissor = false;
 
@@ -146,30 +132,7 @@ void MakeFrameView(const render::ProxySet& set, const CameraRequest& req, double
     ParaViewLightKit(kit);
     kit->AddLightsToRenderer(ren);
     ren->UpdateLightsGeometryToFollowCamera();
-    vtkLightCollection* all = ren->GetLights();
-    vtkCollectionSimpleIterator it;
-    all->InitTraversal(it);
-    while (vtkLight* light = all->GetNextLight(it))
-    {
-      if (!light->GetSwitch() || view.Lights.size() >= 8)
-      {
-        continue;
-      }
-      double lp[3], lf[3], c[3];
-      light->GetTransformedPosition(lp);
-      light->GetTransformedFocalPoint(lf);
-      light->GetDiffuseColor(c);
-      glm::dvec3 dir(lp[0] - lf[0], lp[1] - lf[1], lp[2] - lf[2]);
-      const double len = glm::length(dir);
-      if (len <= 0.0)
-      {
-        continue;
-      }
-      render::Light l;
-      l.Direction = dir / len;
-      l.Intensity = light->GetIntensity() * (c[0] + c[1] + c[2]) / 3.0;
-      view.Lights.push_back(l);
-    }
+    render::LightsFromVTK(ren, view.Lights);
   }
   if (view.Lights.empty())
   {

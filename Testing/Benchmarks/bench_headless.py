@@ -8,7 +8,8 @@ Run: scripts/xvfb-exec.sh pvpython --force-offscreen-rendering Testing/Benchmark
 MNI152 proxies (two isovalues, Reference, the representation benchmark's maps) are written as a
 bundle; every timed frame turns the camera by 1 degree (synthesis and every pass that is on rerun),
 in ParaView with R.median_frame_ms (WaitForCompletion) and in the CLI with --bench (glFinish). The
-orbit writes 36 PNGs. Prints tables, not pass/fail.
+orbit writes 36 PNGs. Each case alternates the two clients PROXYIMAGES_BENCH_REPEATS (3) times and
+takes each side's median. Prints tables, not pass/fail.
 """
 import os
 import re
@@ -23,6 +24,7 @@ from paraview.simple import *
 R.setup(globals())
 SIZES = [int(s) for s in sys.argv[1:]] or [512, 1024]
 FRAMES = 10
+REPEATS = int(os.environ.get("PROXYIMAGES_BENCH_REPEATS", "3"))  # PV and EGL alternate
 EXE = os.environ["PROXYIMAGES_RENDER"]
 OUT = os.path.join(T.output_dir(), "bench_headless")
 os.makedirs(OUT, exist_ok=True)
@@ -100,8 +102,13 @@ print("%-6s %-44s %12s %12s %10s" % ("size", "passes", "ParaView ms", "EGL ms", 
 for n in SIZES:
     gen, path = bundle_of(n)
     for name, props, options in CASES:
-        pv = paraview_frame_ms(gen, n, props)
-        egl = cli_frame_ms(path, n, options)
+        # Alternated REPEATS times, each side's median of those medians: the machine's load moves
+        # both alike.
+        pvs, egls = [], []
+        for _ in range(REPEATS):
+            pvs.append(paraview_frame_ms(gen, n, props))
+            egls.append(cli_frame_ms(path, n, options))
+        pv, egl = sorted(pvs)[len(pvs) // 2], sorted(egls)[len(egls) // 2]
         print("%-6s %-44s %12.1f %12.1f %9.2fx" % ("%d^2" % n, name, pv, egl, egl / pv))
         sys.stdout.flush()
     Delete(gen)
