@@ -9,9 +9,13 @@ pkg_check_modules(PROXYIMAGES_EGL REQUIRED IMPORTED_TARGET egl)
 # OpenImageIO through pkg-config: Debian's CMake config names /usr/include/opencv4 (missing).
 pkg_check_modules(PROXYIMAGES_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# The EGL context (also used by the pass library's own GL tests, Testing/Headless).
+add_library(ProxyImagesEglContext STATIC EglContext.cxx)
+target_include_directories(ProxyImagesEglContext PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ProxyImagesEglContext PUBLIC PkgConfig::PROXYIMAGES_EPOXY PkgConfig::PROXYIMAGES_EGL)
+
 add_executable(proxyimages-render
   proxyimages-render.cxx
-  EglContext.cxx
   HeadlessOptions.cxx
   HeadlessView.cxx
   OpacityMap.cxx
@@ -24,6 +28,7 @@ target_compile_definitions(proxyimages-render PRIVATE
   PROXYIMAGES_VERSION="${PROJECT_VERSION}"
   PROXYIMAGES_PARAVIEW_VERSION="${ParaView_VERSION}")
 target_link_libraries(proxyimages-render PRIVATE
+  ProxyImagesEglContext
   ProxyImagesRendering
   ProxyImagesProxySetImport
   ProxyImages::IO

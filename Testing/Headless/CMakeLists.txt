@@ -5,6 +5,14 @@ if (NOT TARGET proxyimages-render)
   return()
 endif ()
 
+# The pass library on its own EGL context (no ParaView, no X server): pass counts, a shader that
+# does not compile, the caller's GL state, released and abandoned resources.
+add_executable(TestRenderingEGL TestRenderingEGL.cxx)
+target_link_libraries(TestRenderingEGL PRIVATE ProxyImagesEglContext ProxyImagesRendering)
+add_test(NAME headless.TestRenderingEGL
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:TestRenderingEGL>)
+set_tests_properties(headless.TestRenderingEGL PROPERTIES TIMEOUT 300)
+
 add_executable(MakeHeadlessBundles MakeHeadlessBundles.cxx)
 target_link_libraries(MakeHeadlessBundles PRIVATE ProxyImages::Filters ProxyImages::IO
   ProxyImages::Model VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
