@@ -202,7 +202,8 @@ bool ReadVersionAndArrays(Imf::MultiPartInputFile& file, const std::string& wher
   }
   if (static_cast<int>(list->value().size()) > bundle::MaxParts)
   {
-    error = "the bundle lists too many arrays" + where;
+    error = "the bundle lists " + std::to_string(list->value().size()) +
+      " arrays; a bundle has at most " + std::to_string(bundle::MaxParts) + where;
     return false;
   }
   arrays = list->value();
@@ -228,7 +229,9 @@ bool CheckChannels(const Imf::Header& h, const std::string& name, int components
     }
     if (c.channel().type != Imf::HALF && c.channel().type != Imf::FLOAT)
     {
-      error = "channel " + std::string(c.name()) + " is not half or float" + where;
+      const Imf::PixelType t = c.channel().type;
+      const std::string type = t == Imf::UINT ? "UINT" : "of pixel type " + std::to_string(static_cast<int>(t));
+      error = "channel " + std::string(c.name()) + " is " + type + ", not half or float" + where;
       return false;
     }
   }
@@ -281,16 +284,31 @@ bool CheckPart(Imf::MultiPartInputFile& file, const std::string& name,
     return false;
   }
   const auto* comps = h.findTypedAttribute<Imf::IntAttribute>("pxi.components");
-  if (!comps || comps->value() < 1 || comps->value() > bundle::MaxComponents)
+  if (!comps)
   {
-    error = "the part of array '" + name + "' has no valid pxi.components" + where;
+    error = "the part of array '" + name + "' has no pxi.components (int)" + where;
+    return false;
+  }
+  if (comps->value() < 1 || comps->value() > bundle::MaxComponents)
+  {
+    error = "the part of array '" + name + "' has an invalid pxi.components " +
+      std::to_string(comps->value()) + " (1 to " + std::to_string(bundle::MaxComponents) + ")" +
+      where;
     return false;
   }
   components = comps->value();
   const auto* scale = h.findTypedAttribute<Imf::DoubleAttribute>("pxi.scale");
-  if (!scale || !std::isfinite(scale->value()) || !(scale->value() > 0))
+  if (!scale)
   {
-    error = "the part of array '" + name + "' has no valid pxi.scale" + where;
+    error = "the part of array '" + name + "' has no pxi.scale (double)" + where;
+    return false;
+  }
+  if (!std::isfinite(scale->value()) || !(scale->value() > 0))
+  {
+    std::ostringstream v;
+    v << scale->value();
+    error = "the part of array '" + name + "' has an invalid pxi.scale " + v.str() +
+      " (it must be positive and finite)" + where;
     return false;
   }
   info.Scale = scale->value();
@@ -339,11 +357,14 @@ bool ReadGeometry(const Imf::Header& h0, BundleLayout& layout, const std::string
     layout.Spacing[1] = s->value().y;
     layout.Spacing[2] = s->value().z;
   }
-  for (int a = 0; a < 3; ++a)
+  for (const char* what : { "pxi.origin", "pxi.spacing" })
   {
-    if (!std::isfinite(layout.Origin[a]) || !std::isfinite(layout.Spacing[a]))
+    const double* v = what[4] == 'o' ? layout.Origin : layout.Spacing;
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
     {
-      error = "pxi.origin or pxi.spacing is not finite" + where;
+      std::ostringstream text;
+      text << what << " is not finite (" << v[0] << " " << v[1] << " " << v[2] << ")";
+      error = text.str() + where;
       return false;
     }
   }

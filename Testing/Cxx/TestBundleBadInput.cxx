@@ -5,12 +5,27 @@
 // memory), a valid header whose parts are missing, a future and an invalid format version,
 // channels whose sizes disagree (smaller data window, subsampled channel), a renamed channel,
 // NaN in the pixels, a missing field-data attribute, a plain RGB EXR picture and a PNG.
+// Reader paths beyond those: an absurd data window (huge, negative, inverted), too many parts
+// or arrays, MaximumNumberOfValues exceeded, an array listed twice, UINT channels, a tiled part,
+// a bad pxi.scale (0, negative, NaN), a bad component count (0, too many, not the channels), a
+// non-finite origin or spacing, active scalars that are not among the arrays. Crafted files keep
+// the good bundle's checksum attributes (now stale) or have none; the structural checks run
+// before the checksums, and each case asserts the message of its own problem.
 // Writer: NaN input, a 3D image, no arrays, no file name, a missing directory.
 #include "BundleTestHelpers.h"
 
+#include <ImfDoubleAttribute.h>
 #include <ImfIntAttribute.h>
+#include <ImfPartType.h>
 #include <ImfRgbaFile.h>
+#include <ImfStringAttribute.h>
 #include <ImfStringVectorAttribute.h>
+#include <ImfTileDescription.h>
+#include <ImfTiledOutputPart.h>
+#include <ImfVecAttribute.h>
+
+#include <cstring>
+#include <sstream>
 
 using namespace testing;
 
@@ -71,6 +86,103 @@ int PartOf(std::vector<ExrPart>& parts, const std::string& name)
     }
   }
   return -1;
+}
+
+/// As WriteExrParts, but channel `uintChannel` (if any) stored as UINT, and part `tiledPart` (if
+/// >= 0) written as a tiled part.
+void WriteCraftedParts(const std::string& path, std::vector<ExrPart>& parts,
+  const std::string& uintChannel, int tiledPart)
+{
+  std::vector<Imf::Header> headers;
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    Imf::Header h = parts[p].Header;
+    Imf::ChannelList cl;
+    for (auto c = h.channels().begin(); c != h.channels().end(); ++c)
+    {
+      Imf::Channel ch = c.channel();
+      ch.type = uintChannel == c.name() ? Imf::UINT : Imf::FLOAT;
+      cl.insert(c.name(), ch);
+    }
+    h.channels() = cl;
+    if (static_cast<int>(p) == tiledPart)
+    {
+      h.setTileDescription(Imf::TileDescription(8, 8, Imf::ONE_LEVEL));
+      h.setType(Imf::TILEDIMAGE);
+    }
+    headers.push_back(h);
+  }
+  Imf::MultiPartOutputFile file(path.c_str(), headers.data(), static_cast<int>(headers.size()));
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    const Imath::Box2i dw = headers[p].dataWindow();
+    const int w = dw.max.x - dw.min.x + 1;
+    Imf::FrameBuffer fb;
+    std::size_t c = 0;
+    for (auto it = headers[p].channels().begin(); it != headers[p].channels().end(); ++it, ++c)
+    {
+      char* base = reinterpret_cast<char*>(parts[p].Planes[c].data()) -
+        (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * w) * 4;
+      fb.insert(it.name(), Imf::Slice(it.channel().type, base, 4, 4 * static_cast<std::size_t>(w)));
+    }
+    if (static_cast<int>(p) == tiledPart)
+    {
+      Imf::TiledOutputPart out(file, static_cast<int>(p));
+      out.setFrameBuffer(fb);
+      out.writeTiles(0, out.numXTiles() - 1, 0, out.numYTiles() - 1);
+    }
+    else
+    {
+      Imf::OutputPart out(file, static_cast<int>(p));
+      out.setFrameBuffer(fb);
+      out.writePixels(dw.max.y - dw.min.y + 1);
+    }
+  }
+}
+
+/// The good bundle's bytes with every part's dataWindow box2i replaced (xMin, yMin, xMax, yMax).
+/// OpenEXR's checks are the ones a real damaged header meets: the bytes are patched in place.
+std::string PatchDataWindow(const std::string& name, int xMin, int yMin, int xMax, int yMax)
+{
+  std::vector<char> bytes = FileBytes(GoodPath);
+  const std::string key("dataWindow\0box2i\0", 17);
+  int patched = 0;
+  for (std::size_t at = 0; at + key.size() + 20 <= bytes.size(); ++at)
+  {
+    if (std::memcmp(bytes.data() + at, key.data(), key.size()) == 0)
+    {
+      const int box[4] = { xMin, yMin, xMax, yMax }; // little-endian host, as EXR
+      std::memcpy(bytes.data() + at + key.size() + 4, box, sizeof(box));
+      ++patched;
+    }
+  }
+  CHECK(patched >= 5);
+  const std::string path = OutputPath(name);
+  WriteBytes(path, bytes);
+  return path;
+}
+
+/// Sets attribute `name` of part `part` (every part if -1) to `value`.
+template <class Attr, class T>
+void SetAttribute(std::vector<ExrPart>& parts, int part, const char* name, const T& value)
+{
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    if (part < 0 || static_cast<int>(p) == part)
+    {
+      parts[p].Header.insert(name, Attr(value));
+    }
+  }
+}
+
+/// Removes every checksum attribute (a bundle written before checksums).
+void DropChecksums(std::vector<ExrPart>& parts)
+{
+  for (auto& p : parts)
+  {
+    p.Header.erase("pxi.checksum.pixels");
+    p.Header.erase("pxi.checksum.attributes");
+  }
 }
 
 void WriterRefuses(const std::string& what, vtkImageData* img, const std::string& path,
@@ -141,10 +253,14 @@ int TestBundleBadInput(int, char*[])
       mem->SetMemoryBufferLength(static_cast<vtkIdType>(n));
       obs->Clear();
       const bool ok = mem->GetExecutive()->Update() != 0;
-      if (ok || obs->Errors == 0 || !IsEmpty(mem->GetOutput()))
+      // Every prefix is refused as truncated ("damaged or truncated" when OpenEXR fails,
+      // "truncated or damaged" when a part is incomplete), never for another reason.
+      if (ok || obs->Errors == 0 || !IsEmpty(mem->GetOutput()) ||
+        obs->LastError.find("truncated") == std::string::npos)
       {
         ++testing::Failures();
-        std::cerr << "memory prefix of " << n << " bytes was accepted" << std::endl;
+        std::cerr << "memory prefix of " << n << " bytes: ok=" << ok << " errors=" << obs->Errors
+                  << " message: " << obs->LastError << std::endl;
       }
     }
     mem->SetMemoryBufferLength(static_cast<vtkIdType>(bytes.size()));
@@ -225,6 +341,128 @@ int TestBundleBadInput(int, char*[])
     list.push_back("NotThere");
   }),
     "NotThere");
+
+  // ---- Reader paths the cases above do not reach ------------------------------------------
+  // An absurd data window, the same in every part: huge, starting at a huge negative
+  // coordinate, inverted (negative size).
+  ExpectFailure("huge data window", PatchDataWindow("bad_dw_huge.pxi.exr", 0, 0, 99999, 23),
+    "data window is 100000 x 24");
+  ExpectFailure("huge data window, both sides",
+    PatchDataWindow("bad_dw_huge2.pxi.exr", 0, 0, 1 << 30, 1 << 30), "data window");
+  ExpectFailure("negative data window origin",
+    PatchDataWindow("bad_dw_negative.pxi.exr", -2000000000, 0, 31, 23), "data window");
+  ExpectFailure("inverted data window", PatchDataWindow("bad_dw_inverted.pxi.exr", 31, 0, 0, 23),
+    "data window");
+
+  // Too many arrays listed, and too many parts.
+  ExpectFailure("too many arrays", Rewrite("bad_many_arrays.pxi.exr", [](std::vector<ExrPart>& parts) {
+    auto& list = parts[0].Header.typedAttribute<Imf::StringVectorAttribute>("pxi.arrays").value();
+    for (int i = 0; i < 300; ++i)
+    {
+      list.push_back("Extra" + std::to_string(i));
+    }
+  }),
+    "306 arrays");
+  ExpectFailure("too many parts", Rewrite("bad_many_parts.pxi.exr", [](std::vector<ExrPart>& parts) {
+    const ExrPart opacity = parts[PartOf(parts, "opacity")];
+    for (int i = 0; i < 260; ++i)
+    {
+      ExrPart extra = opacity;
+      extra.Header.setName("extra" + std::to_string(i));
+      parts.push_back(extra);
+    }
+  }),
+    "266 parts");
+
+  // MaximumNumberOfValues: the good bundle holds 32 x 24 x 24 values.
+  {
+    vtkNew<MessageObserver> obs;
+    vtkNew<vtkProxyImageBundleReader> r;
+    obs->Watch(r);
+    r->SetFileName(GoodPath.c_str());
+    r->SetMaximumNumberOfValues(32 * 24 * 10);
+    const bool ok = r->GetExecutive()->Update() != 0;
+    if (ok || !IsEmpty(r->GetOutput()) ||
+      obs->LastError.find("more than MaximumNumberOfValues (7680)") == std::string::npos)
+    {
+      ++testing::Failures();
+      std::cerr << "MaximumNumberOfValues: ok=" << ok << " message: " << obs->LastError
+                << std::endl;
+    }
+    else
+    {
+      std::cout << "MaximumNumberOfValues: refused: " << obs->LastError << std::endl;
+    }
+    obs->Clear();
+    r->SetMaximumNumberOfValues(vtkIdType(1) << 30);
+    CHECK(r->GetExecutive()->Update() != 0 && obs->Errors == 0);
+    CHECK(r->GetOutput()->GetNumberOfPoints() == Good->GetNumberOfPoints());
+  }
+
+  // An array listed twice.
+  ExpectFailure("array listed twice", Rewrite("bad_twice.pxi.exr", [](std::vector<ExrPart>& parts) {
+    auto& list = parts[0].Header.typedAttribute<Imf::StringVectorAttribute>("pxi.arrays").value();
+    list.push_back(list[1]);
+  }),
+    "is listed twice");
+
+  // A UINT channel (neither half nor float).
+  {
+    std::vector<ExrPart> parts = ReadExrParts(GoodPath);
+    const std::string path = OutputPath("bad_uint.pxi.exr");
+    WriteCraftedParts(path, parts, "opacity.A", -1);
+    ExpectFailure("UINT channel", path, "channel opacity.A is UINT, not half or float");
+  }
+  // A tiled part (the reader reads scanline parts only).
+  {
+    std::vector<ExrPart> parts = ReadExrParts(GoodPath);
+    const std::string path = OutputPath("bad_tiled.pxi.exr");
+    WriteCraftedParts(path, parts, "", PartOf(parts, "attenuation"));
+    ExpectFailure("tiled part", path, "not a flat scanline image");
+  }
+
+  // pxi.scale 0, negative, NaN, infinite.
+  for (double scale : { 0.0, -4.0, std::nan(""), HUGE_VAL })
+  {
+    std::ostringstream name;
+    name << "pxi.scale " << scale;
+    ExpectFailure(name.str(), Rewrite("bad_scale.pxi.exr", [scale](std::vector<ExrPart>& parts) {
+      SetAttribute<Imf::DoubleAttribute>(parts, PartOf(parts, "depth"), "pxi.scale", scale);
+    }),
+      "invalid pxi.scale");
+  }
+  // pxi.components 0, beyond the maximum, and not the number of channels.
+  for (int comps : { 0, -1, 5000 })
+  {
+    ExpectFailure("pxi.components " + std::to_string(comps),
+      Rewrite("bad_components.pxi.exr", [comps](std::vector<ExrPart>& parts) {
+        SetAttribute<Imf::IntAttribute>(parts, PartOf(parts, "reference"), "pxi.components", comps);
+      }),
+      "invalid pxi.components " + std::to_string(comps));
+  }
+  ExpectFailure("pxi.components 3 for 4 channels",
+    Rewrite("bad_components3.pxi.exr", [](std::vector<ExrPart>& parts) {
+      SetAttribute<Imf::IntAttribute>(parts, PartOf(parts, "reference"), "pxi.components", 3);
+    }),
+    "components need");
+
+  // A non-finite origin or spacing (with and without checksums).
+  ExpectFailure("NaN origin", Rewrite("bad_origin.pxi.exr", [](std::vector<ExrPart>& parts) {
+    SetAttribute<Imf::V3dAttribute>(parts, 0, "pxi.origin", Imath::V3d(0, std::nan(""), 0));
+  }),
+    "pxi.origin is not finite");
+  ExpectFailure("infinite spacing", Rewrite("bad_spacing.pxi.exr", [](std::vector<ExrPart>& parts) {
+    DropChecksums(parts);
+    SetAttribute<Imf::V3dAttribute>(parts, 0, "pxi.spacing", Imath::V3d(1, 1, HUGE_VAL));
+  }),
+    "pxi.spacing is not finite");
+
+  // Active scalars that are not among the arrays.
+  ExpectFailure("active scalars", Rewrite("bad_active.pxi.exr", [](std::vector<ExrPart>& parts) {
+    DropChecksums(parts);
+    SetAttribute<Imf::StringAttribute>(parts, 0, "pxi.activeScalars", std::string("Nowhere"));
+  }),
+    "active scalars 'Nowhere' are not among the arrays");
 
   // A plain RGB picture.
   {
