@@ -464,6 +464,23 @@ bool vtkProxyImageGenerator::CheckVolume(Generation& g, vtkInformationVector** i
                                    "(cell data can be converted with Cell Data to Point Data).");
     return false;
   }
+  // A selected array that exists but is not numeric (a vtkStringArray, a vtkVariantArray) is
+  // refused by name, never replaced silently by the active scalars.
+  vtkInformation* selected = this->GetInputArrayInformation(0);
+  const char* selectedName = selected && selected->Has(vtkDataObject::FIELD_NAME())
+    ? selected->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  vtkAbstractArray* named = !scalars && selectedName
+    ? g.Input->GetPointData()->GetAbstractArray(selectedName)
+    : nullptr;
+  if (named && !vtkDataArray::SafeDownCast(named))
+  {
+    vtkErrorMacro("The scalar array '" << selectedName << "' is a " << named->GetClassName()
+                                       << " of " << named->GetDataTypeAsString()
+                                       << " values, not numeric; Proxy Images renders a numeric "
+                                          "point array.");
+    return false;
+  }
   if (!scalars)
   {
     scalars = g.Input->GetPointData()->GetScalars();
@@ -471,6 +488,18 @@ bool vtkProxyImageGenerator::CheckVolume(Generation& g, vtkInformationVector** i
   g.Scalars = scalars;
   if (!scalars)
   {
+    vtkPointData* pd = g.Input->GetPointData();
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* arr = pd->GetAbstractArray(a);
+      if (arr && !vtkDataArray::SafeDownCast(arr))
+      {
+        vtkErrorMacro("The input volume has no numeric point scalars: its point array '"
+          << (arr->GetName() ? arr->GetName() : "") << "' is a " << arr->GetClassName()
+          << ", not numeric. Proxy Images needs a numeric point-data array.");
+        return false;
+      }
+    }
     vtkErrorMacro("The input volume has no point scalars to render. Proxy Images needs a "
                   "point-data array (cell data can be converted with Cell Data to Point Data).");
     return false;
