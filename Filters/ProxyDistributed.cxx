@@ -431,7 +431,7 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
 }
 
 bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, bool localOk,
-  double sampleDistance, DistributedVolume& dv, std::string& why)
+  double sampleDistance, DistributedVolume& dv, std::string& why, const std::string& localError)
 {
   dv = DistributedVolume();
   dv.Rank = controller->GetLocalProcessId();
@@ -511,10 +511,42 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
     const double* v = all.data() + InfoLength * r;
     if (v[1] == 0.0)
     {
+      // Every rank sees the same failure here, so every rank takes part in this gather: the
+      // failing ranks' own errors, so that the reason is known on rank 0 too.
+      constexpr int TextLength = 400;
+      std::vector<char> text(TextLength, '\0');
+      if (!localOk)
+      {
+        std::copy_n(localError.begin(), std::min<std::size_t>(localError.size(), TextLength - 1),
+          text.begin());
+      }
+      std::vector<char> texts(static_cast<std::size_t>(TextLength) * N, '\0');
+      controller->AllGather(text.data(), texts.data(), TextLength);
       std::ostringstream s;
-      s << "rank " << r << " could not use its piece of the volume (see its error)";
+      s << "rank " << r << " could not use its piece of the volume";
+      const char* reason = texts.data() + static_cast<std::size_t>(TextLength) * r;
+      if (*reason)
+      {
+        s << ": " << std::string(reason, strnlen(reason, TextLength - 1));
+      }
+      else
+      {
+        s << " (see its error)";
+      }
       why = s.str();
       return false;
+    }
+    for (int i = 14; v[0] != 0.0 && i < 29; ++i)
+    {
+      if (!std::isfinite(v[i]))
+      {
+        std::ostringstream s;
+        s << "the piece of rank " << r << " has a non-finite geometry: spacing " << v[14] << " "
+          << v[15] << " " << v[16] << ", origin " << v[17] << " " << v[18] << " " << v[19]
+          << " (NaN or infinite bounds)";
+        why = s.str();
+        return false;
+      }
     }
     if (v[0] != 0.0 && reference < 0)
     {

@@ -70,9 +70,12 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
 /// Collective. `input` is this rank's piece (may have no points); `localOk` says whether its
 /// local checks passed. `sampleDistance` is the SampleDistance property (0 = half the smallest
 /// spacing). Agrees on the whole volume, its geometry and the owned boxes, and checks ghost
-/// layers. Returns false (same on all ranks) with a reason.
+/// layers. Returns false (same on all ranks) with a reason; a rank that is not ok passes its own
+/// error in `localError`, which every rank's reason then quotes (with the rank's number), so
+/// rank 0 (the client's messages) says what was wrong with another rank's piece.
 bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, bool localOk,
-  double sampleDistance, DistributedVolume& dv, std::string& why);
+  double sampleDistance, DistributedVolume& dv, std::string& why,
+  const std::string& localError = std::string());
 
 /// Collective. Counts points, non-finite points and the finite range over the points this rank
 /// owns (`values`: the local piece in its own scalar type `valueType`, a VTK type, x fastest over

@@ -15,6 +15,7 @@
 #include "TransferTables.h"
 #include "VolumeSampler.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -29,6 +30,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -287,6 +289,7 @@ struct vtkProxyImageGenerator::Generation
   vtkIdType Points = 0;
   bool LocalOk = false;
   bool LocalEmpty = false;
+  std::string LocalError; // distributed: this rank's own error, for AgreeOnPieces to pass on
   /// The voxels in their own type (Values, a VTK scalar type); FloatCopy holds a float copy only
   /// for arrays that are not one contiguous block (e.g. structure-of-arrays).
   const void* Values = nullptr;
@@ -427,7 +430,45 @@ bool vtkProxyImageGenerator::CheckInput(Generation& g, vtkInformationVector** in
     g.LocalEmpty =
       g.Input->GetNumberOfPoints() == 0 || e[1] <= e[0] || e[3] <= e[2] || e[5] <= e[4];
   }
-  g.LocalOk = inputTypeOk && (g.LocalEmpty || this->CheckVolume(g, inputVector));
+  if (g.Distributed && inputTypeOk && !g.LocalEmpty)
+  {
+    // The volume checks' error is recorded for the other ranks (AgreeOnPieces quotes it on
+    // every rank) and still shown here as before.
+    struct Recorder
+    {
+      std::string* Text;
+      bool Forward;
+    } rec{ &g.LocalError, !this->HasObserver(vtkCommand::ErrorEvent) };
+    vtkNew<vtkCallbackCommand> record;
+    record->SetClientData(&rec);
+    record->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+      const auto* r = static_cast<Recorder*>(clientData);
+      const char* msg = static_cast<const char*>(callData);
+      if (!msg)
+      {
+        return;
+      }
+      if (r->Forward)
+      {
+        vtkOutputWindowDisplayErrorText(msg);
+      }
+      std::string text(msg);
+      const std::size_t at = text.find("): ");
+      text = at == std::string::npos ? text : text.substr(at + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      *r->Text = text;
+    });
+    const unsigned long tag = this->AddObserver(vtkCommand::ErrorEvent, record);
+    g.LocalOk = this->CheckVolume(g, inputVector);
+    this->RemoveObserver(tag);
+  }
+  else
+  {
+    g.LocalOk = inputTypeOk && (g.LocalEmpty || this->CheckVolume(g, inputVector));
+  }
   return g.Distributed || g.LocalOk;
 }
 
@@ -578,8 +619,8 @@ bool vtkProxyImageGenerator::PrepareVolume(Generation& g)
   if (g.Distributed)
   {
     std::string why;
-    if (!AgreeOnPieces(
-          g.Controller, g.LocalOk ? g.Input : nullptr, g.LocalOk, this->SampleDistance, g.DV, why))
+    if (!AgreeOnPieces(g.Controller, g.LocalOk ? g.Input : nullptr, g.LocalOk,
+          this->SampleDistance, g.DV, why, g.LocalError))
     {
       vtkErrorMacro("Distributed proxy generation failed: " << why << ".");
       return false;
