@@ -1,5 +1,7 @@
 #include "vtkProxyImageRepresentation.h"
 
+#include "ProxyCamera.h"
+#include "ProxyContract.h"
 #include "ProxyFieldData.h"
 
 #include "vtkActor.h"
@@ -9,7 +11,9 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPVRenderView.h"
 #include "vtkProxyImageMapper.h"
 #include "vtkRenderer.h"
@@ -17,8 +21,52 @@
 #include "vtkTextProperty.h"
 
 #include <algorithm>
+#include <cmath>
 
 vtkStandardNewMacro(vtkProxyImageRepresentation);
+
+namespace
+{
+/// The world bounds of the depth hits of proxies (every layer); false when there is none.
+bool HitBounds(vtkImageData* proxies, const proxyimages::CameraSpec& spec, double bounds[6])
+{
+  vtkDataArray* depth = proxies->GetPointData()->GetArray(proxyimages::contract::arrays::Depth);
+  std::string why;
+  if (!depth || !proxyimages::ProxyCamera::Validate(spec, &why))
+  {
+    return false;
+  }
+  const proxyimages::ProxyCamera camera(spec);
+  int dims[3];
+  proxies->GetDimensions(dims);
+  vtkMath::UninitializeBounds(bounds);
+  bool any = false;
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(j) * dims[0] + i;
+      for (int c = 0; c < depth->GetNumberOfComponents(); ++c)
+      {
+        const double d = depth->GetComponent(id, c);
+        if (!(d >= 0.0) || !std::isfinite(d))
+        {
+          continue;
+        }
+        const proxyimages::Ray ray = camera.PixelRay(i + 0.5, j + 0.5);
+        const glm::dvec3 p = ray.Origin + d * ray.Direction;
+        for (int a = 0; a < 3; ++a)
+        {
+          bounds[2 * a] = any ? std::min(bounds[2 * a], p[a]) : p[a];
+          bounds[2 * a + 1] = any ? std::max(bounds[2 * a + 1], p[a]) : p[a];
+        }
+        any = true;
+      }
+    }
+  }
+  return any;
+}
+}
 
 vtkProxyImageRepresentation::vtkProxyImageRepresentation()
 {
@@ -66,6 +114,29 @@ int vtkProxyImageRepresentation::RequestData(
     vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
     // A distributed Proxy Images run leaves the image on rank 0; the other ranks' empty pieces
     // are not proxy images with missing field data.
+    // What cannot be drawn as proxies is refused here, by name, and nothing of it is drawn
+    // (an empty piece, as on the ranks without data).
+    std::string why;
+    proxyimages::CameraSpec camera;
+    if (input && input->GetNumberOfPoints() > 0 &&
+      !proxyimages::fielddata::ReadCamera(input, camera, why))
+    {
+      int dims[3];
+      input->GetDimensions(dims);
+      vtkErrorMacro("the input (" << dims[0] << " x " << dims[1] << " x " << dims[2]
+                                  << ") cannot be drawn as proxies: " << why
+                                  << ". Show it with another representation, or make proxies "
+                                     "of it with the Proxy Images filter.");
+      input = nullptr;
+    }
+    else if (input && input->GetNumberOfPoints() > 0 &&
+      !input->GetPointData()->GetArray(proxyimages::contract::arrays::Depth))
+    {
+      vtkErrorMacro("the proxies have no Depth array (they were made with no isovalue, or it "
+                    "was removed): there is no depth layer to draw. Give the Proxy Images "
+                    "filter at least one isovalue.");
+      input = nullptr;
+    }
     if (input && input->GetNumberOfPoints() > 0)
     {
       this->Cache = vtkSmartPointer<vtkImageData>::New();
@@ -73,8 +144,24 @@ int vtkProxyImageRepresentation::RequestData(
       std::string error;
       if (!proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), this->DataBounds, error))
       {
-        vtkWarningMacro("the input has no VolumeBounds field data: is it a proxy image data set?");
-        input->GetBounds(this->DataBounds);
+        // Without VolumeBounds the mapper has no bounds and the view culls it: the bounds of the
+        // depth hits stand in, on this display's copy only (the input is not changed).
+        const bool found = HitBounds(input, camera, this->DataBounds);
+        vtkWarningMacro("the input has no VolumeBounds field data (proxies saved without it?); "
+          << (found ? "the bounds of its depth hits are used instead"
+                    : "it has no depth hit, nothing is drawn")
+          << ".");
+        if (found)
+        {
+          vtkNew<vtkFieldData> fd;
+          fd->ShallowCopy(input->GetFieldData());
+          proxyimages::fielddata::WriteVolumeBounds(fd, this->DataBounds);
+          this->Cache->SetFieldData(fd);
+        }
+        else
+        {
+          input->GetBounds(this->DataBounds);
+        }
       }
     }
   }
