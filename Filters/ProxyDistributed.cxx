@@ -430,15 +430,11 @@ int RedistributeSingleHolder(vtkMultiProcessController* controller, vtkImageData
   return 1;
 }
 
-bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, bool localOk,
-  double sampleDistance, DistributedVolume& dv, std::string& why, const std::string& localError)
+// This rank's piece as the gathered record: [0] has cells, [1] ok, [2..7] non-ghost cell box,
+// [8..13] full cell box, [14..16] spacing, [17..19] origin, [20..28] direction.
+void PackPieceInfo(vtkImageData* input, bool localOk, double mine[InfoLength])
 {
-  dv = DistributedVolume();
-  dv.Rank = controller->GetLocalProcessId();
-  dv.Size = controller->GetNumberOfProcesses();
-  const int N = dv.Size;
-
-  double mine[InfoLength] = { 0.0 };
+  std::fill(mine, mine + InfoLength, 0.0);
   mine[1] = localOk ? 1.0 : 0.0;
   int e[6] = { 0, -1, 0, -1, 0, -1 };
   if (input)
@@ -502,10 +498,16 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
       }
     }
   }
-  std::vector<double> all(static_cast<std::size_t>(InfoLength) * N);
-  controller->AllGather(mine, all.data(), InfoLength);
+}
 
-  int reference = -1;
+// The first rank whose record says it failed (every rank then gathers the failing ranks' own
+// errors, so that rank 0 can quote the reason) or has a non-finite geometry: false with `why`.
+// Otherwise `reference` is the first rank with cells (-1: none).
+bool CheckPieceInfos(vtkMultiProcessController* controller, const std::vector<double>& all,
+  bool localOk, const std::string& localError, int& reference, std::string& why)
+{
+  const int N = controller->GetNumberOfProcesses();
+  reference = -1;
   for (int r = 0; r < N; ++r)
   {
     const double* v = all.data() + InfoLength * r;
@@ -552,6 +554,27 @@ bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, b
     {
       reference = r;
     }
+  }
+  return true;
+}
+
+bool AgreeOnPieces(vtkMultiProcessController* controller, vtkImageData* input, bool localOk,
+  double sampleDistance, DistributedVolume& dv, std::string& why, const std::string& localError)
+{
+  dv = DistributedVolume();
+  dv.Rank = controller->GetLocalProcessId();
+  dv.Size = controller->GetNumberOfProcesses();
+  const int N = dv.Size;
+
+  double mine[InfoLength];
+  PackPieceInfo(input, localOk, mine);
+  std::vector<double> all(static_cast<std::size_t>(InfoLength) * N);
+  controller->AllGather(mine, all.data(), InfoLength);
+
+  int reference = -1;
+  if (!CheckPieceInfos(controller, all, localOk, localError, reference, why))
+  {
+    return false;
   }
   if (reference < 0)
   {
