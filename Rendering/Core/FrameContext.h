@@ -29,10 +29,12 @@ class PassGraph;
 struct MeshBuffers
 {
   double Version = -1.0;
-  double Threshold = 0.0;
+  double Threshold = 0.0, Tolerance = 0.0;
   gl::Buffer Positions, Indices;
   int Count = 0;
   glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };
+  /// The front mesh only: the layer whose mesh it is exactly (FrontSourceLayer), -1 none.
+  int SameAs = -1;
 };
 
 /// The volume synthesis shell's columns and back face on the GPU (see ShellColumns).

@@ -86,10 +86,108 @@ void KeptTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float
     }
   }
 }
+// The triangles of KeptTriangles with cells of 2x2 blocks merged (BuildLayerSurface's
+// mergeTolerance); moves the edge midpoints of merged cells onto their edges in `xyz`.
+void MergedTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
+  std::vector<float>& xyz, double threshold, double tolerance, std::vector<unsigned int>& idx)
+{
+  std::vector<unsigned int> fine;
+  KeptTriangles(cam, w, h, t, threshold, fine);
+  // Which of the two triangles of each block KeptTriangles kept.
+  std::vector<unsigned char> kept(static_cast<size_t>(w) * h, 0);
+  const size_t ww = static_cast<size_t>(w);
+  for (size_t k = 0; k < fine.size(); k += 3)
+  {
+    const size_t a = fine[k];
+    kept[a] |= fine[k + 1] == a + 1 ? 1 : 2;
+  }
+  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
+  const double scale = cam.PixelsPerPlaneUnit();
+  auto point = [&](size_t k) {
+    return glm::dvec3(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
+  };
+  // Whether point m is within the tolerance of the midpoint of a and b.
+  auto onEdge = [&](size_t m, size_t a, size_t b) {
+    const double footprint = (ortho ? 1.0 : double(t[m])) / scale;
+    return glm::length(point(m) - 0.5 * (point(a) + point(b))) <= tolerance * footprint;
+  };
+  const int cw = (w - 1) / 2, ch = (h - 1) / 2; // cells of 2x2 blocks
+  std::vector<unsigned char> merged(static_cast<size_t>(std::max(cw, 0)) * std::max(ch, 0), 0);
+  for (int cj = 0; cj < ch; ++cj)
+  {
+    for (int ci = 0; ci < cw; ++ci)
+    {
+      const size_t a = static_cast<size_t>(2 * cj) * ww + 2 * ci;
+      const size_t b00 = a, b10 = a + 1, b01 = a + ww, b11 = a + ww + 1;
+      if (kept[b00] != 3 || kept[b10] != 3 || kept[b01] != 3 || kept[b11] != 3)
+      {
+        continue;
+      }
+      const size_t c00 = a, c20 = a + 2, c02 = a + 2 * ww, c22 = a + 2 * ww + 2;
+      merged[static_cast<size_t>(cj) * cw + ci] = onEdge(a + 1, c00, c20) &&
+        onEdge(a + 2 * ww + 1, c02, c22) && onEdge(a + ww, c00, c02) &&
+        onEdge(a + ww + 2, c20, c22) && onEdge(a + ww + 1, c00, c22);
+    }
+  }
+  auto snap = [&](size_t m, size_t a, size_t b) {
+    const glm::dvec3 x = 0.5 * (point(a) + point(b));
+    xyz[3 * m] = static_cast<float>(x.x);
+    xyz[3 * m + 1] = static_cast<float>(x.y);
+    xyz[3 * m + 2] = static_cast<float>(x.z);
+  };
+  idx.clear();
+  idx.reserve(fine.size());
+  auto emitBlock = [&](size_t a) {
+    const unsigned int ua = static_cast<unsigned int>(a), uw = static_cast<unsigned int>(w);
+    if (kept[a] & 1)
+    {
+      idx.insert(idx.end(), { ua, ua + 1, ua + uw + 1 });
+    }
+    if (kept[a] & 2)
+    {
+      idx.insert(idx.end(), { ua, ua + uw + 1, ua + uw });
+    }
+  };
+  for (int cj = 0; cj < ch; ++cj)
+  {
+    for (int ci = 0; ci < cw; ++ci)
+    {
+      const size_t a = static_cast<size_t>(2 * cj) * ww + 2 * ci;
+      if (!merged[static_cast<size_t>(cj) * cw + ci])
+      {
+        emitBlock(a);
+        emitBlock(a + 1);
+        emitBlock(a + ww);
+        emitBlock(a + ww + 1);
+        continue;
+      }
+      const size_t c00 = a, c20 = a + 2, c02 = a + 2 * ww, c22 = a + 2 * ww + 2;
+      snap(a + 1, c00, c20);
+      snap(a + 2 * ww + 1, c02, c22);
+      snap(a + ww, c00, c02);
+      snap(a + ww + 2, c20, c22);
+      const unsigned int u00 = static_cast<unsigned int>(c00), u20 = static_cast<unsigned int>(c20),
+                         u02 = static_cast<unsigned int>(c02), u22 = static_cast<unsigned int>(c22);
+      idx.insert(idx.end(), { u00, u20, u22, u00, u22, u02 });
+    }
+    if (2 * cw < w - 1) // the last column of blocks when w - 1 is odd
+    {
+      emitBlock(static_cast<size_t>(2 * cj) * ww + 2 * cw);
+      emitBlock(static_cast<size_t>(2 * cj + 1) * ww + 2 * cw);
+    }
+  }
+  if (2 * ch < h - 1) // the last row of blocks when h - 1 is odd
+  {
+    for (int i = 0; i + 1 < w; ++i)
+    {
+      emitBlock(static_cast<size_t>(2 * ch) * ww + i);
+    }
+  }
+}
 } // namespace
 
-LayerSurface BuildLayerSurface(
-  const ProxySet& s, const ProxyCamera& cam, int layer, double threshold)
+LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int layer,
+  double threshold, double mergeTolerance)
 {
   LayerSurface out;
   const int w = s.Width, h = s.Height;
@@ -113,7 +211,14 @@ LayerSurface BuildLayerSurface(
       out.Xyz[3 * k + 2] = static_cast<float>(x.z);
     }
   }
-  KeptTriangles(cam, w, h, out.T, threshold, out.Indices);
+  if (mergeTolerance > 0.0)
+  {
+    MergedTriangles(cam, w, h, out.T, out.Xyz, threshold, mergeTolerance, out.Indices);
+  }
+  else
+  {
+    KeptTriangles(cam, w, h, out.T, threshold, out.Indices);
+  }
   out.Lo = glm::dvec3(std::numeric_limits<double>::max());
   out.Hi = glm::dvec3(-std::numeric_limits<double>::max());
   for (unsigned int k : out.Indices)
@@ -123,6 +228,54 @@ LayerSurface BuildLayerSurface(
     out.Hi = glm::max(out.Hi, x);
   }
   return out;
+}
+
+int FrontSourceLayer(const ProxySet& s)
+{
+  const size_t n = static_cast<size_t>(s.Width) * s.Height;
+  // Candidates: a layer stays one while it is, at every pixel so far, the layer LayerDepths
+  // picks for the front-most hit (or no layer hits there).
+  bool candidate[MaxLayers] = { false, false, false, false };
+  for (int l = 0; l < s.NumLayers && l < MaxLayers; ++l)
+  {
+    candidate[l] = true;
+  }
+  for (size_t k = 0; k < n; ++k)
+  {
+    int pick = -1;
+    float t = -1.0f;
+    for (int l = 0; l < s.NumLayers && l < MaxLayers; ++l)
+    {
+      const float d = s.Depth[4 * k + l];
+      if (IsHit(d) && (t < 0.0f || d < t))
+      {
+        t = d;
+        pick = l;
+      }
+    }
+    if (pick < 0)
+    {
+      continue;
+    }
+    bool any = false;
+    for (int l = 0; l < MaxLayers; ++l)
+    {
+      candidate[l] = candidate[l] && l == pick;
+      any = any || candidate[l];
+    }
+    if (!any)
+    {
+      return -1;
+    }
+  }
+  for (int l = 0; l < s.NumLayers && l < MaxLayers; ++l)
+  {
+    if (candidate[l])
+    {
+      return l;
+    }
+  }
+  return -1;
 }
 
 std::vector<double> RadialityAngles(const ProxySet& s, const ProxyCamera& cam, double threshold)

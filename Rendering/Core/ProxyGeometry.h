@@ -32,9 +32,22 @@ struct LayerSurface
   std::vector<unsigned int> Indices;
   glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };
 };
-/// `layer` is 0..MaxLayers-1 or FrontLayer.
-LayerSurface BuildLayerSurface(
-  const ProxySet& proxies, const ProxyCamera& proxyCamera, int layer, double threshold);
+/// `layer` is 0..MaxLayers-1 or FrontLayer. `mergeTolerance` > 0 (an approximation, off by
+/// default: FrameSettings::MeshMergeTolerance) draws a cell of 2x2 blocks (3x3 pixels, at even
+/// i and j) whose eight triangles are all kept as two triangles over its corners, with the same
+/// diagonal, when each of its five other points lies within `mergeTolerance` pixel footprints
+/// (world distance) of the midpoint of the two corners it lies between; the midpoints of such a
+/// cell's edges are moved onto the edge (Xyz: that midpoint) so that the finer triangles beside
+/// it meet the coarse edge there (no T-junction crack). Cells are emitted in rows of cells.
+LayerSurface BuildLayerSurface(const ProxySet& proxies, const ProxyCamera& proxyCamera, int layer,
+  double threshold, double mergeTolerance = 0.0);
+
+/// The depth layer whose surface is the front-most one at every pixel (it hits wherever any
+/// layer hits, nearer than the layers before it and no farther than those after it, as
+/// BuildLayerSurface's FrontLayer picks): then BuildLayerSurface(FrontLayer) is exactly
+/// BuildLayerSurface(that layer), same points and triangles, and synthesis draws it once. -1
+/// when no layer is (or there is none).
+int FrontSourceLayer(const ProxySet& proxies);
 
 /// Radiality of the front depth layer: per pixel with a hit, the angle (degrees) between the
 /// surface normal and the proxy ray, 90 at silhouettes (a depth jump steeper than `threshold`

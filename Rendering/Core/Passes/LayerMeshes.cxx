@@ -10,12 +10,14 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
 {
   MeshBuffers& mesh = ctx.Resources.Meshes[layer];
   const double threshold = ctx.Settings.SilhouetteThreshold;
-  if (mesh.Version == ctx.Proxies.Version && mesh.Threshold == threshold && mesh.Positions &&
+  const double tolerance = ctx.Settings.MeshMergeTolerance;
+  if (mesh.Version == ctx.Proxies.Version && mesh.Threshold == threshold &&
+    mesh.Tolerance == tolerance && mesh.Positions &&
     mesh.Indices)
   {
     return mesh;
   }
-  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold);
+  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance);
   mesh.Count = static_cast<int>(surface.Indices.size());
   mesh.Lo = surface.Lo;
   mesh.Hi = surface.Hi;
@@ -28,6 +30,8 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   mesh.Indices.Upload(GL_ELEMENT_ARRAY_BUFFER, surface.Indices);
   mesh.Version = ctx.Proxies.Version;
   mesh.Threshold = threshold;
+  mesh.Tolerance = tolerance;
+  mesh.SameAs = layer == FrontLayer ? FrontSourceLayer(ctx.Proxies) : -1;
   return mesh;
 }
 

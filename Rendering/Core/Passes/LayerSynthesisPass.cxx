@@ -21,7 +21,7 @@ std::vector<double> LayerSynthesisPass::Key(const FrameContext& ctx) const
   return { ctx.Proxies.Version, double(v.Model), v.Position.x, v.Position.y, v.Position.z,
     v.FocalPoint.x, v.FocalPoint.y, v.FocalPoint.z, v.ViewUp.x, v.ViewUp.y, v.ViewUp.z,
     v.ViewAngle, v.ParallelScale, double(ctx.VW), double(ctx.VH), ctx.View.Near, ctx.View.Far,
-    ctx.Settings.SilhouetteThreshold, ctx.Reference ? 1.0 : 0.0, ctx.WantIndex ? 1.0 : 0.0 };
+    ctx.Settings.SilhouetteThreshold, ctx.Settings.MeshMergeTolerance, ctx.Reference ? 1.0 : 0.0, ctx.WantIndex ? 1.0 : 0.0 };
 }
 
 void LayerSynthesisPass::DrawLayers(FrameContext& ctx, gl::Program& prog) const
@@ -37,18 +37,28 @@ void LayerSynthesisPass::DrawLayers(FrameContext& ctx, gl::Program& prog) const
     prog.Set("uLayer", 0);
     DrawMesh(ctx, prog, 0);
   }
+  // When one layer is the front-most surface at every pixel (nested isosurfaces: the outer one
+  // is hit first), the front mesh is that layer's mesh, the same points and triangles: its draw
+  // also writes the source (target 1, all channels), the same fragments winning the same depth
+  // test, and the front mesh is not drawn again.
+  const int frontIn = (ctx.Reference && layers > 1) ? EnsureMesh(ctx, FrontLayer).SameAs : -1;
   // Otherwise one draw per layer into its own channel of targets 0 and 2, each with its own
   // depth test, and one for the front-most surface.
   for (int l = 0; layers > 1 && l < layers; ++l)
   {
-    const GLenum bufs[3] = { GL_COLOR_ATTACHMENT0, GL_NONE, indexBuf };
+    const GLenum bufs[3] = { GL_COLOR_ATTACHMENT0,
+      l == frontIn ? static_cast<GLenum>(GL_COLOR_ATTACHMENT1) : GL_NONE, indexBuf };
     glDrawBuffers(3, bufs);
     glColorMask(l == 0, l == 1, l == 2, l == 3);
+    if (l == frontIn)
+    {
+      glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
     glClear(GL_DEPTH_BUFFER_BIT);
     prog.Set("uLayer", l);
     DrawMesh(ctx, prog, l);
   }
-  if (ctx.Reference && layers > 1)
+  if (ctx.Reference && layers > 1 && frontIn < 0)
   {
     // The front-most surface carries the proxy pixel it came from (target 1).
     const GLenum bufs[3] = { GL_NONE, GL_COLOR_ATTACHMENT1, GL_NONE };
