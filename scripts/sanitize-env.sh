@@ -29,7 +29,10 @@ case ":$PATH:" in
   *) export PATH="$_san_dir/bin:$PATH" ;;
 esac
 # ASan: stop at the first error (halt_on_error; ASan's default), leaks on, symbolized stacks.
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:symbolize=1:suppressions=$_san_dir/asan.supp"
+# fast_unwind_on_malloc=0: Debian's libraries (OpenEXR, VTK, libc) have no frame pointers, so the
+#   fast unwinder cuts allocation stacks after one or two frames ("<unknown module>"): leaks
+#   then neither show our caller nor match a suppression. The slow unwinder costs some speed.
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:symbolize=1:fast_unwind_on_malloc=0:suppressions=$_san_dir/asan.supp"
 export LSAN_OPTIONS="suppressions=$_san_dir/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$_san_dir/ubsan.supp"
 unset _san_root _san_dir _san_cc _san_asan _san_ubsan
