@@ -50,8 +50,16 @@ if [ ! -s "$BUILD/data/$NII" ] && [ -s "$NORMAL/data/$NII" ]; then
 fi
 bash "$ROOT/scripts/fetch-data.sh" "$BUILD"
 cd "$BUILD"
+# proxyimages-render's drawing tests are left out: they render with Mesa's llvmpipe, whose LLVM
+# shader compiler mallocs millions of times, and with the full unwinder that leak attribution
+# needs (fast_unwind_on_malloc=0) a 2-second render ran past the tests' 300 s timeout; with the
+# fast unwinder Mesa's exit-time leaks cannot be attributed. The headless tests that fail
+# before drawing, and the two that draw from pvpython (SamePixelsAsParaView, ViewMatchesParaView,
+# which run proxyimages-render with pvpython's fast-unwinding, leak-free options) still run.
+# PROXYIMAGES_SANITIZE_EXCLUDE='' runs them too.
+EXCLUDE="${PROXYIMAGES_SANITIZE_EXCLUDE-^headless\.(SingleFrame|Orbit4|OrbitSizedOrthographic|ExplicitCameraAllEffects|ExrOutput|PredictionPreset|PredictionPoints|Bench|SurfacelessMesa|UnwritableFile)\$}"
 status=0
-ctest --output-on-failure -j "$JOBS" "$@" || status=$?
+ctest --output-on-failure -j "$JOBS" ${EXCLUDE:+-E "$EXCLUDE"} "$@" || status=$?
 echo "[test --sanitize] ctest: $(($(date +%s) - built)) s (exit $status)"
 # Sanitizer reports that did not fail a test (e.g. in a child process whose exit code a test
 # ignores) still count: show them.
