@@ -9,9 +9,9 @@
 # - Testing/Sanitizers/bin goes first on PATH: pvpython, pvbatch, pvserver and paraview there
 #   preload libasan + libubsan (scripts/test.sh --sanitize also configures the tests with them);
 #   mpiexec there drops the preload (Open MPI's launcher is not ours).
-# - LeakSanitizer reports leaks: in the C++ tests with the short Testing/Sanitizers/lsan.supp, in
-#   ParaView's processes (the shims) minus ParaView/VTK/Python/Qt/Mesa/MPI ones listed by library
-#   in Testing/Sanitizers/lsan-paraview.supp. A leak, overflow or UB whose stack is in OUR code is a finding:
+# - LeakSanitizer reports leaks of the C++ tests and proxyimages-render, with the short
+#   Testing/Sanitizers/lsan.supp. ParaView's processes (the shims) check memory errors and UB but
+#   not leaks, unless PROXYIMAGES_SANITIZE_PARAVIEW_LEAKS=1 (then with lsan-paraview.supp). A leak, overflow or UB whose stack is in OUR code is a finding:
 #   never suppress it (report it; reliability.md lists the findings).
 _san_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 _san_dir="$_san_root/Testing/Sanitizers"
