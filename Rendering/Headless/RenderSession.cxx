@@ -221,6 +221,9 @@ int RenderSession::RunBench(const render::FrameStats& first, const std::string& 
       }
     }
   }
+  // The untimed series turns through the same azimuths as the timed one (step, 2 step, ...), so
+  // that both, and a ParaView view turned the same way, draw the same frames.
+  k = 1;
   for (int i = 0; i < opt.BenchFrames; ++i, ++k)
   {
     if (!this->TimedFrame(k * opt.BenchStep, false, true, stats, times.FrameMs))
