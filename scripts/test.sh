@@ -56,8 +56,11 @@ cd "$BUILD"
 # fast unwinder Mesa's exit-time leaks cannot be attributed. The headless tests that fail
 # before drawing, and the two that draw from pvpython (SamePixelsAsParaView, ViewMatchesParaView,
 # which run proxyimages-render with pvpython's fast-unwinding, leak-free options) still run.
+# The pass library's own EGL test (TestRenderingEGL) is left out for a sharper reason: under the
+# full unwinder it deadlocks (ASan's malloc unwinds through libgcc's _Unwind_Find_FDE while
+# LLVM's JIT registers its EH frames under the same lock; seen on the shader compile).
 # PROXYIMAGES_SANITIZE_EXCLUDE='' runs them too.
-EXCLUDE="${PROXYIMAGES_SANITIZE_EXCLUDE-^headless\.(SingleFrame|Orbit4|OrbitSizedOrthographic|ExplicitCameraAllEffects|ExrOutput|PredictionPreset|PredictionPoints|Bench|SurfacelessMesa|UnwritableFile)\$}"
+EXCLUDE="${PROXYIMAGES_SANITIZE_EXCLUDE-^headless\.(SingleFrame|Orbit4|OrbitSizedOrthographic|ExplicitCameraAllEffects|ExrOutput|PredictionPreset|PredictionPoints|Bench|SurfacelessMesa|UnwritableFile|TestRenderingEGL)\$}"
 status=0
 ctest --output-on-failure -j "$JOBS" ${EXCLUDE:+-E "$EXCLUDE"} "$@" || status=$?
 echo "[test --sanitize] ctest: $(($(date +%s) - built)) s (exit $status)"
