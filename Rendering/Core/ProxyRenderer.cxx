@@ -95,13 +95,11 @@ void ProxyRenderer::Internals::Upload(const ProxySet& p)
   r.UploadedVersion = p.Version;
   r.ReleaseProxyTargets();
   r.ProxyDepth.Allocate2D(p.Width, p.Height, p.Depth.data(), false);
-  r.ProxyReference.Allocate2D(
-    p.Width, p.Height, p.HasReference ? p.Reference.data() : nullptr, true);
-  if (!p.HasReference)
-  {
-    std::vector<float> zero(4 * static_cast<size_t>(p.Width) * p.Height, 0.0f);
-    r.ProxyReference.Allocate2D(p.Width, p.Height, zero.data(), true);
-  }
+  // Proxies without a Reference get a transparent one (uploaded once, not twice).
+  const size_t n = 4 * static_cast<size_t>(p.Width) * p.Height;
+  const bool stored = p.HasReference && p.Reference.size() >= n;
+  const std::vector<float> zero(stored ? 0 : n, 0.0f);
+  r.ProxyReference.Allocate2D(p.Width, p.Height, stored ? p.Reference.data() : zero.data(), true);
   this->Prediction = PredictionState();
 }
 
