@@ -40,11 +40,11 @@ DEFAULT_TABLE = os.path.join(SOURCE, "Documentation", "accuracy-vs-time", "point
 # Every point of every sweep. Settings first, then costs, then accuracy.
 POINT_COLUMNS = [
     "dataset", "stage", "image_size", "intervals", "spacing", "clusters", "training_images",
-    "angle_deg", "synthesis", "precision", "compression", "effects",
+    "angle_deg", "synthesis", "precision", "compression", "effects", "variant",
     "generation_s", "fit_s", "frame_ms", "io_s", "proxy_bytes",
     "psnr_db", "ssd", "depth_corr", "psnr_vs_paraview_db", "accuracy_of",
 ]
-SETTING_COLUMNS = POINT_COLUMNS[:12]
+SETTING_COLUMNS = POINT_COLUMNS[:13]
 NUMERIC_COLUMNS = ["image_size", "intervals", "clusters", "training_images", "angle_deg",
                    "generation_s", "fit_s", "frame_ms", "io_s", "proxy_bytes", "psnr_db", "ssd",
                    "depth_corr", "psnr_vs_paraview_db"]
@@ -162,6 +162,8 @@ def describe(r):
         parts.append("%s/%s" % (r["precision"], r["compression"]))
     if r["effects"] not in ("", "none"):
         parts.append("effects: %s" % r["effects"])
+    if r.get("variant"):
+        parts.append(r["variant"])
     return ", ".join(parts)
 
 
@@ -624,6 +626,8 @@ def write_markdown(out, doc, images, paper_storage_note=PAPER_STORAGE_NOTE):
                         "%dpx, L=%d, %d layer(s)" % (r["image_size"], r["intervals"], r["layers"]),
                         r["precision"], r["compression"], mib(r["proxy_bytes"]),
                         "%.3f" % r["proxy_over_volume"], "%.1f" % r["psnr_db"]] for r in storage]))
+    for section in meta.get("extra_sections", []):
+        m.append("\n" + section.rstrip() + "\n")
     m.append("\n## Files\n\nThe measured tables: `points.csv`, `scaling.csv`, `storage.csv` and "
              "`meta.json` in %s.\n" % meta.get("tables_where", "the output directory"))
     text = "".join(m)

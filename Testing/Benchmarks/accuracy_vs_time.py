@@ -66,6 +66,11 @@ EFFECTS_OFF = {"Relighting": 0, "AmbientOcclusion": 0, "Enhancement": 0}
 TRAINING_T = [0.0, 1.0, 0.25, 0.75]  # opacity-map family parameters of the training proxies
 TARGET_T = 0.5  # the held-out map the colour model predicts
 NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
+# Further report stages, each a module in Testing/Benchmarks with
+#   run(scenes, cfg, rows, out, log) -> markdown text of its own report section
+# (rows: points.csv rows it adds, with the `variant` column naming its setting; `cfg` is QUICK or
+# FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
+EXTRA_STAGES = []
 
 
 def parse_args():
@@ -220,7 +225,7 @@ def colour_metrics(shown01, truth01):
 def point(scene, stage, size, **kw):
     r = dict(dataset=scene.name, stage=stage, image_size=size, intervals=16, spacing="Uniform",
              clusters=0, training_images=0, angle_deg=0.0, synthesis="none", precision="Float",
-             compression="None", effects="none", generation_s=0.0, fit_s=0.0, frame_ms=0.0, io_s=0.0,
+             compression="None", effects="none", variant="", generation_s=0.0, fit_s=0.0, frame_ms=0.0, io_s=0.0,
              proxy_bytes=0.0, psnr_db=0.0, ssd=0.0, depth_corr=NA, psnr_vs_paraview_db=NA,
              accuracy_of="")
     r.update(kw)
@@ -519,6 +524,17 @@ def main():
         failed.append(cm_note)
     if cm_note:
         notes.append(cm_note)
+    extra_sections = []
+    for module_name in EXTRA_STAGES:
+        t0 = time.perf_counter()
+        log("\n## stage %s" % module_name)
+        try:
+            module = __import__(module_name)
+            extra_sections.append(module.run(scenes, cfg, rows, a.out, log))
+        except Exception as e:  # report, keep the rest of the run, fail at the end
+            log("  stage %s failed: %s" % (module_name, e))
+            failed.append("%s: %s" % (module_name, e))
+        log("  [%s: %.0f s]" % (module_name, time.perf_counter() - t0))
     if cfg["scaling_dataset"] in scenes:
         t0 = time.perf_counter()
         log("\n## cost scaling (%s)" % cfg["scaling_dataset"])
@@ -568,7 +584,7 @@ def main():
                 date=info["date"], commit=info["commit"],
                 load_average=dict(start=load_start, end="%.2f, %.2f, %.2f" % os.getloadavg()),
                 mode="quick" if a.quick else "full", mode_detail=detail, method=method, notes=notes,
-                colour_model_note=cm_note, wall_s=time.perf_counter() - t_start, tables_where=tables_where)
+                colour_model_note=cm_note, extra_sections=extra_sections, wall_s=time.perf_counter() - t_start, tables_where=tables_where)
     with open(os.path.join(a.out, "meta.json"), "w") as f:
         json.dump(meta, f, indent=1)
     if not a.quick:
