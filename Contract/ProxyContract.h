@@ -64,6 +64,11 @@ inline bool CameraModelFromString(const char* name, CameraModelType& model)
   return false;
 }
 
+/// The camera sets of the generator (CameraSets.h), indexed by value: the `CameraSet` field data
+/// of a set's vtkMultiBlockDataSet and the XML's entries.
+constexpr int CameraSetCount = 3;
+constexpr const char* CameraSetNames[CameraSetCount] = { "Single", "Ring", "Sphere" };
+
 namespace contract
 {
 /// Point arrays (float32, one tuple per pixel; architecture.md's table).
@@ -113,6 +118,12 @@ constexpr const char* PieceBytesSent = "PieceBytesSent";
 constexpr const char* PieceBytesScattered = "PieceBytesScattered";
 constexpr const char* BoundaryCrossings = "BoundaryCrossings";
 constexpr const char* ComposedPixelCounts = "ComposedPixelCounts";
+
+/// Camera sets (the generator with CameraSet != Single): field data of the vtkMultiBlockDataSet
+/// whose block i ("View <i>") is view i's complete proxy image data set.
+constexpr const char* CameraSet = "CameraSet";         ///< string, CameraSetNames
+constexpr const char* NumberOfViews = "NumberOfViews"; ///< int, the number of blocks
+constexpr const char* Overscan = "Overscan"; ///< double, the frame's widening (CameraSets.h)
 
 /// The colour model (Color Model; Documentation/colour-model.md).
 constexpr const char* ColorModel = "ColorModel"; ///< float, K tuples of 4L+3: a_k, c_k, J_k (3xL)

@@ -65,6 +65,48 @@ std::string Missing(const char* name)
 }
 
 //--------------------------------------------------------------------------------------------
+bool ReadCameraSetFields(vtkFieldData* fd, CameraSetFields& f, std::string& error)
+{
+  auto* set = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray(fields::CameraSet) : nullptr);
+  double views = 0.0, overscan = 0.0;
+  if (!set || set->GetNumberOfValues() < 1 || !Get(fd, fields::NumberOfViews, 1, &views) ||
+    !Get(fd, fields::Overscan, 1, &overscan))
+  {
+    error = "the field data has no valid CameraSet, NumberOfViews and Overscan (is it a camera "
+            "set of Proxy Images?)";
+    return false;
+  }
+  bool known = false;
+  for (const char* name : CameraSetNames)
+  {
+    known = known || set->GetValue(0) == name;
+  }
+  if (!known || !(views >= 1.0) || views != std::floor(views) || !std::isfinite(overscan) ||
+    overscan < 0.0)
+  {
+    std::ostringstream os;
+    os << "the camera set field data is invalid (CameraSet '" << set->GetValue(0)
+       << "', NumberOfViews " << views << ", Overscan " << overscan << ")";
+    error = os.str();
+    return false;
+  }
+  f.CameraSet = set->GetValue(0);
+  f.NumberOfViews = static_cast<int>(views);
+  f.Overscan = overscan;
+  return true;
+}
+
+void WriteCameraSetFields(vtkFieldData* fd, const CameraSetFields& f)
+{
+  PutString(fd, fields::CameraSet, f.CameraSet);
+  vtkNew<vtkIntArray> views;
+  views->SetName(fields::NumberOfViews);
+  views->InsertNextValue(f.NumberOfViews);
+  Put(fd, views);
+  WriteScalar(fd, fields::Overscan, f.Overscan);
+}
+
+//--------------------------------------------------------------------------------------------
 bool ReadCamera(vtkImageData* proxies, CameraSpec& spec, std::string& error)
 {
   vtkFieldData* fd = proxies ? proxies->GetFieldData() : nullptr;

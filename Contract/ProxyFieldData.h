@@ -121,6 +121,22 @@ bool ReadGeneratorFields(vtkImageData* proxies, GeneratorFields& fields, std::st
 void WriteGeneratorFields(vtkFieldData* fd, const GeneratorFields& fields);
 
 //--------------------------------------------------------------------------------------------
+// Camera sets (the field data of a set's vtkMultiBlockDataSet)
+
+struct CameraSetFields
+{
+  std::string CameraSet = "Single"; ///< CameraSetNames
+  int NumberOfViews = 1;
+  double Overscan = 0.0;
+};
+
+/// Reads CameraSet, NumberOfViews and Overscan; false with `error` when one is missing, the set
+/// name is unknown, NumberOfViews < 1 or Overscan is not finite and >= 0.
+bool ReadCameraSetFields(vtkFieldData* fd, CameraSetFields& fields, std::string& error);
+/// Writes them in that order.
+void WriteCameraSetFields(vtkFieldData* fd, const CameraSetFields& fields);
+
+//--------------------------------------------------------------------------------------------
 // Point arrays and comparisons
 
 /// Reads the float array `Attenuation` (L = edges - 1 components) of `image`; null with `error`.

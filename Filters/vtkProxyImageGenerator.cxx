@@ -1,6 +1,7 @@
 #include "vtkProxyImageGenerator.h"
 #include "vtkProxyThreading.h"
 
+#include "CameraSets.h"
 #include "IntervalBinning.h"
 #include "ProxyCamera.h"
 #include "ProxyCompositing.h"
@@ -27,6 +28,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -148,10 +150,64 @@ int vtkProxyImageGenerator::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+int vtkProxyImageGenerator::FillOutputPortInformation(int, vtkInformation* info)
+{
+  // vtkImageData or vtkMultiBlockDataSet (a camera set), made by REQUEST_DATA_OBJECT.
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkProxyImageGenerator::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // The output type follows CameraSet: a set is a vtkMultiBlockDataSet of proxy image data sets
+  // (an unknown CameraSet makes an image, and RequestData reports the value).
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool set = this->CameraSet == RING || this->CameraSet == SPHERE;
+  vtkDataObject* current = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  const bool fits =
+    set ? vtkMultiBlockDataSet::SafeDownCast(current) != nullptr : vtkImageData::SafeDownCast(current) != nullptr;
+  if (!fits)
+  {
+    vtkSmartPointer<vtkDataObject> made;
+    if (set)
+    {
+      made = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    }
+    else
+    {
+      made = vtkSmartPointer<vtkImageData>::New();
+    }
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkProxyImageGenerator::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->CameraSet == RING || this->CameraSet == SPHERE)
+  {
+    // A set is not one image: no extent to announce (each block carries its own).
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    outInfo->Remove(vtkDataObject::SPACING());
+    outInfo->Remove(vtkDataObject::ORIGIN());
+    return 1;
+  }
   const int w = std::min(std::max(this->ImageSize[0], 1), MaximumImageSize);
   const int h = std::min(std::max(this->ImageSize[1], 1), MaximumImageSize);
   int extent[6] = { 0, w - 1, 0, h - 1, 0, 0 };
@@ -251,6 +307,32 @@ bool vtkProxyImageGenerator::ValidateParameters()
   {
     err << "IntervalRange must be finite.";
   }
+  else if (this->CameraSet != SINGLE && this->CameraSet != RING && this->CameraSet != SPHERE)
+  {
+    err << "CameraSet must be 0 (Single), 1 (Ring) or 2 (Sphere), got " << this->CameraSet << ".";
+  }
+  else if (this->CameraSet != SINGLE &&
+    (this->NumberOfViews < 1 || this->NumberOfViews > MaximumNumberOfViews))
+  {
+    err << "NumberOfViews must be between 1 and " << MaximumNumberOfViews << ", got "
+        << this->NumberOfViews << ".";
+  }
+  else if (this->CameraSet != SINGLE &&
+    !(std::isfinite(this->Overscan) && this->Overscan >= 0.0 && this->Overscan <= MaximumOverscan))
+  {
+    err << "Overscan must lie in [0, " << MaximumOverscan << "] (a fraction of the frame), got "
+        << this->Overscan << ".";
+  }
+  else if (this->CameraSet != SINGLE &&
+    (this->ImageSize[0] + 2 * OverscanPadding(this->ImageSize[0], this->Overscan) >
+        MaximumImageSize ||
+      this->ImageSize[1] + 2 * OverscanPadding(this->ImageSize[1], this->Overscan) >
+        MaximumImageSize))
+  {
+    err << "ImageSize " << this->ImageSize[0] << " x " << this->ImageSize[1] << " widened by "
+        << "Overscan " << this->Overscan << " exceeds " << MaximumImageSize
+        << " pixels on a side; reduce ImageSize or Overscan.";
+  }
   else
   {
     for (double iso : this->IsoValues)
@@ -322,6 +404,11 @@ struct vtkProxyImageGenerator::Generation
   proxyimages::ProxyImageBuffers Buffers;
   proxyimages::CompositionReport Composition;
   std::string ScalarArrayName;
+  // Camera sets: the share of the trace's progress that this view covers, and whether the trace
+  // was aborted (the set stops then).
+  double ProgressOffset = 0.0;
+  double ProgressScale = 1.0;
+  bool Aborted = false;
 
   /// Calls f(const T* values) with the voxels in their own type; false for an unsupported type.
   template <typename F>
@@ -351,6 +438,11 @@ struct vtkProxyImageGenerator::Generation
 int vtkProxyImageGenerator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->CameraSet == RING || this->CameraSet == SPHERE)
+  {
+    return this->RequestCameraSet(
+      vtkMultiBlockDataSet::GetData(outputVector), inputVector, outputVector);
+  }
   vtkImageData* output = vtkImageData::GetData(outputVector);
   if (!output)
   {
@@ -379,7 +471,17 @@ int vtkProxyImageGenerator::RequestData(
   }
   this->UpdateProgress(0.05);
   // 2. Framing: the grids, the camera, the maps.
-  if (!this->SetUpGeometry(g) || !this->SetUpMaps(g) || !this->AllocateProxies(g, output))
+  if (!this->SetUpGeometry(g) || !this->SetUpMaps(g))
+  {
+    return 0;
+  }
+  return this->GenerateView(g, output);
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::GenerateView(Generation& g, vtkImageData* output)
+{
+  if (!this->AllocateProxies(g, output))
   {
     return 0;
   }
@@ -393,6 +495,108 @@ int vtkProxyImageGenerator::RequestData(
   this->WriteProxyArrays(g, output);
   this->WriteFieldData(g, output);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageGenerator::RequestCameraSet(vtkMultiBlockDataSet* output,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!output)
+  {
+    vtkErrorMacro("No output multiblock data set for the camera set.");
+    return 0;
+  }
+  output->Initialize();
+  this->NumberOfNonFiniteVoxels = 0;
+  this->NumberOfSamples = 0;
+  this->TraversalSeconds = 0.0;
+  Generation g;
+  // Distributed exactly as a single view: every rank runs every view's collectives in turn.
+  g.Controller = vtkMultiProcessController::GetGlobalController();
+  g.OutInfo = outputVector->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int requestedPieces = g.OutInfo && g.OutInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+    ? g.OutInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  g.Distributed = IsDistributedRequest(g.Controller, requestedPieces);
+  // 1 and 2b once for the set: the volume, its statistics, the grids, the maps.
+  if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+  if (!this->SetUpGeometry(g) || !this->SetUpMaps(g))
+  {
+    return 0;
+  }
+  // The cameras: the given (or framed) camera widened by Overscan, then the set about it.
+  const CameraSpec base = OverscanCamera(g.Camera, this->Overscan);
+  const int n = this->NumberOfViews;
+  const std::vector<CameraSpec> views =
+    SetCameras(base, static_cast<CameraSetType>(this->CameraSet), n);
+  const int nIso = this->GenerateDepth ? static_cast<int>(this->IsoValues.size()) : 0;
+  const bool opacity = this->GenerateAttenuation || this->GenerateReference;
+  const double floatsPerPixel = nIso * (this->CameraModel == VOLUME_DISTORTION ? 2 : 1) +
+    (this->GenerateAttenuation ? this->NumberOfIntervals : 0) + (opacity ? 2 : 0) +
+    (this->GenerateReference ? 4 : 0);
+  const double setBytes = 4.0 * floatsPerPixel * base.Width * base.Height * n;
+  if (setBytes > 16.0 * 1024 * 1024 * 1024)
+  {
+    vtkErrorMacro("The camera set's " << n << " views need " << setBytes / (1024.0 * 1024 * 1024)
+                                      << " GiB; reduce NumberOfViews, ImageSize or Overscan.");
+    return 0;
+  }
+  long long samples = 0;
+  double seconds = 0.0;
+  for (int v = 0; v < n; ++v)
+  {
+    g.ProgressOffset = static_cast<double>(v) / n;
+    g.ProgressScale = 1.0 / n;
+    vtkNew<vtkImageData> view;
+    if (!this->SetUpViewCamera(g, views[v]))
+    {
+      output->Initialize();
+      return 0;
+    }
+    const int result = this->GenerateView(g, view);
+    if (result == 0 || g.Aborted)
+    {
+      output->Initialize(); // failed, or aborted (the trace warned): no partial set
+      return result;
+    }
+    samples += this->NumberOfSamples;
+    seconds += this->TraversalSeconds;
+    // Ranks other than 0 hold empty views (the set lives on rank 0, as a single view does).
+    output->SetBlock(static_cast<unsigned int>(v), view);
+    output->GetMetaData(static_cast<unsigned int>(v))
+      ->Set(vtkCompositeDataSet::NAME(), ("View " + std::to_string(v)).c_str());
+  }
+  this->NumberOfSamples = samples;
+  this->TraversalSeconds = seconds;
+  fielddata::CameraSetFields fields;
+  fields.CameraSet = CameraSetName(static_cast<CameraSetType>(this->CameraSet));
+  fields.NumberOfViews = n;
+  fields.Overscan = this->Overscan;
+  vtkNew<vtkFieldData> fd;
+  fielddata::WriteCameraSetFields(fd, fields);
+  output->SetFieldData(fd);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::SetUpViewCamera(Generation& g, const CameraSpec& camera)
+{
+  g.Camera = camera;
+  // Each view's DistortionNearDepth: the nearest depth of the volume from that view.
+  ProxyCamera::FrameBounds(g.Camera, g.WholeGrid.WorldCorners());
+  std::string why;
+  if (!ProxyCamera::Validate(g.Camera, &why))
+  {
+    vtkErrorMacro("Invalid camera of a view of the set: " << why << ".");
+    return false;
+  }
+  g.ProxyCamera.reset(new ProxyCamera(g.Camera));
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -867,8 +1071,8 @@ bool vtkProxyImageGenerator::SetUpMaps(Generation& g)
 //------------------------------------------------------------------------------
 bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output)
 {
-  const int W = this->ImageSize[0];
-  const int H = this->ImageSize[1];
+  const int W = g.Camera.Width; // ImageSize, widened by Overscan in a camera set
+  const int H = g.Camera.Height;
   const int L = this->NumberOfIntervals;
   const vtkIdType nPixels = static_cast<vtkIdType>(W) * H;
   g.Layers = this->GenerateDepth ? static_cast<int>(this->IsoValues.size()) : 0;
@@ -937,7 +1141,7 @@ bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output
 int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
 {
   const bool distributed = g.Distributed;
-  const vtkIdType nPixels = static_cast<vtkIdType>(this->ImageSize[0]) * this->ImageSize[1];
+  const vtkIdType nPixels = static_cast<vtkIdType>(g.Camera.Width) * g.Camera.Height;
   IntegrationSettings settings;
   settings.SampleDistance = g.SampleDistance;
   settings.Tables = &g.Tables;
@@ -982,7 +1186,9 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
         [&](vtkIdType b, vtkIdType e) { rows(b, e); });
     });
   });
-  tracer.SetProgressCallback([this](double done) { this->UpdateProgress(0.1 + 0.9 * done); });
+  tracer.SetProgressCallback([this, &g](double done) {
+    this->UpdateProgress(0.1 + 0.9 * (g.ProgressOffset + g.ProgressScale * done));
+  });
   tracer.SetAbortCallback([this, &g]() {
     int abort = this->GetAbortExecute() ? 1 : 0;
     if (g.Distributed)
@@ -1003,6 +1209,7 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
   {
     vtkWarningMacro("Proxy generation aborted; the output is empty.");
     output->Initialize();
+    g.Aborted = true;
     return 1;
   }
   this->TraversalSeconds = timer->GetElapsedTime();
@@ -1176,6 +1383,10 @@ void vtkProxyImageGenerator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
   os << indent << "CameraParallelScale: " << this->CameraParallelScale << "\n";
   os << indent << "DistortionStrength: " << this->DistortionStrength << "\n";
+  os << indent << "CameraSet: " << CameraSetName(static_cast<CameraSetType>(this->CameraSet))
+     << "\n";
+  os << indent << "NumberOfViews: " << this->NumberOfViews << "\n";
+  os << indent << "Overscan: " << this->Overscan << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << " " << this->ImageSize[1] << "\n";
   os << indent << "IsoValues:";
   for (double v : this->IsoValues)

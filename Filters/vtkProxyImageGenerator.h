@@ -15,6 +15,13 @@
  * Field data records the camera, intervals, isovalues and sampling, so that whatever reads the
  * proxies needs nothing else.
  *
+ * CameraSet SINGLE (the default) outputs that one proxy image data set (vtkImageData). RING and
+ * SPHERE output a vtkMultiBlockDataSet of NumberOfViews of them (block i, "View <i>", is the
+ * single-view generation at view i's camera, with its own field data; Filters/Core/CameraSets.h
+ * places the cameras, view 0 being the given one), every view widened by Overscan; the
+ * multiblock's field data holds CameraSet, NumberOfViews and Overscan. The volume is read and
+ * the maps are set up once for the whole set.
+ *
  * The opacity map follows ParaView's convention: opacity per ScalarOpacityUnitDistance.
  * The camera uses ParaView's property names; a camera whose position equals its focal point
  * (the default) is placed as ParaView's Reset Camera would place it, looking down -Z.
@@ -31,7 +38,12 @@
 class vtkColorTransferFunction;
 class vtkFieldData;
 class vtkImageData;
+class vtkMultiBlockDataSet;
 class vtkPiecewiseFunction;
+namespace proxyimages
+{
+struct CameraSpec;
+}
 
 class VTKPROXYIMAGESFILTERS_EXPORT vtkProxyImageGenerator : public vtkImageAlgorithm
 {
@@ -46,6 +58,12 @@ public:
     ORTHOGRAPHIC = PROXY_CAMERA_ORTHOGRAPHIC,
     VOLUME_DISTORTION = PROXY_CAMERA_VOLUME_DISTORTION
   };
+  enum CameraSets // proxyimages::CameraSetType's values
+  {
+    SINGLE = 0,
+    RING = 1,
+    SPHERE = 2
+  };
   enum IntervalSpacings
   {
     UNIFORM = 0,
@@ -56,6 +74,10 @@ public:
   static constexpr int MaximumImageSize = 16384;
   /// Largest number of intervals accepted.
   static constexpr int MaximumNumberOfIntervals = 64;
+  /// Largest NumberOfViews of a camera set (proxyimages::MaximumNumberOfViews).
+  static constexpr int MaximumNumberOfViews = 256;
+  /// Largest Overscan (the frame at most doubles; proxyimages::MaximumOverscan).
+  static constexpr double MaximumOverscan = 1.0;
 
   ///@{
   /// Camera model: PERSPECTIVE, ORTHOGRAPHIC or VOLUME_DISTORTION.
@@ -77,6 +99,30 @@ public:
   vtkGetMacro(CameraViewAngle, double);
   vtkSetMacro(CameraParallelScale, double);
   vtkGetMacro(CameraParallelScale, double);
+  ///@}
+
+  ///@{
+  /// SINGLE (default: one proxy image data set, vtkImageData), RING (NumberOfViews views turned
+  /// about the view up through the focal point by multiples of 360 / NumberOfViews degrees,
+  /// starting at the given camera) or SPHERE (NumberOfViews views spread over the sphere about
+  /// the focal point, the given camera first): a vtkMultiBlockDataSet of proxy image data sets.
+  vtkSetMacro(CameraSet, int);
+  vtkGetMacro(CameraSet, int);
+  ///@}
+
+  ///@{
+  /// Number of views of a RING or SPHERE set, 1..256 (default 6); ignored by SINGLE.
+  vtkSetMacro(NumberOfViews, int);
+  vtkGetMacro(NumberOfViews, int);
+  ///@}
+
+  ///@{
+  /// Widening of every view of a RING or SPHERE set, a fraction of the frame in [0, 1] (default
+  /// 0.1): round(Overscan * W / 2) pixels are added on the left and right, round(Overscan * H /
+  /// 2) at the bottom and top, and the view angle (parallel scale) grows with them, so the pixel
+  /// pitch stays and the inner W x H pixels keep their rays. Ignored by SINGLE.
+  vtkSetMacro(Overscan, double);
+  vtkGetMacro(Overscan, double);
   ///@}
 
   ///@{
@@ -169,6 +215,11 @@ protected:
   ~vtkProxyImageGenerator() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// vtkDataObject: the type is RequestDataObject's (the executive would replace another type).
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  /// vtkImageData for SINGLE, vtkMultiBlockDataSet for a camera set.
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -180,6 +231,9 @@ protected:
   double CameraViewAngle = 30.0;
   double CameraParallelScale = 1.0;
   double DistortionStrength = 0.5;
+  int CameraSet = SINGLE;
+  int NumberOfViews = 6;
+  double Overscan = 0.1;
   int ImageSize[2] = { 512, 512 };
   std::vector<double> IsoValues;
   int NumberOfIntervals = 16;
@@ -216,6 +270,14 @@ private:
   /// Intervals and transfer tables.
   bool SetUpMaps(Generation& g);
   bool AllocateProxies(Generation& g, vtkImageData* output);
+  /// Steps 2c to 4 for the camera in g.Camera (g.ProxyCamera built): the proxies, the trace and
+  /// the output; RequestData's result (1 with an empty output when aborted or not rank 0).
+  int GenerateView(Generation& g, vtkImageData* output);
+  /// A RING or SPHERE set: steps 1 to 2b once, then GenerateView per view into `output`.
+  int RequestCameraSet(vtkMultiBlockDataSet* output, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  /// The camera of one view of a set (its DistortionNearDepth framed to the volume), into g.
+  bool SetUpViewCamera(Generation& g, const proxyimages::CameraSpec& camera);
   /// The trace (ProxyTracer) and, distributed, the composition: 2 to write the output, else
   /// the RequestData result (aborted, failed, or a rank other than 0).
   int TraceProxies(Generation& g, vtkImageData* output);

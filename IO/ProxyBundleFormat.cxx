@@ -146,6 +146,66 @@ std::string PartName(const std::string& arrayName)
   return arrayName;
 }
 
+std::string ViewPartPrefix(int view)
+{
+  return "v" + std::to_string(view) + ".";
+}
+
+namespace
+{
+/// Copies the attributes of `from` whose names start with `oldPrefix` into `to`, with that
+/// prefix replaced by `newPrefix`.
+void CopyRenamed(const Imf::Header& from, Imf::Header& to, const std::string& oldPrefix,
+  const std::string& newPrefix)
+{
+  for (auto it = from.begin(); it != from.end(); ++it)
+  {
+    const std::string name = it.name();
+    if (name.compare(0, oldPrefix.size(), oldPrefix) == 0)
+    {
+      to.insert(newPrefix + name.substr(oldPrefix.size()), it.attribute());
+    }
+  }
+}
+}
+
+void WriteSetFieldData(vtkFieldData* fd, Imf::Header& header, std::vector<std::string>& warnings)
+{
+  // Written as a single data set's field data into a scratch header, then renamed: one typed
+  // encoding for both (pxi.field* -> pxi.setfield*).
+  Imf::Header scratch;
+  Imf::StringVector names;
+  for (int f = 0; fd && f < fd->GetNumberOfArrays(); ++f)
+  {
+    std::string warning, error;
+    vtkAbstractArray* a = fd->GetAbstractArray(f);
+    if (!WriteFieldArray(a, scratch, warning, error))
+    {
+      warnings.push_back("Set field data not stored: " + error);
+      continue;
+    }
+    if (!warning.empty())
+    {
+      warnings.push_back(warning);
+    }
+    names.push_back(a->GetName());
+  }
+  scratch.insert("pxi.fields", Imf::StringVectorAttribute(names));
+  CopyRenamed(scratch, header, "pxi.field", "pxi.setfield");
+}
+
+bool ReadSetFieldData(const Imf::Header& header, vtkFieldData* fd, std::string& error)
+{
+  Imf::Header scratch;
+  CopyRenamed(header, scratch, "pxi.setfield", "pxi.field");
+  if (!ReadFieldData(scratch, fd, error))
+  {
+    error = "the set's field data: " + error;
+    return false;
+  }
+  return true;
+}
+
 std::vector<std::string> ChannelNames(
   const std::string& partName, const std::string& arrayName, int components)
 {

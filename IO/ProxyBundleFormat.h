@@ -21,6 +21,15 @@
  * field-data array, with `pxi.fieldComponents.<Name>` when it has more than one component and
  * `pxi.fieldType.<Name>` (the VTK type id) for numeric types other than double, float and int.
  *
+ * A camera set (a vtkMultiBlockDataSet of proxy image data sets, the generator's CameraSet Ring
+ * or Sphere) is one bundle too, of format version 2 (`pxi.version` 2 on every part): view v's
+ * parts are those above named `v<v>.<part>` (channels `v<v>.<part>.<suffix>`), each with
+ * `pxi.view` (int v); the first part of each view describes that view as the first part of a
+ * single bundle does. The bundle's first part (view 0's first) also carries `pxi.set.views`
+ * (int N), `pxi.set.names` (the blocks' names) and the multiblock's field data as
+ * `pxi.setfield.<Name>` attributes listed by `pxi.setfields` (typed as `pxi.field.*`).
+ * Single data sets keep version 1, so older readers still read them.
+ *
  * Internal to ProxyImages::IO: this header includes OpenEXR and is not installed.
  */
 #ifndef ProxyBundleFormat_h
@@ -43,6 +52,11 @@ namespace bundle
 {
 /// The format version this code writes, and the newest it reads.
 constexpr int FormatVersion = 1;
+/// The format version of camera-set bundles (the newest this code reads).
+constexpr int SetFormatVersion = 2;
+/// Largest number of views of a set bundle, and of parts of all its views together.
+constexpr int MaxViews = 256;
+constexpr int MaxSetParts = 16384;
 /// Largest finite half value: Half channels are scaled so that no value exceeds it.
 constexpr double HalfMax = 65504.0;
 /// Limits that the reader enforces before it allocates anything.
@@ -63,6 +77,15 @@ struct IntList
 
 /// Registers the two attribute types with OpenEXR (once per process; thread safe).
 void RegisterAttributeTypes();
+
+/// The prefix of view v's part names in a set bundle ("v<v>.").
+std::string ViewPartPrefix(int view);
+
+/// Writes a set's multiblock field data to `header` as `pxi.setfield.*` attributes listed by
+/// `pxi.setfields`; `warnings` gets the arrays not stored or stored with another type.
+void WriteSetFieldData(vtkFieldData* fd, Imf::Header& header, std::vector<std::string>& warnings);
+/// Reads them back (false with `error` when an entry is missing or malformed).
+bool ReadSetFieldData(const Imf::Header& header, vtkFieldData* fd, std::string& error);
 
 /// The part name of a point array ("Depth" -> "depth", ...; other arrays keep their name).
 std::string PartName(const std::string& arrayName);

@@ -7,6 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -31,6 +32,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <set>
@@ -118,6 +120,8 @@ namespace
 /// What the headers say about the whole bundle (checked before any pixel is read).
 struct BundleLayout
 {
+  int View = -1;  ///< the view of a set bundle (-1: a single data set)
+  int First = 0;  ///< its first part (the one that describes it)
   int Version = 0;
   Imath::Box2i DataWindow;
   long long W = 0, H = 0;
@@ -162,17 +166,18 @@ bool OpenStream(const char* fileName, const void* buffer, vtkIdType length,
   return true;
 }
 
-/// The part count, the format version and the pxi.arrays list of the first part.
-bool ReadVersionAndArrays(Imf::MultiPartInputFile& file, const std::string& where, int& version,
-  std::vector<std::string>& arrays, std::string& error)
+/// The part count, the format version and the pxi.arrays list of the first part of a data set
+/// (part `first`; a set bundle's view: `maxParts` MaxSetParts).
+bool ReadVersionAndArrays(Imf::MultiPartInputFile& file, int first, int maxParts,
+  const std::string& where, int& version, std::vector<std::string>& arrays, std::string& error)
 {
   const int nparts = file.parts();
-  if (nparts < 1 || nparts > bundle::MaxParts)
+  if (nparts < 1 || nparts > maxParts)
   {
     error = "the file has " + std::to_string(nparts) + " parts" + where;
     return false;
   }
-  const Imf::Header& h0 = file.header(0);
+  const Imf::Header& h0 = file.header(first);
   const auto* v = h0.findTypedAttribute<Imf::IntAttribute>("pxi.version");
   if (!v)
   {
@@ -182,10 +187,10 @@ bool ReadVersionAndArrays(Imf::MultiPartInputFile& file, const std::string& wher
     return false;
   }
   version = v->value();
-  if (version > bundle::FormatVersion)
+  if (version > bundle::SetFormatVersion)
   {
     error = "the bundle has format version " + std::to_string(version) +
-      ", newer than this reader supports (" + std::to_string(bundle::FormatVersion) +
+      ", newer than this reader supports (" + std::to_string(bundle::SetFormatVersion) +
       "); update ProxyImages" + where;
     return false;
   }
@@ -258,7 +263,9 @@ bool CheckPart(Imf::MultiPartInputFile& file, const std::string& name,
   for (int p = 0; p < file.parts(); ++p)
   {
     const auto* a = file.header(p).findTypedAttribute<Imf::StringAttribute>("pxi.array");
-    if (a && a->value() == name)
+    const auto* view = file.header(p).findTypedAttribute<Imf::IntAttribute>("pxi.view");
+    const bool mine = layout.View < 0 ? !view : (view && view->value() == layout.View);
+    if (a && a->value() == name && mine)
     {
       info.Part = p;
       break;
@@ -376,11 +383,21 @@ bool ReadLayout(Imf::MultiPartInputFile& file, vtkIdType maxValues, BundleLayout
   const std::string& where, std::string& error)
 {
   std::vector<std::string> arrays;
-  if (!ReadVersionAndArrays(file, where, layout.Version, arrays, error))
+  if (!ReadVersionAndArrays(file, layout.First, layout.View < 0 ? bundle::MaxParts : bundle::MaxSetParts,
+        where, layout.Version, arrays, error))
   {
     return false;
   }
-  const Imf::Header& h0 = file.header(0);
+  if ((layout.View < 0) != (layout.Version < bundle::SetFormatVersion))
+  {
+    error = layout.View < 0
+      ? "the bundle has format version " + std::to_string(layout.Version) +
+        " (a camera set) but no pxi.set.views; the bundle is damaged" + where
+      : "view " + std::to_string(layout.View) + " of the camera set has format version " +
+        std::to_string(layout.Version) + "; the bundle is damaged" + where;
+    return false;
+  }
+  const Imf::Header& h0 = file.header(layout.First);
   layout.DataWindow = h0.dataWindow();
   const Imath::Box2i& dw = layout.DataWindow;
   layout.W = static_cast<long long>(dw.max.x) - dw.min.x + 1;
@@ -528,9 +545,104 @@ bool VerifyHeaders(Imf::MultiPartInputFile& file, bool& present,
 }
 }
 
+namespace
+{
+/// The views of a set bundle: the first part of each (the one that describes it) and the names.
+/// Views == 0 for a single data set.
+struct SetLayout
+{
+  int Views = 0;
+  std::vector<int> First;
+  std::vector<std::string> Names;
+};
+
+bool ReadSetLayout(Imf::MultiPartInputFile& file, SetLayout& set, const std::string& where,
+  std::string& error)
+{
+  const Imf::Header& h0 = file.header(0);
+  const auto* views = h0.findTypedAttribute<Imf::IntAttribute>("pxi.set.views");
+  if (!views)
+  {
+    set.Views = 0;
+    return true;
+  }
+  const int n = views->value();
+  if (n < 1 || n > bundle::MaxViews)
+  {
+    error = "the camera set has an invalid pxi.set.views " + std::to_string(n) + " (1 to " +
+      std::to_string(bundle::MaxViews) + "); the bundle is damaged" + where;
+    return false;
+  }
+  set.Views = n;
+  set.First.assign(static_cast<std::size_t>(n), -1);
+  for (int p = 0; p < file.parts(); ++p)
+  {
+    const auto* v = file.header(p).findTypedAttribute<Imf::IntAttribute>("pxi.view");
+    if (!v || v->value() < 0 || v->value() >= n)
+    {
+      error = "part '" + PartLabel(file.header(p), p) + "' belongs to no view of the camera set " +
+        "(pxi.view missing or outside 0.." + std::to_string(n - 1) + "); the bundle is damaged" +
+        where;
+      return false;
+    }
+    int& first = set.First[static_cast<std::size_t>(v->value())];
+    first = first < 0 ? p : first;
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (set.First[static_cast<std::size_t>(v)] < 0)
+    {
+      error = "view " + std::to_string(v) + " of the camera set of " + std::to_string(n) +
+        " views has no parts: the bundle is truncated or damaged" + where;
+      return false;
+    }
+  }
+  const auto* names = h0.findTypedAttribute<Imf::StringVectorAttribute>("pxi.set.names");
+  if (!names || static_cast<int>(names->value().size()) != n)
+  {
+    error = "the camera set's pxi.set.names does not name its " + std::to_string(n) +
+      " views; the bundle is damaged" + where;
+    return false;
+  }
+  set.Names = names->value();
+  return true;
+}
+
+/// Decodes, checks and assembles the point arrays of one data set into `out`.
+bool ReadPixels(Imf::MultiPartInputFile& file, const BundleLayout& layout, bool checksums,
+  const std::vector<std::uint64_t>& pixelSums, vtkImageData* out, const std::string& where,
+  std::string& error, const std::function<void(std::size_t)>& progress)
+{
+  std::vector<vtkSmartPointer<vtkFloatArray>> result;
+  for (std::size_t k = 0; k < layout.Parts.size(); ++k)
+  {
+    std::vector<std::vector<float>> planes;
+    DecodePart(file, layout.Parts[k], layout, planes);
+    auto arr = AssembleArray(layout.Parts[k], layout, planes, where, error);
+    if (!arr ||
+      (checksums && !PixelsMatch(layout.Parts[k], layout, planes, pixelSums, where, error)))
+    {
+      return false;
+    }
+    result.push_back(arr);
+    progress(k);
+  }
+  vtkPointData* pd = out->GetPointData();
+  for (auto& a : result)
+  {
+    pd->AddArray(a);
+  }
+  if (!layout.Active.empty())
+  {
+    pd->SetActiveScalars(layout.Active.c_str());
+  }
+  return true;
+}
+}
+
 //------------------------------------------------------------------------------
 bool vtkProxyImageBundleReader::Read(
-  bool headerOnly, vtkImageData* out, std::string& error, std::string& warning)
+  bool headerOnly, vtkDataObject* out, std::string& error, std::string& warning)
 {
   bundle::RegisterAttributeTypes();
   std::unique_ptr<Imf::IStream> stream;
@@ -544,14 +656,59 @@ bool vtkProxyImageBundleReader::Read(
   try
   {
     Imf::MultiPartInputFile file(*stream, Imf::globalThreadCount(), false);
-    // The structural checks first (their messages say what is wrong), then the checksums.
-    BundleLayout layout;
-    if (!ReadLayout(file, this->MaximumNumberOfValues, layout, where, error))
+    SetLayout set;
+    if (!ReadSetLayout(file, set, where, error))
     {
       return false;
     }
-    vtkNew<vtkFieldData> fd;
-    if (!bundle::ReadFieldData(file.header(0), fd, error))
+    vtkMultiBlockDataSet* setOut = vtkMultiBlockDataSet::SafeDownCast(out);
+    vtkImageData* imageOut = vtkImageData::SafeDownCast(out);
+    if (set.Views > 0 ? !setOut : !imageOut)
+    {
+      error = std::string("the bundle holds ") +
+        (set.Views > 0 ? "a camera set, the output is not a vtkMultiBlockDataSet"
+                       : "one proxy image data set, the output is not a vtkImageData") +
+        where;
+      return false;
+    }
+    // The structural checks of every data set first (their messages say what is wrong), then
+    // the checksums.
+    const int sets = std::max(set.Views, 1);
+    std::vector<BundleLayout> layouts(static_cast<std::size_t>(sets));
+    std::vector<vtkSmartPointer<vtkFieldData>> fields;
+    std::size_t listedParts = 0;
+    vtkIdType budget = this->MaximumNumberOfValues;
+    for (int d = 0; d < sets; ++d)
+    {
+      BundleLayout& layout = layouts[static_cast<std::size_t>(d)];
+      layout.View = set.Views > 0 ? d : -1;
+      layout.First = set.Views > 0 ? set.First[static_cast<std::size_t>(d)] : 0;
+      const std::string at = set.Views > 0 ? " in view " + std::to_string(d) + where : where;
+      if (!ReadLayout(file, budget, layout, at, error))
+      {
+        return false;
+      }
+      for (const PartInfo& info : layout.Parts)
+      {
+        budget -= static_cast<vtkIdType>(layout.W * layout.H * info.Channels.size());
+      }
+      listedParts += layout.Parts.size();
+      fields.push_back(vtkSmartPointer<vtkFieldData>::New());
+      if (!bundle::ReadFieldData(file.header(layout.First), fields.back(), error))
+      {
+        error += at;
+        return false;
+      }
+    }
+    if (set.Views > 0 && listedParts != static_cast<std::size_t>(file.parts()))
+    {
+      error = "the camera set's views list " + std::to_string(listedParts) +
+        " arrays, but the file has " + std::to_string(file.parts()) +
+        " parts; the bundle is damaged" + where;
+      return false;
+    }
+    vtkNew<vtkFieldData> setFields;
+    if (set.Views > 0 && !bundle::ReadSetFieldData(file.header(0), setFields, error))
     {
       error += where;
       return false;
@@ -562,46 +719,55 @@ bool vtkProxyImageBundleReader::Read(
     {
       return false;
     }
-    out->SetDimensions(static_cast<int>(layout.W), static_cast<int>(layout.H), 1);
-    out->SetOrigin(layout.Origin);
-    out->SetSpacing(layout.Spacing);
     this->HasChecksums = checksums;
     if (this->VerifyChecksums && !checksums)
     {
       warning = "the bundle carries no checksums (written before ProxyImages stored them): "
                 "damage cannot be detected" + where;
     }
-    if (headerOnly)
-    {
-      this->FormatVersion = layout.Version;
-      return true;
-    }
     // ---- Pixels: read every part into local buffers, check, then assemble -----------------
-    std::vector<vtkSmartPointer<vtkFloatArray>> result;
-    for (std::size_t k = 0; k < layout.Parts.size(); ++k)
+    std::vector<vtkSmartPointer<vtkImageData>> images;
+    std::size_t done = 0;
+    for (int d = 0; d < sets; ++d)
     {
-      std::vector<std::vector<float>> planes;
-      DecodePart(file, layout.Parts[k], layout, planes);
-      auto arr = AssembleArray(layout.Parts[k], layout, planes, where, error);
-      if (!arr ||
-        (checksums && !PixelsMatch(layout.Parts[k], layout, planes, pixelSums, where, error)))
+      const BundleLayout& layout = layouts[static_cast<std::size_t>(d)];
+      auto image = vtkSmartPointer<vtkImageData>::New();
+      image->SetDimensions(static_cast<int>(layout.W), static_cast<int>(layout.H), 1);
+      image->SetOrigin(layout.Origin);
+      image->SetSpacing(layout.Spacing);
+      const std::string at = set.Views > 0 ? " in view " + std::to_string(d) + where : where;
+      auto progress = [&](std::size_t) {
+        this->UpdateProgress(static_cast<double>(++done) / listedParts);
+      };
+      if (!headerOnly && !ReadPixels(file, layout, checksums, pixelSums, image, at, error, progress))
       {
         return false;
       }
-      result.push_back(arr);
-      this->UpdateProgress(static_cast<double>(k + 1) / layout.Parts.size());
+      image->SetFieldData(fields[static_cast<std::size_t>(d)]);
+      images.push_back(image);
     }
-    vtkPointData* pd = out->GetPointData();
-    for (auto& a : result)
+    if (set.Views > 0)
     {
-      pd->AddArray(a);
+      setOut->Initialize();
+      for (int d = 0; d < sets; ++d)
+      {
+        setOut->SetBlock(static_cast<unsigned int>(d), images[static_cast<std::size_t>(d)]);
+        setOut->GetMetaData(static_cast<unsigned int>(d))
+          ->Set(vtkCompositeDataSet::NAME(), set.Names[static_cast<std::size_t>(d)].c_str());
+      }
+      setOut->SetFieldData(setFields);
     }
-    if (!layout.Active.empty())
+    else if (headerOnly)
     {
-      pd->SetActiveScalars(layout.Active.c_str());
+      imageOut->SetDimensions(images[0]->GetDimensions());
+      imageOut->SetOrigin(images[0]->GetOrigin());
+      imageOut->SetSpacing(images[0]->GetSpacing());
     }
-    out->SetFieldData(fd);
-    this->FormatVersion = layout.Version;
+    else
+    {
+      imageOut->ShallowCopy(images[0]);
+    }
+    this->FormatVersion = layouts[0].Version;
     return true;
   }
   catch (const std::bad_alloc&)
@@ -620,27 +786,104 @@ bool vtkProxyImageBundleReader::Read(
 }
 
 //------------------------------------------------------------------------------
+bool vtkProxyImageBundleReader::IsCameraSet()
+{
+  // The first part says (pxi.set.views); anything unreadable is left to Read's messages.
+  bundle::RegisterAttributeTypes();
+  std::unique_ptr<Imf::IStream> stream;
+  std::string source, error;
+  if (!OpenStream(this->FileName, this->MemoryBuffer, this->MemoryBufferLength, stream, source,
+        error))
+  {
+    return false;
+  }
+  try
+  {
+    Imf::MultiPartInputFile file(*stream, 1, false);
+    return file.parts() > 0 &&
+      file.header(0).findTypedAttribute<Imf::IntAttribute>("pxi.set.views") != nullptr;
+  }
+  catch (...)
+  {
+    return false;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkProxyImageBundleReader::FillOutputPortInformation(int, vtkInformation* info)
+{
+  // vtkImageData or vtkMultiBlockDataSet (a camera set), made by REQUEST_DATA_OBJECT.
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkProxyImageBundleReader::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    // A camera set reads as a vtkMultiBlockDataSet, a single data set as a vtkImageData.
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    const bool set = this->IsCameraSet();
+    vtkDataObject* current = outInfo->Get(vtkDataObject::DATA_OBJECT());
+    if (set ? !vtkMultiBlockDataSet::SafeDownCast(current) : !vtkImageData::SafeDownCast(current))
+    {
+      vtkSmartPointer<vtkDataObject> made;
+      if (set)
+      {
+        made = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+      }
+      else
+      {
+        made = vtkSmartPointer<vtkImageData>::New();
+      }
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+    }
+    return 1;
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
 int vtkProxyImageBundleReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkNew<vtkImageData> probe;
+  vtkDataObject* current = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  const bool set = vtkMultiBlockDataSet::SafeDownCast(current) != nullptr;
+  vtkSmartPointer<vtkDataObject> probe;
+  if (set)
+  {
+    probe = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  }
+  else
+  {
+    probe = vtkSmartPointer<vtkImageData>::New();
+  }
   std::string error, warning;
   this->FormatVersion = 0;
   if (!this->Read(true, probe, error, warning))
   {
     vtkErrorMacro("Cannot read the proxy image bundle: " << error);
-    if (vtkImageData* output = vtkImageData::GetData(outInfo))
+    if (current)
     {
-      output->Initialize();
+      current->Initialize();
     }
     return 0;
   }
+  if (set)
+  {
+    // A set is not one image: no extent to announce (each view carries its own).
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    return 1;
+  }
+  auto* image = vtkImageData::SafeDownCast(probe);
   int extent[6];
-  probe->GetExtent(extent);
+  image->GetExtent(extent);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  outInfo->Set(vtkDataObject::SPACING(), probe->GetSpacing(), 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), probe->GetOrigin(), 3);
+  outInfo->Set(vtkDataObject::SPACING(), image->GetSpacing(), 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 4);
   return 1;
 }
@@ -650,13 +893,14 @@ int vtkProxyImageBundleReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outInfo);
-  if (!output)
+  vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (!vtkImageData::SafeDownCast(output) && !vtkMultiBlockDataSet::SafeDownCast(output))
   {
-    vtkErrorMacro("No vtkImageData output.");
+    vtkErrorMacro("No vtkImageData or vtkMultiBlockDataSet output.");
     return 0;
   }
-  vtkNew<vtkImageData> result;
+  vtkSmartPointer<vtkDataObject> result;
+  result.TakeReference(output->NewInstance());
   std::string error, warning;
   if (!this->Read(false, result, error, warning))
   {

@@ -15,6 +15,12 @@
  * the reader reports one clear vtkErrorMacro message and its output is empty: it never presents
  * half-filled arrays.
  *
+ * A bundle of a camera set (written from the generator's Ring / Sphere multiblock, format
+ * version 2) reads back as the same vtkMultiBlockDataSet: the views in order with their names,
+ * each with its arrays and field data, and the multiblock's field data; the output type follows
+ * the file (RequestDataObject). A set whose views, parts or set attributes disagree is refused
+ * with a message naming the view. A single data set still reads as a vtkImageData.
+ *
  * The bundle can also be read from memory (SetMemoryBuffer / SetMemoryBufferLength), which the
  * fuzz target uses.
  *
@@ -28,6 +34,7 @@
 
 #include <string> // For std::string
 
+class vtkDataObject;
 class vtkImageData;
 
 class VTKPROXYIMAGESIO_EXPORT vtkProxyImageBundleReader : public vtkImageAlgorithm
@@ -91,6 +98,11 @@ protected:
   vtkProxyImageBundleReader();
   ~vtkProxyImageBundleReader() override;
 
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  /// vtkDataObject: the type is made in ProcessRequest's REQUEST_DATA_OBJECT (the executive
+  /// would replace another type).
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
@@ -110,7 +122,9 @@ private:
 
   /// Reads the headers (headerOnly) or the whole bundle into `out`; false with `error` set;
   /// `warning` is set for a bundle without checksums.
-  bool Read(bool headerOnly, vtkImageData* out, std::string& error, std::string& warning);
+  bool Read(bool headerOnly, vtkDataObject* out, std::string& error, std::string& warning);
+  /// Whether the bundle holds a camera set (then the output is a vtkMultiBlockDataSet).
+  bool IsCameraSet();
 };
 
 #endif

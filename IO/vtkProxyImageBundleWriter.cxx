@@ -7,6 +7,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
@@ -141,6 +142,8 @@ const char* CompressionName(int c)
 /// One part ready to write: its header and planar channel buffers (top row first).
 struct PartData
 {
+  std::string Part; ///< the part's name (a set's view prefix included)
+  int Width = 0, Height = 0;
   std::string Array;
   std::vector<std::string> Channels;
   std::vector<std::vector<float>> Float;
@@ -188,7 +191,10 @@ vtkImageData* vtkProxyImageBundleWriter::GetInput()
 //------------------------------------------------------------------------------
 int vtkProxyImageBundleWriter::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // A proxy image data set, or a camera set of them (the generator's Ring / Sphere).
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
   return 1;
 }
 
@@ -227,7 +233,8 @@ bool CheckInput(vtkImageData* image, const std::string& target, std::string& err
 /// Checks one point array and fills its part: name, channels, scale, planar buffers (top row
 /// first: EXR scanline 0 is the top of the picture). False with a message.
 bool GatherPart(vtkAbstractArray* abstract, int index, int W, int H, bool half,
-  const std::string& target, std::set<std::string>& partNames, PartData& part, std::string& error)
+  const std::string& target, const std::string& prefix, std::set<std::string>& partNames,
+  PartData& part, std::string& error)
 {
   std::ostringstream os;
   const vtkIdType npix = static_cast<vtkIdType>(W) * H;
@@ -257,7 +264,10 @@ bool GatherPart(vtkAbstractArray* abstract, int index, int W, int H, bool half,
     error = os.str();
     return false;
   }
-  part.Channels = bundle::ChannelNames(partName, name, nc);
+  part.Part = prefix + partName;
+  part.Width = W;
+  part.Height = H;
+  part.Channels = bundle::ChannelNames(part.Part, name, nc);
   double maxAbs = 0.0;
   for (vtkIdType p = 0; p < npix; ++p)
   {
@@ -373,7 +383,7 @@ std::vector<Imf::Header> MakeHeaders(vtkImageData* image, const std::vector<Part
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
     Imf::Header h(dims[0], dims[1]);
-    h.setName(bundle::PartName(parts[p].Array));
+    h.setName(parts[p].Part);
     h.setType(Imf::SCANLINEIMAGE);
     h.compression() = ToExr(compression);
     for (const std::string& ch : parts[p].Channels)
@@ -392,8 +402,7 @@ std::vector<Imf::Header> MakeHeaders(vtkImageData* image, const std::vector<Part
 
 /// Writes the parts to `path`; the first failure, or an empty string. `progress(p)` after part p.
 std::string WriteParts(const std::string& path, std::vector<Imf::Header>& headers,
-  std::vector<PartData>& parts, bool half, int W, int H,
-  const std::function<void(std::size_t)>& progress)
+  std::vector<PartData>& parts, bool half, const std::function<void(std::size_t)>& progress)
 {
   std::string failure;
   CheckedOStream os(path);
@@ -407,6 +416,7 @@ std::string WriteParts(const std::string& path, std::vector<Imf::Header>& header
     for (std::size_t p = 0; p < parts.size(); ++p)
     {
       Imf::OutputPart out(file, static_cast<int>(p));
+      const int W = parts[p].Width, H = parts[p].Height;
       Imf::FrameBuffer fb;
       for (std::size_t c = 0; c < parts[p].Channels.size(); ++c)
       {
@@ -527,6 +537,98 @@ std::string CheckWritten(const std::string& path, std::size_t nparts)
 }
 }
 
+namespace
+{
+/// Checks one proxy image data set and appends its parts and headers (part names prefixed by
+/// `prefix`; for a set, every header gets pxi.view). False with a message.
+bool GatherImage(vtkImageData* image, const std::string& prefix, int view, bool half,
+  int compression, const std::string& target, std::vector<PartData>& parts,
+  std::vector<Imf::Header>& headers, std::vector<std::string>& warnings, std::string& error)
+{
+  if (!CheckInput(image, target, error))
+  {
+    return false;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkPointData* pd = image->GetPointData();
+  std::vector<PartData> mine;
+  std::set<std::string> partNames;
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    PartData part;
+    if (!GatherPart(
+          pd->GetAbstractArray(a), a, dims[0], dims[1], half, target, prefix, partNames, part, error))
+    {
+      return false;
+    }
+    mine.push_back(std::move(part));
+  }
+  std::vector<Imf::Header> h = MakeHeaders(image, mine, half, compression, warnings);
+  for (Imf::Header& header : h)
+  {
+    if (view >= 0)
+    {
+      header.insert("pxi.version", Imf::IntAttribute(bundle::SetFormatVersion));
+      header.insert("pxi.view", Imf::IntAttribute(view));
+    }
+    headers.push_back(header);
+  }
+  for (PartData& part : mine)
+  {
+    parts.push_back(std::move(part));
+  }
+  return true;
+}
+
+/// Every view of a camera set (a multiblock of proxy image data sets), then the set's own
+/// attributes on the first part. False with a message.
+bool GatherSet(vtkMultiBlockDataSet* set, bool half, int compression, const std::string& target,
+  std::vector<PartData>& parts, std::vector<Imf::Header>& headers,
+  std::vector<std::string>& warnings, std::string& error)
+{
+  const unsigned int n = set->GetNumberOfBlocks();
+  if (n < 1 || n > static_cast<unsigned int>(bundle::MaxViews))
+  {
+    error = "The camera set has " + std::to_string(n) + " views; a bundle holds 1 to " +
+      std::to_string(bundle::MaxViews) + ". Nothing written to " + target;
+    return false;
+  }
+  Imf::StringVector names;
+  for (unsigned int v = 0; v < n; ++v)
+  {
+    vtkImageData* image = vtkImageData::SafeDownCast(set->GetBlock(v));
+    if (!image)
+    {
+      error = "Block " + std::to_string(v) + " of the camera set is " +
+        (set->GetBlock(v) ? std::string("a ") + set->GetBlock(v)->GetClassName()
+                          : std::string("empty")) +
+        ", not a proxy image data set (vtkImageData). Nothing written to " + target;
+      return false;
+    }
+    if (!GatherImage(image, bundle::ViewPartPrefix(static_cast<int>(v)), static_cast<int>(v),
+          half, compression, target, parts, headers, warnings, error))
+    {
+      error = "View " + std::to_string(v) + ": " + error;
+      return false;
+    }
+    const char* name =
+      set->HasMetaData(v) ? set->GetMetaData(v)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+    names.push_back(name ? name : "");
+  }
+  if (parts.size() > static_cast<std::size_t>(bundle::MaxSetParts))
+  {
+    error = "The camera set has " + std::to_string(parts.size()) + " arrays in all; a bundle "
+      "holds at most " + std::to_string(bundle::MaxSetParts) + ". Nothing written to " + target;
+    return false;
+  }
+  headers[0].insert("pxi.set.views", Imf::IntAttribute(static_cast<int>(n)));
+  headers[0].insert("pxi.set.names", Imf::StringVectorAttribute(names));
+  bundle::WriteSetFieldData(set->GetFieldData(), headers[0], warnings);
+  return true;
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkProxyImageBundleWriter::WriteData()
 {
@@ -538,45 +640,35 @@ void vtkProxyImageBundleWriter::WriteData()
     return;
   }
   const std::string target = this->FileName;
-  vtkImageData* image = this->GetInput();
-  if (!image)
+  vtkDataObject* input = this->Superclass::GetInput();
+  vtkImageData* image = vtkImageData::SafeDownCast(input);
+  vtkMultiBlockDataSet* set = vtkMultiBlockDataSet::SafeDownCast(input);
+  if (!image && !set)
   {
-    vtkErrorMacro("The input is not a vtkImageData; nothing written to " << target);
+    vtkErrorMacro("The input is not a proxy image data set (vtkImageData) or a camera set of them "
+                  "(vtkMultiBlockDataSet); nothing written to "
+      << target);
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
-  std::string error;
-  if (!CheckInput(image, target, error))
-  {
-    vtkErrorMacro(<< error);
-    this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  const int W = dims[0], H = dims[1];
-  vtkPointData* pd = image->GetPointData();
   bundle::RegisterAttributeTypes();
   const bool half = this->Precision == PRECISION_HALF;
 
   // ---- Gather and check every array before anything touches the disk -------------------
   std::vector<PartData> parts;
-  std::set<std::string> partNames;
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  std::vector<Imf::Header> headers;
+  std::vector<std::string> warnings;
+  std::string error;
+  const bool gathered = set
+    ? GatherSet(set, half, this->Compression, target, parts, headers, warnings, error)
+    : GatherImage(image, "", -1, half, this->Compression, target, parts, headers, warnings, error);
+  if (!gathered)
   {
-    PartData part;
-    if (!GatherPart(pd->GetAbstractArray(a), a, W, H, half, target, partNames, part, error))
-    {
-      vtkErrorMacro(<< error);
-      this->SetErrorCode(vtkErrorCode::UnknownError);
-      return;
-    }
-    parts.push_back(std::move(part));
+    vtkErrorMacro(<< error);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
   }
   this->UpdateProgress(0.2);
-
-  std::vector<std::string> warnings;
-  std::vector<Imf::Header> headers = MakeHeaders(image, parts, half, this->Compression, warnings);
   for (const std::string& w : warnings)
   {
     vtkWarningMacro(<< w);
@@ -592,7 +684,7 @@ void vtkProxyImageBundleWriter::WriteData()
     // Lossy: the checksums are of the values the file decodes to, so write it once, decode it,
     // and write it again with the checksums (the encoding is deterministic).
     std::vector<std::uint64_t> sums;
-    failure = WriteParts(tmp, headers, parts, half, W, H, [](std::size_t) {});
+    failure = WriteParts(tmp, headers, parts, half, [](std::size_t) {});
     if (failure.empty())
     {
       failure = DecodedChecksums(tmp, sums);
@@ -611,7 +703,7 @@ void vtkProxyImageBundleWriter::WriteData()
   }
   if (failure.empty())
   {
-    failure = WriteParts(tmp, headers, parts, half, W, H, progress);
+    failure = WriteParts(tmp, headers, parts, half, progress);
   }
   if (failure.empty())
   {

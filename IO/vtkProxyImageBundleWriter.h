@@ -13,6 +13,11 @@
  * the -1 of a missed ray come back exactly. Compression is None, ZIP, PIZ (lossless) or DWAA
  * (lossy for the colour channels `reference.R/G/B`; the others stay lossless).
  *
+ * The input may also be a camera set (a vtkMultiBlockDataSet of proxy image data sets, the
+ * generator's Ring / Sphere output): every view's parts are stored in the one file, named
+ * `v<i>.<part>`, with the set's field data and block names on the first part (format version 2;
+ * see ProxyBundleFormat.h). A single data set is written as before (version 1).
+ *
  * Writing is atomic: the bundle goes to a temporary file next to FileName, is checked, and only
  * then renamed over FileName. A failure at any point leaves an existing file untouched.
  *
@@ -70,7 +75,7 @@ public:
   vtkGetMacro(Compression, int);
   ///@}
 
-  /// The input (a proxy image data set).
+  /// The input when it is a proxy image data set (null for a camera set).
   vtkImageData* GetInput();
 
 protected:

@@ -10,6 +10,8 @@
         interval, summing to Opacity), Opacity (1 - transmittance) and Reference (premultiplied
         linear RGBA volume rendering along the same rays). Field data records the camera, the
         interval edges, isovalues and sampling, so the proxies can be explored without the volume.
+        With Camera Set Ring or Sphere the output is a multiblock data set of such proxy image
+        data sets, one per view.
         The opacity map follows ParaView's convention: opacity per Scalar Opacity Unit Distance.
       </Documentation>
 
@@ -90,6 +92,47 @@
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CameraModel" value="2" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty command="SetCameraSet" default_values="0" name="CameraSet"
+        label="Camera Set" number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Single" value="0" />
+          <Entry text="Ring" value="1" />
+          <Entry text="Sphere" value="2" />
+        </EnumerationDomain>
+        <Documentation>
+          Single: one proxy image data set at the camera (an image). Ring: Number Of Views views
+          turned about the view up through the focal point by multiples of 360 / Number Of Views
+          degrees, the camera above being view 0. Sphere: Number Of Views views spread evenly over
+          the sphere about the focal point (a relaxed Fibonacci sphere; the camera above is view
+          0; each view's up leans towards the camera's up). A set is a multiblock data set whose
+          block i ("View i") is the proxy image data set of view i with its own field data, and
+          whose field data holds CameraSet, NumberOfViews and Overscan.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetNumberOfViews" default_values="6" name="NumberOfViews"
+        label="Number Of Views" number_of_elements="1">
+        <IntRangeDomain max="256" min="1" name="range" />
+        <Documentation>Number of views of a Ring or Sphere camera set (1 to 256).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CameraSet" value="0" inverse="1" />
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetOverscan" default_values="0.1" name="Overscan"
+        label="Overscan" number_of_elements="1">
+        <DoubleRangeDomain max="1" min="0" name="range" />
+        <Documentation>
+          Widening of every view of a Ring or Sphere set, a fraction of the frame (0 to 1):
+          round(Overscan * W / 2) pixels are added on the left and right and round(Overscan * H /
+          2) at the bottom and top, and the view angle (the parallel scale) grows with them, so the
+          pixel pitch stays and the inner W x H pixels are those of the unwidened view. A turned
+          view then does not reveal what the frame cut off. Each view's field data records its
+          widened camera and size.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="CameraSet" value="0" inverse="1" />
         </Hints>
       </DoubleVectorProperty>
 
@@ -202,6 +245,11 @@
         <Property name="CameraParallelScale" />
         <Property name="DistortionStrength" />
         <Property name="ImageSize" />
+      </PropertyGroup>
+      <PropertyGroup label="Camera Set">
+        <Property name="CameraSet" />
+        <Property name="NumberOfViews" />
+        <Property name="Overscan" />
       </PropertyGroup>
       <PropertyGroup label="Intervals">
         <Property name="NumberOfIntervals" />

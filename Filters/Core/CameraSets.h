@@ -42,8 +42,7 @@ enum class CameraSetType : int
   Sphere = 2
 };
 
-/// The names of the camera sets, indexed by value (field data `CameraSet`, the XML).
-constexpr const char* CameraSetNames[3] = { "Single", "Ring", "Sphere" };
+// The names of the camera sets: the contract's CameraSetNames (ProxyContract.h).
 /// The name of a camera set ("Unknown" outside the enum).
 const char* CameraSetName(CameraSetType type);
 /// The set of a name; false (and `type` unchanged) for an unknown name.

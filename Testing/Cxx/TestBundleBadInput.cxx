@@ -273,11 +273,11 @@ int TestBundleBadInput(int, char*[])
     Rewrite("bad_missing_parts.pxi.exr", [](std::vector<ExrPart>& parts) { parts.resize(2); }),
     "is missing");
 
-  // Format versions.
+  // Format versions (2 is a camera set's: TestBundleCameraSets).
   ExpectFailure("future version", Rewrite("bad_future.pxi.exr", [](std::vector<ExrPart>& parts) {
     for (auto& p : parts)
     {
-      p.Header.typedAttribute<Imf::IntAttribute>("pxi.version").value() = 2;
+      p.Header.typedAttribute<Imf::IntAttribute>("pxi.version").value() = 3;
     }
   }),
     "newer than this reader supports");
