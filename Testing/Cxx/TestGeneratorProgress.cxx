@@ -1,12 +1,17 @@
 // Long work reports progress: the generator's ProgressEvent values rise monotonically from near 0
 // to 1 over many steps, and the output is complete. An abort requested from a progress observer
 // stops the work and leaves an empty output with a warning, not a half-filled one.
+// A camera set (Ring of 4) reports progress across the whole set: monotonic, at least 20 steps
+// per view, and each view's share is a quarter (the value after view v's trace is about
+// 0.1 + 0.9 (v + 1) / 4); an abort half way (view 2 of 5) leaves an empty multiblock (no
+// partial set).
 #include "TestHelpers.h"
 #include "VtkTestHelpers.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkProxyAnalyticVolume.h"
@@ -89,5 +94,43 @@ int main()
   gen->SetImageSize(82, 80);
   gen->Update();
   CHECK(gen->GetOutput()->GetPointData()->GetArray("Reference") != nullptr);
+
+  // A camera set: progress across the views.
+  gen->SetCameraSet(vtkProxyImageGenerator::RING);
+  gen->SetNumberOfViews(4);
+  log.Values.clear();
+  gen->Update();
+  auto* set = vtkMultiBlockDataSet::SafeDownCast(gen->GetOutputDataObject(0));
+  CHECK(set && set->GetNumberOfBlocks() == 4);
+  std::cout << "set progress events: " << log.Values.size() << std::endl;
+  CHECK(log.Values.size() >= 4 * 20);
+  monotonic = true;
+  int inFirstQuarter = 0;
+  for (std::size_t i = 0; i < log.Values.size(); ++i)
+  {
+    monotonic = monotonic && (i == 0 || log.Values[i] >= log.Values[i - 1]);
+    inFirstQuarter += (log.Values[i] > 0.1 && log.Values[i] <= 0.1 + 0.9 / 4 + 1e-12) ? 1 : 0;
+  }
+  CHECK(monotonic);
+  // View 0's trace covers (0.1, 0.325]: a quarter of the events, not all of them.
+  CHECK(inFirstQuarter >= 20 && inFirstQuarter <= static_cast<int>(log.Values.size()) / 2);
+  CHECK(!log.Values.empty() && log.Values.back() == 1.0);
+  // Abort half way, during view 2 of 5: an empty multiblock and a warning.
+  testing::MessageObserver* setMessages = testing::MessageObserver::New();
+  setMessages->Watch(gen);
+  log.Values.clear();
+  log.AbortAtHalf = true;
+  gen->SetNumberOfViews(5); // force a re-execution; view 2 of 5 spans 0.46 .. 0.64
+  gen->Update();
+  set = vtkMultiBlockDataSet::SafeDownCast(gen->GetOutputDataObject(0));
+  CHECK(setMessages->Warnings >= 1);
+  CHECK(set && set->GetNumberOfBlocks() == 0);
+  lateSteps = 0;
+  for (double p : log.Values)
+  {
+    lateSteps += (p > 0.5 && p < 1.0) ? 1 : 0;
+  }
+  CHECK(lateSteps <= 1);
+  setMessages->Delete();
   return testing::Finish("TestGeneratorProgress");
 }
