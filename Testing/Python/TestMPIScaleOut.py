@@ -2,7 +2,8 @@
 pvbatch; the serial references come from TestScaleOutSerialReference.py (ctest fixture).
 
 For every case of scaleout_cases.py (analytic volume and MNI152 .pvti with all three camera
-models, Wavelet, a camera inside the volume, a view that leaves a piece empty, MNI152 held
+models, Wavelet, a camera inside the volume, a camera set (Ring of 3 views, Overscan 0.1: every
+view's arrays and field data against serial), a view that leaves a piece empty, MNI152 held
 by rank 0 only (a TrivialProducer, and vtkNIFTIImageReader run on rank 0 only), and a volume with
 NaN slabs on the piece boundaries, all three camera models) it asserts:
 - the run was really distributed (per-piece records on rank 0, one per rank);
@@ -58,11 +59,14 @@ for name, build in sc.cases():
     pixels = field["PiecePixels"]
     if len(pixels) != nranks:
         failures.append("%s: %d piece records for %d ranks" % (name, len(pixels), nranks))
-    # The image reaches the client once.
+    # The image reaches the client once (every view of a set once).
+    views = int(field["NumberOfViews"][0]) if "NumberOfViews" in field else 1
+    if "NumberOfViews" in field and views != 3:
+        failures.append("%s: NumberOfViews %d, expected 3" % (name, views))
     everything = servermanager.Fetch(gen)
-    if everything.GetNumberOfPoints() != w * h:
+    if everything.GetNumberOfPoints() != views * w * h:
         failures.append("%s: Fetch of all ranks has %d points, expected %d"
-                        % (name, everything.GetNumberOfPoints(), w * h))
+                        % (name, everything.GetNumberOfPoints(), views * w * h))
     ref_names = sorted(k[len("point_"):] for k in ref.files if k.startswith("point_"))
     if sorted(arrays) != ref_names:
         failures.append("%s: arrays %s, serial %s" % (name, sorted(arrays), ref_names))
@@ -72,14 +76,15 @@ for name, build in sc.cases():
         if a is None or a.shape != b.shape:
             failures.append("%s: %s shape %s vs %s" % (name, k, None if a is None else a.shape, b.shape))
             continue
-        if k in ("Depth", "Distortion"):
+        base = k.split(":")[-1]  # a set's "View<i>:<array>"
+        if base in ("Depth", "Distortion"):
             hit_a, hit_b = a >= 0, b >= 0
             if np.any(hit_a != hit_b):
                 failures.append("%s: %s hits differ at %d pixels" % (name, k, int(np.sum(hit_a != hit_b))))
             both = hit_a & hit_b
             d = float(np.max(np.abs(a[both] - b[both]))) if np.any(both) else 0.0
-            tol = 1e-4 if k == "Depth" else 1e-5
-        elif k not in PROXY_ARRAYS:
+            tol = 1e-4 if base == "Depth" else 1e-5
+        elif base not in PROXY_ARRAYS:
             # The array in volume units (named after the volume's array): a mean of interval
             # centres weighted by the attenuation, so its error is the attenuation's times the
             # scalar range; held to 1e-5 of that range, as the other arrays are to 1e-5 of theirs.

@@ -20,7 +20,7 @@ for name, build in sc.cases():
     gen = build()
     data, arrays, field = sc.arrays_of(gen, distributed=False)
     assert arrays, "case %s: no arrays" % name
-    assert "PiecePixels" not in field, "a serial run must not compose pieces"
+    assert not any(k.endswith("PiecePixels") for k in field), "a serial run must not compose pieces"
     for k, v in arrays.items():
         assert np.all(np.isfinite(v)), "case %s: non-finite %s" % (name, k)
     np.savez(os.path.join(sc.ref_dir(), name + ".npz"),

@@ -120,6 +120,17 @@ def analytic(model, camera="oblique"):
     return gen
 
 
+def analytic_ring(model, views=3):
+    """A camera set: a Ring of `views` about the oblique camera, widened by Overscan 0.1 (a
+    vtkMultiBlockDataSet of one proxy image per view; distributed like a single view, view by
+    view)."""
+    gen = analytic(model)
+    gen.CameraSet = "Ring"
+    gen.NumberOfViews = views
+    gen.Overscan = 0.1
+    return gen
+
+
 def mni_pvti(model):
     from paraview.simple import XMLPartitionedImageDataReader
 
@@ -238,14 +249,21 @@ def cases(include_rank0=True):
         out.append(("analytic_" + m, lambda m=m: analytic(m)))
         out.append(("mnipvti_" + m, lambda m=m: mni_pvti(m)))
     out.append(("analytic_inside", lambda: analytic("Perspective", "inside")))
+    out.append(("analytic_ring3", lambda: analytic_ring("Perspective")))
     out.append(("wavelet_oblique", lambda: wavelet("Perspective")))
     out.append(("wavelet_distortion", lambda: wavelet("Volume Distortion")))
     out.append(("wavelet_empty", lambda: wavelet("Orthographic", "empty")))
+    # PROXYIMAGES_SCALEOUT_CASES (a regular expression) runs only the matching cases (by hand).
+    pattern = os.environ.get("PROXYIMAGES_SCALEOUT_CASES")
     if include_rank0:
         for m in MODELS:
             out.append(("mnirank0_" + m, lambda m=m: mni_rank0(m)))
             out.append(("mninifti0_" + m, lambda m=m: mni_nifti_rank0(m)))
             out.append(("nanslab_" + m, lambda m=m: nan_slab(m)))
+    if pattern:
+        import re
+
+        out = [c for c in out if re.search(pattern, c[0])]
     return out
 
 
@@ -267,13 +285,36 @@ def restore_builtins():
 
 def arrays_of(gen, distributed):
     """{name: array} of the point arrays of the generator's full image (rank 0's under MPI), and
-    the field data record."""
+    the field data record. A camera set (a vtkMultiBlockDataSet) gives every view's arrays and
+    field data as "View<i>:<name>", the set's numeric field data under its own names, view 0's
+    image as `data`, and view 0's piece records (distributed) also under their plain names."""
     from paraview import servermanager
-    from vtkmodules.util.numpy_support import vtk_to_numpy
 
     gen.UpdatePipeline()
     data = servermanager.Fetch(gen, 0) if distributed else servermanager.Fetch(gen)
     restore_builtins()
+    if not data.IsA("vtkMultiBlockDataSet"):
+        return _image_arrays(data)
+    out, field = {}, {}
+    for v in range(data.GetNumberOfBlocks()):
+        _, arrays, fields = _image_arrays(data.GetBlock(v))
+        out.update({"View%d:%s" % (v, k): a for k, a in arrays.items()})
+        field.update({"View%d:%s" % (v, k): a for k, a in fields.items()})
+        if v == 0:
+            field.update({k: a for k, a in fields.items() if k.startswith(("Piece", "Composed", "Boundary"))})
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    fd = data.GetFieldData()
+    for i in range(fd.GetNumberOfArrays()):
+        a = fd.GetAbstractArray(i)
+        if a.IsA("vtkDataArray"):
+            field[a.GetName()] = vtk_to_numpy(a).copy()
+    return data.GetBlock(0), out, field
+
+
+def _image_arrays(data):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
     w, h, _ = data.GetDimensions()
     out = {}
     pd = data.GetPointData()
