@@ -9,7 +9,8 @@
         (depth, distortion, attenuation, opacity, reference) and the proxy field data (camera,
         intervals, isovalues, sampling, generating maps) as typed header attributes. The output
         is the proxy image data set that was saved: same arrays, names, order and field data;
-        exact for Float bundles and within half precision for Half bundles. Truncated or
+        exact for Float bundles and within half precision for Half bundles. A bundle of a camera
+        set reads back as the same multiblock data set, one proxy image data set per view. Truncated or
         damaged files, bundles from a newer format version and ordinary EXR pictures are
         refused with a clear error and an empty output.
       </Documentation>
@@ -33,14 +34,20 @@
         Writes the proxy image data set (the output of Proxy Images) as one multi-part OpenEXR
         file: one part per proxy kind with channels depth.NN, distortion.NN, attenuation.NN,
         opacity.A and reference.R/G/B/A, and every field-data entry plus the format version as
-        typed header attributes. The file is written to a temporary name and renamed when
-        complete, so a failed write never replaces an existing file.
+        typed header attributes. A camera set (the Proxy Images filter's Ring or Sphere output)
+        is written whole to one bundle: every view's parts, named v&lt;i&gt;.&lt;part&gt;, with the
+        set's field data. The file is written to a temporary name and renamed when complete, so
+        a failed write never replaces an existing file.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
-        <DataTypeDomain name="input_type" composite_data_supported="0">
+        <DataTypeDomain name="input_type">
           <DataType value="vtkImageData" />
+          <DataType value="vtkMultiBlockDataSet" />
         </DataTypeDomain>
-        <Documentation>The proxy image data set to write.</Documentation>
+        <Documentation>
+          The proxy image data set to write, or a camera set of them (the Proxy Images filter's
+          Ring or Sphere output, a multiblock data set of one proxy image data set per view).
+        </Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
         panel_visibility="never">

@@ -11,6 +11,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -96,7 +97,11 @@ vtkProxyImageRepresentation::~vtkProxyImageRepresentation()
 
 int vtkProxyImageRepresentation::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // A proxy image data set, or a camera set of them (the generator's Ring / Sphere): without
+  // vtkMultiBlockDataSet here the executive would iterate the blocks and fail obscurely.
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
@@ -112,6 +117,17 @@ int vtkProxyImageRepresentation::RequestData(
   if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
     vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+    if (auto* set = vtkMultiBlockDataSet::GetData(inputVector[0], 0))
+    {
+      // A camera set: view 0 is shown as a single proxy image data set (the merged synthesis
+      // of several views is the representation's next step).
+      input = set->GetNumberOfBlocks() > 0 ? vtkImageData::SafeDownCast(set->GetBlock(0)) : nullptr;
+      if (input && input->GetNumberOfPoints() > 0 && set->GetNumberOfBlocks() > 1)
+      {
+        vtkWarningMacro("the input is a camera set of " << set->GetNumberOfBlocks()
+                                                        << " views; only view 0 is shown.");
+      }
+    }
     // A distributed Proxy Images run leaves the image on rank 0; the other ranks' empty pieces
     // are not proxy images with missing field data.
     // What cannot be drawn as proxies is refused here, by name, and nothing of it is drawn

@@ -9,8 +9,8 @@ readback: TargetChecks up by one, NonFiniteTargetValues 0):
   with it;
 - a colour model fitted on other intervals: colour prediction is off with a message saying so;
   the stored Reference is drawn;
-- bundles saved with format version 0 and a future version 2: the reader's message; nothing
-  drawn.
+- bundles saved with format version 0 and a future version 3 (2 is a camera set's): the
+  reader's message; nothing drawn.
 The display input itself is not changed by any of this (the arrays are compared before/after).
 """
 import os
@@ -175,7 +175,7 @@ SaveData(bundle, proxy=gen)
 raw = open(bundle, "rb").read()
 tag = b"pxi.version\x00int\x00\x04\x00\x00\x00"
 T.check(raw.count(tag + b"\x01\x00\x00\x00") >= 4, "the bundle carries pxi.version 1 in every part")
-for version, words in ((0, ["invalid format version 0"]), (2, ["format version 2", "newer than this reader"])):
+for version, words in ((0, ["invalid format version 0"]), (3, ["format version 3", "newer than this reader"])):
     path = os.path.join(out, "repr_version%d.pxi.exr" % version)
     with open(path, "wb") as f:
         f.write(raw.replace(tag + b"\x01\x00\x00\x00", tag + bytes([version, 0, 0, 0])))
