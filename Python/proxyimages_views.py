@@ -7,9 +7,28 @@ bottom and flipped when written.
 import numpy as np
 
 
-def proxy_arrays(image):
-    """Returns {name: (H, W, C) float array} for the point arrays of a vtkImageData proxy."""
+def views_of(data):
+    """The proxy image data sets of `data`: [data] for a vtkImageData, the blocks in order for a
+    camera set (the vtkMultiBlockDataSet of Proxy Images' CameraSet Ring / Sphere)."""
+    if data.IsA("vtkMultiBlockDataSet"):
+        return [data.GetBlock(i) for i in range(data.GetNumberOfBlocks())]
+    if not data.IsA("vtkImageData"):
+        raise TypeError("not a proxy image data set or a camera set: a %s" % data.GetClassName())
+    return [data]
+
+
+def _view(data, view):
+    views = views_of(data)
+    if not 0 <= view < len(views):
+        raise IndexError("view %d of a set of %d view(s)" % (view, len(views)))
+    return views[view]
+
+
+def proxy_arrays(image, view=0):
+    """Returns {name: (H, W, C) float array} for the point arrays of a vtkImageData proxy, or of
+    view `view` of a camera set."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
+    image = _view(image, view)
     w, h, _ = image.GetDimensions()
     pd = image.GetPointData()
     out = {}
@@ -19,10 +38,11 @@ def proxy_arrays(image):
     return out
 
 
-def field_value(image, name):
-    """A field-data entry as a numpy array (or a list of strings)."""
+def field_value(image, name, view=None):
+    """A field-data entry as a numpy array (or a list of strings). For a camera set, `view` None
+    reads the set's own field data (CameraSet, NumberOfViews, Overscan), a number that view's."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    fd = image.GetFieldData()
+    fd = (image if view is None else _view(image, view)).GetFieldData()
     arr = fd.GetAbstractArray(name)
     if arr is None:
         raise KeyError(name)

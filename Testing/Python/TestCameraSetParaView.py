@@ -8,6 +8,8 @@
 - SaveData('x.pxi.exr') of a set and OpenDataFile give back the same multiblock (Float: exact).
 - The Proxy Image representation, chosen for a set, shows view 0 (with a warning): its frame is
   the one of the Single proxies at that camera, pixel for pixel; nothing fails.
+- Python/proxyimages_views.py reads a set's views and field data; a view beyond the set is
+  refused with IndexError.
 - A bad NumberOfViews is refused with an error naming it and an empty output (no crash).
 """
 import os
@@ -80,6 +82,18 @@ single_data, single_arrays = pt.fetch_arrays(gen)
 same = sorted(single_arrays) == sorted(ring_arrays[0]) and all(
     np.array_equal(single_arrays[k], ring_arrays[0][k]) for k in single_arrays)
 pt.check(same, "view 0 of the Ring is the Single output, array for array")
+
+# The PNG helpers (Python/proxyimages_views.py) take a set and a view number.
+V = pt._views()
+pt.check(all(np.array_equal(V.proxy_arrays(ring, 2)[k], ring_arrays[2][k]) for k in ring_arrays[2]) and
+         V.field_value(ring, "CameraSet") == ["Ring"] and
+         np.array_equal(V.field_value(ring, "CameraPosition", 1), pos1) and len(V.views_of(ring)) == 3,
+         "proxyimages_views reads a set's views and field data")
+try:
+    V.proxy_arrays(ring, 3)
+    pt.check(False, "view 3 of 3 is refused")
+except IndexError as e:
+    pt.check("view 3 of a set of 3" in str(e), "view 3 of 3 is refused (%s)" % e)
 
 # ---- Bundles -------------------------------------------------------------------------------
 gen.CameraSet = "Ring"
