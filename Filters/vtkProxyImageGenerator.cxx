@@ -59,6 +59,12 @@ using namespace proxyimages;
 /// Size of the tabulated transfer functions.
 constexpr int TableSize = 4096;
 
+static_assert(vtkProxyImageGenerator::MaximumNumberOfViews == MaximumNumberOfViews &&
+    vtkProxyImageGenerator::MaximumOverscan == MaximumOverscan &&
+    vtkProxyImageGenerator::SPHERE == static_cast<int>(CameraSetType::Sphere) &&
+    vtkProxyImageGenerator::RING == static_cast<int>(CameraSetType::Ring),
+  "the generator's camera-set limits and values are CameraSets.h's");
+
 /// TraceProxies' result when the output is to be written (0 and 1 are RequestData results).
 constexpr int WriteTheOutput = 2;
 
