@@ -17,6 +17,7 @@
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkLogger.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkObjectFactory.h"
@@ -89,8 +90,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   reader->SetMemoryBufferLength(static_cast<vtkIdType>(size));
   reader->SetVerifyChecksums(size % 2 == 0);
   const bool ok = reader->GetExecutive()->Update() != 0;
-  vtkImageData* out = reader->GetOutput();
-  const bool empty = out->GetNumberOfPoints() == 0 || out->GetPointData()->GetNumberOfArrays() == 0;
+  // A camera-set bundle reads as a vtkMultiBlockDataSet: empty when no view presents data.
+  auto presents = [](vtkDataObject* d) {
+    auto* image = vtkImageData::SafeDownCast(d);
+    return image && image->GetNumberOfPoints() > 0 && image->GetPointData()->GetNumberOfArrays() > 0;
+  };
+  vtkDataObject* result = reader->GetOutputDataObject(0);
+  bool empty = !presents(result);
+  if (auto* set = vtkMultiBlockDataSet::SafeDownCast(result))
+  {
+    for (unsigned int v = 0; v < set->GetNumberOfBlocks(); ++v)
+    {
+      empty = empty && !presents(set->GetBlock(v));
+    }
+  }
   if (!ok && !empty)
   {
     std::fprintf(stderr, "fuzz_bundle_reader: a failed read presented data\n");

@@ -5,7 +5,8 @@ libFuzzer's mutations run at hundreds of executions per second instead of a few.
 
 Every camera model, both precisions, every compression, one and two depth layers, with and
 without the colour model's arrays' neighbours (Reference, the volume's scalars), all at 8 x 6
-pixels with 2 intervals: a few kilobytes each, mostly headers and checksums.
+pixels with 2 intervals: a few kilobytes each, mostly headers and checksums; and two camera-set
+bundles (format version 2).
 """
 import os
 import sys
@@ -37,5 +38,16 @@ for i, (camera, iso, precision, compression) in enumerate(cases):
     name = "seed%d_%s_%s_%s.pxi.exr" % (i, camera.split()[0].lower(), precision.lower(), compression)
     path = os.path.join(out, name)
     SaveData(path, proxy=proxies, Precision=precision, Compression=compression)
+    print(name, os.path.getsize(path))
+    Delete(proxies)
+# Camera sets (format version 2): a Ring of 2 and a Sphere of 3, one per precision.
+for i, (kind, n, precision) in enumerate((("Ring", 2, "Float"), ("Sphere", 3, "Half"))):
+    proxies = ProxyImages(Input=vol, ImageSize=[8, 6], IsoValues=[0.6], NumberOfIntervals=2)
+    proxies.CameraSet = kind
+    proxies.NumberOfViews = n
+    proxies.UpdatePipeline()
+    name = "seedset%d_%s%d_%s_ZIP.pxi.exr" % (i, kind.lower(), n, precision.lower())
+    path = os.path.join(out, name)
+    SaveData(path, proxy=proxies, Precision=precision, Compression="ZIP")
     print(name, os.path.getsize(path))
     Delete(proxies)
