@@ -100,6 +100,14 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Largest depth step between neighbouring proxy pixels, in pixel footprints, that view synthesis bridges; steeper steps are silhouettes and stay open.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MeshMergeTolerance" command="SetMeshMergeTolerance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>An approximation, off (0) by default. View synthesis draws each depth layer as a mesh of two triangles per 2x2 proxy pixels, and on a CPU renderer its cost is the number of triangles. Above 0, cells of up to 2^MeshMergeLevels x 2^MeshMergeLevels proxy pixels whose points all lie within this many pixel footprints of the cell's two corner triangles are drawn as those two triangles (no crack where finer cells meet them; silhouettes stay as they are). The picture is no longer the exact mesh's: Documentation/performance.md measures the error and the time (tolerance 1 with 3 levels: about a quarter of the triangles).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MeshMergeLevels" command="SetMeshMergeLevels" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="12" />
+        <Documentation>The largest cell that MeshMergeTolerance merges: 2^MeshMergeLevels x 2^MeshMergeLevels proxy pixels (1: 2x2, 3: 8x8). No effect while MeshMergeTolerance is 0.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ProxyOutput" command="SetOutput" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry text="Color" value="0" />
@@ -279,6 +287,8 @@
             <Property name="EnhancementContrast" />
             <Property name="EnhancementRadius" />
             <Property name="SilhouetteThreshold" />
+            <Property name="MeshMergeTolerance" />
+            <Property name="MeshMergeLevels" />
             <Property name="VolumeSynthesis" />
             <Property name="VolumeSteps" />
             <Property name="ColorPrediction" />

@@ -401,6 +401,8 @@ void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
   s.SilhouetteThreshold = this->SilhouetteThreshold;
   s.VolumeSynthesis = this->VolumeSynthesis;
   s.VolumeSteps = this->VolumeSteps;
+  s.MeshMergeTolerance = this->MeshMergeTolerance;
+  s.MeshMergeLevels = this->MeshMergeLevels;
   s.Output = static_cast<render::OutputMode>(this->Output);
   s.DepthEncodingRange[0] = this->DepthEncodingRange[0];
   s.DepthEncodingRange[1] = this->DepthEncodingRange[1];
@@ -475,6 +477,8 @@ void vtkProxyImageMapper::PrintSelf(ostream& os, vtkIndent indent)
      << ", radius " << this->AORadius << ", strength " << this->AOStrength << ")\n";
   os << indent << "Enhancement: " << this->Enhancement << " (lambda " << this->EnhancementStrength
      << ", gamma " << this->EnhancementContrast << ")\n";
+  os << indent << "MeshMergeTolerance: " << this->MeshMergeTolerance << " (levels "
+     << this->MeshMergeLevels << ")\n";
   os << indent << "PassesRun: " << this->GetPassesRun() << "\n";
   os << indent << "ShadersCompiled: " << this->ShadersCompiled << "\n";
 }

@@ -211,6 +211,15 @@ public:
   ///@}
 
   ///@{
+  /// An approximation, off (0) by default: the synthesis meshes merge cells of up to
+  /// 2^MeshMergeLevels x 2^MeshMergeLevels proxy pixels whose points lie within
+  /// MeshMergeTolerance pixel footprints of the cell's two triangles (crack-free; fewer
+  /// triangles where the surface is smooth; Documentation/performance.md measures the error).
+  vtkSetClampMacro(MeshMergeTolerance, double, 0.0, 1e30);
+  vtkSetClampMacro(MeshMergeLevels, int, 1, 12);
+  ///@}
+
+  ///@{
   /// Output: colour, or the front depth encoded in 24 bits over DepthEncodingRange (tests).
   vtkSetClampMacro(Output, int, OutputColor, OutputEncodedDepth);
   vtkSetVector2Macro(DepthEncodingRange, double);
@@ -283,6 +292,8 @@ protected:
   double EnhancementContrast = 1.0;
   double EnhancementRadius = 4.0;
   double SilhouetteThreshold = 8.0;
+  double MeshMergeTolerance = 0.0;
+  int MeshMergeLevels = 1;
   bool VolumeSynthesis = true;
   double RadialityHistogram[18] = {};
   std::vector<double> RadialityAngles; // sorted per-pixel angles (degrees)

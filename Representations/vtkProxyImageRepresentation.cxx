@@ -240,6 +240,11 @@ void vtkProxyImageRepresentation::SetEnhancementRadius(double v) { this->Mapper-
 void vtkProxyImageRepresentation::SetSilhouetteThreshold(double v) { this->Mapper->SetSilhouetteThreshold(v); }
 void vtkProxyImageRepresentation::SetVolumeSynthesis(int v) { this->Mapper->SetVolumeSynthesis(v != 0); }
 void vtkProxyImageRepresentation::SetVolumeSteps(int v) { this->Mapper->SetVolumeSteps(v); }
+void vtkProxyImageRepresentation::SetMeshMergeTolerance(double v)
+{
+  this->Mapper->SetMeshMergeTolerance(v);
+}
+void vtkProxyImageRepresentation::SetMeshMergeLevels(int v) { this->Mapper->SetMeshMergeLevels(v); }
 int vtkProxyImageRepresentation::GetVolumeSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::VolumeSynthesisPass); }
 int vtkProxyImageRepresentation::GetPredictionPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::PredictionPass); }
 int vtkProxyImageRepresentation::GetPredictionActive() { return this->Mapper->GetPredictionActive(); }

@@ -60,6 +60,8 @@ public:
   void SetSilhouetteThreshold(double v);
   void SetVolumeSynthesis(int v);
   void SetVolumeSteps(int v);
+  void SetMeshMergeTolerance(double v);
+  void SetMeshMergeLevels(int v);
   void SetRotationErrorThreshold(double v);
   /// Tests: the next frame reads back its float render targets (a command: every call counts).
   void CheckRenderTargets();

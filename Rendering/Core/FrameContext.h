@@ -30,6 +30,7 @@ struct MeshBuffers
 {
   double Version = -1.0;
   double Threshold = 0.0, Tolerance = 0.0;
+  int Levels = 1;
   gl::Buffer Positions, Indices;
   int Count = 0;
   glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };

@@ -70,11 +70,14 @@ struct FrameSettings
   bool Enhancement = false;
   double EnhancementStrength = 0.5, EnhancementContrast = 1.0, EnhancementRadius = 4.0;
   double SilhouetteThreshold = 8.0;
-  /// An approximation, off (0) by default: the layer meshes merge cells of 2x2 blocks whose
-  /// points lie within this many pixel footprints of their corners' edges (BuildLayerSurface's
-  /// mergeTolerance): about a quarter of the triangles where the surface is smooth, pixels
-  /// no longer identical (Documentation/performance.md measures the error).
+  /// An approximation, off (0) by default: the layer meshes merge cells of up to
+  /// 2^MeshMergeLevels x 2^MeshMergeLevels blocks whose points lie within this many pixel
+  /// footprints of the cell's two triangles (BuildLayerSurface's mergeTolerance and
+  /// mergeLevels), crack-free; pixels no longer identical (Documentation/performance.md
+  /// measures the error and the time).
   double MeshMergeTolerance = 0.0;
+  /// The largest merged cell, 2^MeshMergeLevels blocks a side (1: 2x2 blocks; 1..12).
+  int MeshMergeLevels = 1;
   bool VolumeSynthesis = true;
   int VolumeSteps = 96;
   OutputMode Output = OutputMode::Color;

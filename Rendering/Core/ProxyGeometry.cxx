@@ -86,108 +86,197 @@ void KeptTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float
     }
   }
 }
-// The triangles of KeptTriangles with cells of 2x2 blocks merged (BuildLayerSurface's
-// mergeTolerance); moves the edge midpoints of merged cells onto their edges in `xyz`.
-void MergedTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
-  std::vector<float>& xyz, double threshold, double tolerance, std::vector<unsigned int>& idx)
+// The quadtree of merged cells (BuildLayerSurface's mergeTolerance and mergeLevels): a cell of
+// level m is the 2^m x 2^m blocks at (ci 2^m, cj 2^m); level 0 is a block.
+class CellMerger
 {
-  std::vector<unsigned int> fine;
-  KeptTriangles(cam, w, h, t, threshold, fine);
-  // Which of the two triangles of each block KeptTriangles kept.
-  std::vector<unsigned char> kept(static_cast<size_t>(w) * h, 0);
-  const size_t ww = static_cast<size_t>(w);
-  for (size_t k = 0; k < fine.size(); k += 3)
+public:
+  CellMerger(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
+    std::vector<float>& xyz, double threshold, double tolerance, int levels)
+    : W(w)
+    , H(h)
+    , T(t)
+    , Xyz(xyz)
+    , Tolerance(tolerance)
+    , Levels(std::max(1, std::min(levels, 12)))
+    , Ortho(cam.Spec().Model == CameraModelType::Orthographic)
+    , Scale(cam.PixelsPerPlaneUnit())
   {
-    const size_t a = fine[k];
-    kept[a] |= fine[k + 1] == a + 1 ? 1 : 2;
-  }
-  const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
-  const double scale = cam.PixelsPerPlaneUnit();
-  auto point = [&](size_t k) {
-    return glm::dvec3(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
-  };
-  // Whether point m is within the tolerance of the midpoint of a and b.
-  auto onEdge = [&](size_t m, size_t a, size_t b) {
-    const double footprint = (ortho ? 1.0 : double(t[m])) / scale;
-    return glm::length(point(m) - 0.5 * (point(a) + point(b))) <= tolerance * footprint;
-  };
-  const int cw = (w - 1) / 2, ch = (h - 1) / 2; // cells of 2x2 blocks
-  std::vector<unsigned char> merged(static_cast<size_t>(std::max(cw, 0)) * std::max(ch, 0), 0);
-  for (int cj = 0; cj < ch; ++cj)
-  {
-    for (int ci = 0; ci < cw; ++ci)
+    std::vector<unsigned int> fine;
+    KeptTriangles(cam, w, h, t, threshold, fine);
+    // Which of the two triangles of each block KeptTriangles kept, and the prefix sums of the
+    // fully kept blocks (a cell is mergeable only when all its triangles are kept).
+    this->Kept.assign(static_cast<size_t>(w) * h, 0);
+    for (size_t k = 0; k < fine.size(); k += 3)
     {
-      const size_t a = static_cast<size_t>(2 * cj) * ww + 2 * ci;
-      const size_t b00 = a, b10 = a + 1, b01 = a + ww, b11 = a + ww + 1;
-      if (kept[b00] != 3 || kept[b10] != 3 || kept[b01] != 3 || kept[b11] != 3)
+      const size_t a = fine[k];
+      this->Kept[a] |= fine[k + 1] == a + 1 ? 1 : 2;
+    }
+    this->Full.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
+    for (int j = 0; j + 1 < h; ++j)
+    {
+      for (int i = 0; i + 1 < w; ++i)
       {
-        continue;
+        const int full = this->Kept[static_cast<size_t>(j) * w + i] == 3 ? 1 : 0;
+        this->Full[this->F(i + 1, j + 1)] =
+          full + this->Full[this->F(i, j + 1)] + this->Full[this->F(i + 1, j)] - this->Full[this->F(i, j)];
       }
-      const size_t c00 = a, c20 = a + 2, c02 = a + 2 * ww, c22 = a + 2 * ww + 2;
-      merged[static_cast<size_t>(cj) * cw + ci] = onEdge(a + 1, c00, c20) &&
-        onEdge(a + 2 * ww + 1, c02, c22) && onEdge(a + ww, c00, c02) &&
-        onEdge(a + ww + 2, c20, c22) && onEdge(a + ww + 1, c00, c22);
     }
   }
-  auto snap = [&](size_t m, size_t a, size_t b) {
-    const glm::dvec3 x = 0.5 * (point(a) + point(b));
-    xyz[3 * m] = static_cast<float>(x.x);
-    xyz[3 * m + 1] = static_cast<float>(x.y);
-    xyz[3 * m + 2] = static_cast<float>(x.z);
-  };
-  idx.clear();
-  idx.reserve(fine.size());
-  auto emitBlock = [&](size_t a) {
-    const unsigned int ua = static_cast<unsigned int>(a), uw = static_cast<unsigned int>(w);
-    if (kept[a] & 1)
-    {
-      idx.insert(idx.end(), { ua, ua + 1, ua + uw + 1 });
-    }
-    if (kept[a] & 2)
-    {
-      idx.insert(idx.end(), { ua, ua + uw + 1, ua + uw });
-    }
-  };
-  for (int cj = 0; cj < ch; ++cj)
+
+  /// The triangles, cells in rows of top-level cells, each cell's quadrants in the order
+  /// (0,0), (1,0), (0,1), (1,1); moves the points on merged cells' edges onto those edges.
+  void Emit(std::vector<unsigned int>& idx)
   {
-    for (int ci = 0; ci < cw; ++ci)
+    idx.clear();
+    const int bw = this->W - 1, bh = this->H - 1;
+    const int top = 1 << this->Levels;
+    for (int cj = 0; cj * top < bh; ++cj)
     {
-      const size_t a = static_cast<size_t>(2 * cj) * ww + 2 * ci;
-      if (!merged[static_cast<size_t>(cj) * cw + ci])
+      for (int ci = 0; ci * top < bw; ++ci)
       {
-        emitBlock(a);
-        emitBlock(a + 1);
-        emitBlock(a + ww);
-        emitBlock(a + ww + 1);
-        continue;
+        this->Cell(ci * top, cj * top, this->Levels, idx);
       }
-      const size_t c00 = a, c20 = a + 2, c02 = a + 2 * ww, c22 = a + 2 * ww + 2;
-      snap(a + 1, c00, c20);
-      snap(a + 2 * ww + 1, c02, c22);
-      snap(a + ww, c00, c02);
-      snap(a + ww + 2, c20, c22);
-      const unsigned int u00 = static_cast<unsigned int>(c00), u20 = static_cast<unsigned int>(c20),
-                         u02 = static_cast<unsigned int>(c02), u22 = static_cast<unsigned int>(c22);
-      idx.insert(idx.end(), { u00, u20, u22, u00, u22, u02 });
     }
-    if (2 * cw < w - 1) // the last column of blocks when w - 1 is odd
+    // Coarse edges first: a finer cell's corner on a coarser edge has moved before the finer
+    // cell's own edge points are placed between its corners.
+    std::sort(this->Snaps.begin(), this->Snaps.end(),
+      [](const Snap& a, const Snap& b) { return a.Size > b.Size; });
+    for (const Snap& e : this->Snaps)
     {
-      emitBlock(static_cast<size_t>(2 * cj) * ww + 2 * cw);
-      emitBlock(static_cast<size_t>(2 * cj + 1) * ww + 2 * cw);
+      this->SnapEdge(e);
     }
   }
-  if (2 * ch < h - 1) // the last row of blocks when h - 1 is odd
+
+private:
+  struct Snap
   {
-    for (int i = 0; i + 1 < w; ++i)
+    int I, J, Di, Dj, Size; // from pixel (I, J), Size steps of (Di, Dj)
+  };
+
+  size_t F(int i, int j) const { return static_cast<size_t>(j) * (this->W + 1) + i; }
+  size_t P(int i, int j) const { return static_cast<size_t>(j) * this->W + i; }
+  glm::dvec3 Point(size_t k) const
+  {
+    return glm::dvec3(this->Xyz[3 * k], this->Xyz[3 * k + 1], this->Xyz[3 * k + 2]);
+  }
+
+  // Whether the cell of `size` blocks at block (i0, j0) lies inside the image, has every
+  // triangle kept, and every point within the tolerance of the cell's two triangles (the same
+  // diagonal as the blocks': (0,0)-(1,1)) at its grid position.
+  bool Mergeable(int i0, int j0, int size) const
+  {
+    if (i0 + size > this->W - 1 || j0 + size > this->H - 1)
     {
-      emitBlock(static_cast<size_t>(2 * ch) * ww + i);
+      return false;
+    }
+    const int full = this->Full[this->F(i0 + size, j0 + size)] - this->Full[this->F(i0, j0 + size)] -
+      this->Full[this->F(i0 + size, j0)] + this->Full[this->F(i0, j0)];
+    if (full != size * size)
+    {
+      return false;
+    }
+    const glm::dvec3 c00 = this->Point(this->P(i0, j0)), c10 = this->Point(this->P(i0 + size, j0));
+    const glm::dvec3 c01 = this->Point(this->P(i0, j0 + size));
+    const glm::dvec3 c11 = this->Point(this->P(i0 + size, j0 + size));
+    for (int dj = 0; dj <= size; ++dj)
+    {
+      for (int di = 0; di <= size; ++di)
+      {
+        const double u = double(di) / size, v = double(dj) / size;
+        const glm::dvec3 plane = u >= v ? c00 + u * (c10 - c00) + v * (c11 - c10)
+                                        : c00 + v * (c01 - c00) + u * (c11 - c01);
+        const size_t k = this->P(i0 + di, j0 + dj);
+        const double footprint = (this->Ortho ? 1.0 : double(this->T[k])) / this->Scale;
+        if (glm::length(this->Point(k) - plane) > this->Tolerance * footprint)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  void Block(int i, int j, std::vector<unsigned int>& idx) const
+  {
+    if (i >= this->W - 1 || j >= this->H - 1)
+    {
+      return;
+    }
+    const unsigned int a = static_cast<unsigned int>(this->P(i, j));
+    const unsigned int uw = static_cast<unsigned int>(this->W);
+    if (this->Kept[a] & 1)
+    {
+      idx.insert(idx.end(), { a, a + 1, a + uw + 1 });
+    }
+    if (this->Kept[a] & 2)
+    {
+      idx.insert(idx.end(), { a, a + uw + 1, a + uw });
     }
   }
-}
+
+  void Cell(int i0, int j0, int level, std::vector<unsigned int>& idx)
+  {
+    if (i0 >= this->W - 1 || j0 >= this->H - 1)
+    {
+      return;
+    }
+    if (level == 0)
+    {
+      this->Block(i0, j0, idx);
+      return;
+    }
+    const int size = 1 << level;
+    if (this->Mergeable(i0, j0, size))
+    {
+      const unsigned int u00 = static_cast<unsigned int>(this->P(i0, j0));
+      const unsigned int u10 = static_cast<unsigned int>(this->P(i0 + size, j0));
+      const unsigned int u01 = static_cast<unsigned int>(this->P(i0, j0 + size));
+      const unsigned int u11 = static_cast<unsigned int>(this->P(i0 + size, j0 + size));
+      idx.insert(idx.end(), { u00, u10, u11, u00, u11, u01 });
+      this->Snaps.push_back({ i0, j0, 1, 0, size });
+      this->Snaps.push_back({ i0, j0 + size, 1, 0, size });
+      this->Snaps.push_back({ i0, j0, 0, 1, size });
+      this->Snaps.push_back({ i0 + size, j0, 0, 1, size });
+      return;
+    }
+    const int half = size / 2;
+    this->Cell(i0, j0, level - 1, idx);
+    this->Cell(i0 + half, j0, level - 1, idx);
+    this->Cell(i0, j0 + half, level - 1, idx);
+    this->Cell(i0 + half, j0 + half, level - 1, idx);
+  }
+
+  // The points strictly between an edge's ends onto the straight edge.
+  void SnapEdge(const Snap& e)
+  {
+    const glm::dvec3 a = this->Point(this->P(e.I, e.J));
+    const glm::dvec3 b = this->Point(this->P(e.I + e.Size * e.Di, e.J + e.Size * e.Dj));
+    for (int s = 1; s < e.Size; ++s)
+    {
+      const glm::dvec3 x = a + (double(s) / e.Size) * (b - a);
+      const size_t k = this->P(e.I + s * e.Di, e.J + s * e.Dj);
+      this->Xyz[3 * k] = static_cast<float>(x.x);
+      this->Xyz[3 * k + 1] = static_cast<float>(x.y);
+      this->Xyz[3 * k + 2] = static_cast<float>(x.z);
+    }
+  }
+
+  const int W, H;
+  const std::vector<float>& T;
+  std::vector<float>& Xyz;
+  const double Tolerance;
+  const int Levels;
+  const bool Ortho;
+  const double Scale;
+  std::vector<unsigned char> Kept;
+  std::vector<int> Full;
+  std::vector<Snap> Snaps;
+};
 } // namespace
 
 LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int layer,
-  double threshold, double mergeTolerance)
+  double threshold, double mergeTolerance, int mergeLevels)
 {
   LayerSurface out;
   const int w = s.Width, h = s.Height;
@@ -213,7 +302,7 @@ LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int la
   }
   if (mergeTolerance > 0.0)
   {
-    MergedTriangles(cam, w, h, out.T, out.Xyz, threshold, mergeTolerance, out.Indices);
+    CellMerger(cam, w, h, out.T, out.Xyz, threshold, mergeTolerance, mergeLevels).Emit(out.Indices);
   }
   else
   {

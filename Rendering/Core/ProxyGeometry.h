@@ -33,14 +33,15 @@ struct LayerSurface
   glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };
 };
 /// `layer` is 0..MaxLayers-1 or FrontLayer. `mergeTolerance` > 0 (an approximation, off by
-/// default: FrameSettings::MeshMergeTolerance) draws a cell of 2x2 blocks (3x3 pixels, at even
-/// i and j) whose eight triangles are all kept as two triangles over its corners, with the same
-/// diagonal, when each of its five other points lies within `mergeTolerance` pixel footprints
-/// (world distance) of the midpoint of the two corners it lies between; the midpoints of such a
-/// cell's edges are moved onto the edge (Xyz: that midpoint) so that the finer triangles beside
-/// it meet the coarse edge there (no T-junction crack). Cells are emitted in rows of cells.
+/// default: FrameSettings::MeshMergeTolerance) draws a cell of 2^m x 2^m blocks (at multiples of
+/// 2^m, m = 1..`mergeLevels`, the largest that qualifies, quadtree order) whose triangles are all
+/// kept as two triangles over its corners, with the same diagonal, when each of its points lies
+/// within `mergeTolerance` pixel footprints (world distance) of those two triangles at its grid
+/// position; the points strictly inside the edges of such a cell are moved onto the edge (Xyz,
+/// coarser cells first) so that the finer triangles beside it meet the coarse edge there (no
+/// T-junction crack). mergeLevels 1 is the 2x2-block merging of earlier versions.
 LayerSurface BuildLayerSurface(const ProxySet& proxies, const ProxyCamera& proxyCamera, int layer,
-  double threshold, double mergeTolerance = 0.0);
+  double threshold, double mergeTolerance = 0.0, int mergeLevels = 1);
 
 /// The depth layer whose surface is the front-most one at every pixel (it hits wherever any
 /// layer hits, nearer than the layers before it and no farther than those after it, as

@@ -261,6 +261,10 @@ void AddDisplayOptions(OptionTable& t, Options& o)
   t.Valued["--enhance-contrast"] = Positive(s.EnhancementContrast);
   t.Valued["--enhance-radius"] = Positive(s.EnhancementRadius);
   t.Valued["--silhouette-threshold"] = Positive(s.SilhouetteThreshold);
+  t.Valued["--mesh-merge-tolerance"] = NonNegative(s.MeshMergeTolerance);
+  t.Valued["--mesh-merge-levels"] = [&s](const std::string& v) {
+    return Integer(v, s.MeshMergeLevels) && s.MeshMergeLevels >= 1 && s.MeshMergeLevels <= 12;
+  };
   t.Valued["--volume-synthesis"] = [&s](const std::string& v) {
     return OnOff(v, s.VolumeSynthesis);
   };
@@ -468,6 +472,10 @@ Display (as the Proxy Image representation's properties):
   --enhance                  depth-aware enhancement
   --enhance-strength L --enhance-contrast G --enhance-radius R   (defaults 0.5, 1, 4)
   --silhouette-threshold T   depth slope that breaks the synthesized surface (default 8)
+  --mesh-merge-tolerance T   an approximation, off (0, default): synthesis merges smooth cells
+                             of the layer meshes whose points lie within T pixel footprints of
+                             the cell's two triangles (fewer triangles, pixels not identical)
+  --mesh-merge-levels N      largest merged cell: 2^N x 2^N pixels (1..12, default 1)
   --volume-synthesis on|off  volumetric synthesis of the Reference colouring (default on)
   --volume-steps N           its thickness divisor (default 96)
 

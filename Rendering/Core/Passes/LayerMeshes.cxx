@@ -11,13 +11,14 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   MeshBuffers& mesh = ctx.Resources.Meshes[layer];
   const double threshold = ctx.Settings.SilhouetteThreshold;
   const double tolerance = ctx.Settings.MeshMergeTolerance;
+  const int levels = ctx.Settings.MeshMergeLevels;
   if (mesh.Version == ctx.Proxies.Version && mesh.Threshold == threshold &&
-    mesh.Tolerance == tolerance && mesh.Positions &&
+    mesh.Tolerance == tolerance && mesh.Levels == levels && mesh.Positions &&
     mesh.Indices)
   {
     return mesh;
   }
-  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance);
+  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance, levels);
   mesh.Count = static_cast<int>(surface.Indices.size());
   mesh.Lo = surface.Lo;
   mesh.Hi = surface.Hi;
@@ -31,6 +32,7 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   mesh.Version = ctx.Proxies.Version;
   mesh.Threshold = threshold;
   mesh.Tolerance = tolerance;
+  mesh.Levels = levels;
   mesh.SameAs = layer == FrontLayer ? FrontSourceLayer(ctx.Proxies) : -1;
   return mesh;
 }
