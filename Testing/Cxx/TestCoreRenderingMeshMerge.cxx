@@ -10,7 +10,13 @@
  *   curved surfaces with holes; the merged mesh covers exactly the fine mesh's area of the pixel
  *   grid (every sample point in exactly one triangle of each, same total area: no hole, no
  *   overlap) and every point it shares with a merged cell's edge lies on that edge (no
- *   T-junction crack).
+ *   T-junction crack);
+ * - mergeLevels (the quadtree): a plane merges into the fewest cells (closed-form counts at 1-3
+ *   levels); on random curved surfaces with holes at 2-4 levels the merged mesh covers exactly
+ *   the fine mesh's area of the pixel grid, every grid point strictly inside a merged cell's
+ *   edge lies on that edge's 3D segment (no crack against finer cells, after the coarser edges
+ *   moved its corners), every kept point lies within (levels + 1) x tolerance footprints of the
+ *   merged surface at its grid position, and more levels never draw more triangles.
  */
 #include "ProxyCamera.h"
 #include "ProxyGeometry.h"
@@ -338,6 +344,139 @@ void TestRandomMergeAgainstBruteForce()
   }
   CHECK(mergedTotal > 0 && mergedTotal < cellsTotal); // both outcomes exercised
 }
+void TestPlaneQuadtree()
+{
+  // (w, h, levels, triangles): 8x8 blocks are one cell at 3 levels; 16x8 two; at 2 levels 8.
+  const int cases[][4] = { { 9, 9, 3, 2 }, { 17, 9, 3, 4 }, { 17, 9, 2, 16 }, { 9, 9, 1, 32 },
+    { 10, 9, 3, 2 + 2 * 8 } };
+  for (const auto& c : cases)
+  {
+    const int w = c[0], h = c[1];
+    const ProxySet set = MakeSet(Ortho(w, h), { std::vector<float>(size_t(w) * h, 4.0f) });
+    const ProxyCamera cam(set.Camera);
+    const LayerSurface m = BuildLayerSurface(set, cam, 0, 8.0, 0.01, c[2]);
+    CHECK(m.Indices.size() == size_t(3 * c[3]));
+    CHECK(std::abs(Area(m.Indices, w) - double((w - 1) * (h - 1))) < 1e-9);
+  }
+}
+
+/// The merged surface at grid point (i, j): the point of the triangle of `m` that holds it,
+/// interpolated in grid coordinates (false: no triangle holds it).
+bool SurfaceAt(const LayerSurface& m, int w, int i, int j, glm::dvec3& x)
+{
+  const glm::dvec2 p(i, j);
+  for (size_t q = 0; q < m.Indices.size(); q += 3)
+  {
+    glm::dvec2 v[3];
+    glm::dvec3 X[3];
+    for (int e = 0; e < 3; ++e)
+    {
+      const unsigned int k = m.Indices[q + e];
+      v[e] = glm::dvec2(k % w, k / w);
+      X[e] = glm::dvec3(m.Xyz[3 * k], m.Xyz[3 * k + 1], m.Xyz[3 * k + 2]);
+    }
+    const double area = Cross(v[0], v[1], v[2]);
+    const double b0 = Cross(v[1], v[2], p) / area, b1 = Cross(v[2], v[0], p) / area;
+    const double b2 = 1.0 - b0 - b1;
+    if (b0 >= -1e-12 && b1 >= -1e-12 && b2 >= -1e-12)
+    {
+      x = b0 * X[0] + b1 * X[1] + b2 * X[2];
+      return true;
+    }
+  }
+  return false;
+}
+
+void TestRandomQuadtree()
+{
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int coarse = 0;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    const int w = 12 + trial % 9, h = 10 + trial % 7, levels = 2 + trial % 3;
+    const bool ortho = trial % 2 == 0;
+    const CameraSpec c = ortho ? Ortho(w, h) : Persp(w, h);
+    const size_t n = static_cast<size_t>(w) * h;
+    std::vector<float> t(n);
+    const double curve = 0.005 * (trial % 4);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        t[j * w + i] = static_cast<float>(8.0 + 0.05 * i + 0.03 * j +
+          curve * ((i - 5) * (i - 5) + 0.5 * j * j) + (trial % 3 == 0 ? 0.01 * u(rng) : 0.0));
+      }
+    }
+    for (int holes = 0; holes < trial % 3; ++holes)
+    {
+      t[static_cast<size_t>(u(rng) * n) % n] = -1.0f;
+    }
+    const ProxySet set = MakeSet(c, { t });
+    const ProxyCamera cam(set.Camera);
+    const double tol = 0.1 + 0.2 * (trial % 4);
+    const LayerSurface exact = BuildLayerSurface(set, cam, 0, 8.0);
+    const LayerSurface m = BuildLayerSurface(set, cam, 0, 8.0, tol, levels);
+    const LayerSurface fewer = BuildLayerSurface(set, cam, 0, 8.0, tol, levels - 1);
+    CHECK(m.Indices.size() <= fewer.Indices.size());
+    CHECK(std::abs(Area(m.Indices, w) - Area(exact.Indices, w)) < 1e-9);
+    for (int s = 0; s < 200; ++s)
+    {
+      const glm::dvec2 p(u(rng) * (w - 1), u(rng) * (h - 1));
+      const int ce = Cover(exact.Indices, w, p), cm = Cover(m.Indices, w, p);
+      CHECK(ce == cm && cm <= 1);
+    }
+    auto X = [&](const LayerSurface& s, size_t k) {
+      return glm::dvec3(s.Xyz[3 * k], s.Xyz[3 * k + 1], s.Xyz[3 * k + 2]);
+    };
+    // Merged cells: their axis edges hold their inner grid points (moved onto them).
+    for (size_t q = 0; q < m.Indices.size(); q += 3)
+    {
+      const unsigned int a = m.Indices[q], b = m.Indices[q + 1], d = m.Indices[q + 2];
+      const int size = b == a + 1 || d == a + unsigned(w) ? 1 : 0;
+      if (size == 1)
+      {
+        continue; // a fine block's triangle
+      }
+      ++coarse;
+      const unsigned int vs[3] = { a, b, d };
+      for (int e = 0; e < 3; ++e)
+      {
+        const unsigned int p0 = vs[e], p1 = vs[(e + 1) % 3];
+        const int i0 = int(p0 % w), j0 = int(p0 / w), i1 = int(p1 % w), j1 = int(p1 / w);
+        if (i0 != i1 && j0 != j1)
+        {
+          continue; // the diagonal
+        }
+        const int steps = std::abs(i1 - i0) + std::abs(j1 - j0);
+        for (int k = 1; k < steps; ++k)
+        {
+          const size_t g = size_t(j0 + (j1 - j0) * k / steps) * w + size_t(i0 + (i1 - i0) * k / steps);
+          const glm::dvec3 on = X(m, p0) + (double(k) / steps) * (X(m, p1) - X(m, p0));
+          CHECK(glm::length(X(m, g) - on) <= 1e-5 * (1.0 + glm::length(on)));
+        }
+      }
+    }
+    // Every kept point within (levels + 1) x tolerance footprints of the merged surface.
+    const double scale = cam.PixelsPerPlaneUnit();
+    const std::vector<int> bits = KeptBits(exact, w, h);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const size_t k = size_t(j) * w + i;
+        glm::dvec3 x;
+        if (t[k] < 0.0f || !SurfaceAt(m, w, i, j, x))
+        {
+          continue;
+        }
+        const double fp = (ortho ? 1.0 : double(t[k])) / scale;
+        CHECK(glm::length(x - X(exact, k)) <= (levels + 1) * tol * fp * 1.05 + 1e-6);
+      }
+    }
+  }
+  CHECK(coarse > 0);
+}
 } // namespace
 
 int main()
@@ -345,5 +484,7 @@ int main()
   TestFrontSourceLayer();
   TestPlaneMergesEverything();
   TestRandomMergeAgainstBruteForce();
+  TestPlaneQuadtree();
+  TestRandomQuadtree();
   return testing::Finish("TestCoreRenderingMeshMerge");
 }
