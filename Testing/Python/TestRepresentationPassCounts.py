@@ -6,10 +6,14 @@ prediction, every frame's counter increments of all eight passes are asserted ex
 with LastFramePasses (bit i: pass i ran this frame):
 - the first frame at the generating camera, a turned view, a re-render with nothing changed;
 - an AOMethod switch; a view resize; a new proxy set upstream;
-- a colour-map edit; an opacity-map edit without a colour model and with one.
+- a colour-map edit; an opacity-map edit without a colour model and with one;
+- merged meshes (MeshMergeTolerance, MeshMergeLevels): synthesis and what reads it rerun, the
+  levels key nothing while the tolerance is 0, and tolerance 0 again gives the exact pixels.
 """
 import os
 import sys
+
+import numpy as np
 
 import proxyimages_testing as T
 import representation_testing as R
@@ -28,6 +32,9 @@ SHORT = {"SynthesisPassRuns": "synthesis", "NormalsPassRuns": "normals",
          "EnhancementPassRuns": "enhancement", "CompositePassRuns": "composite",
          "VolumeSynthesisPassRuns": "volume", "PredictionPassRuns": "prediction"}
 LONG = {v: k for k, v in SHORT.items()}
+# Merged meshes (tolerance 1, 3 levels) against the exact ones, 20 degrees turned: measured
+# 39.4 dB (distortion, effects off) to 47.9 dB; floor = the lowest minus 3 dB.
+MERGE_FLOOR_DB = 36.0
 vol = ProxyAnalyticVolume(Shape="Asymmetric Blobs", Dimensions=[N, N, N])
 
 
@@ -69,6 +76,23 @@ def scene(model, effects):
     moved = {"synthesis", "composite"} | ({"lighting"} if effects else set())
     expect(d, view, tag + ", turned 20 deg", moved)
     expect(d, view, tag + ", turned, re-render", {"composite"})
+    # Merged meshes (an approximation): synthesis and its readers rerun; back to exact pixels.
+    exact = T.capture_view(view)
+    d.MeshMergeLevels = 3
+    expect(d, view, tag + ", merge levels without a tolerance", {"composite"})
+    d.MeshMergeTolerance = 1.0
+    expect(d, view, tag + ", merged meshes", moved)
+    merged = T.capture_view(view)
+    p = T.psnr(merged, exact)
+    print("%s: merged meshes (tolerance 1, 3 levels) %.2f dB from the exact meshes" % (tag, p))
+    T.check(MERGE_FLOOR_DB <= p < float("inf"),
+            "%s: merged meshes %.2f dB from the exact ones (floor %.1f dB, and not identical)"
+            % (tag, p, MERGE_FLOOR_DB))
+    d.MeshMergeTolerance = 0.0
+    expect(d, view, tag + ", exact meshes again", moved)
+    T.check(np.array_equal(T.capture_view(view), exact), tag + ": tolerance 0 is not the exact picture")
+    d.MeshMergeLevels = 1
+    expect(d, view, tag + ", merge levels back, no tolerance", {"composite"})
     if effects:
         d.AOMethod = "Unsharp Mask"
         expect(d, view, tag + ", AOMethod switch", {"ao", "composite"})

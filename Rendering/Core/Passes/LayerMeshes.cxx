@@ -11,7 +11,7 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   MeshBuffers& mesh = ctx.Resources.Meshes[layer];
   const double threshold = ctx.Settings.SilhouetteThreshold;
   const double tolerance = ctx.Settings.MeshMergeTolerance;
-  const int levels = ctx.Settings.MeshMergeLevels;
+  const int levels = MergeLevels(ctx.Settings);
   if (mesh.Version == ctx.Proxies.Version && mesh.Threshold == threshold &&
     mesh.Tolerance == tolerance && mesh.Levels == levels && mesh.Positions &&
     mesh.Indices)
@@ -35,6 +35,11 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   mesh.Levels = levels;
   mesh.SameAs = layer == FrontLayer ? FrontSourceLayer(ctx.Proxies) : -1;
   return mesh;
+}
+
+int MergeLevels(const FrameSettings& s)
+{
+  return s.MeshMergeTolerance > 0.0 ? s.MeshMergeLevels : 1;
 }
 
 GLint BindPoints(gl::Program& prog, const char* name, const gl::Buffer& buffer, int components)

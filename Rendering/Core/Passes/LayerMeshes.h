@@ -14,6 +14,9 @@ namespace render
 {
 /// The mesh of `layer` (0..MaxLayers-1 or FrontLayer), uploaded when stale.
 MeshBuffers& EnsureMesh(FrameContext& ctx, int layer);
+/// The merge levels the meshes use: MeshMergeLevels while MeshMergeTolerance is above 0, else 1
+/// (no merging: the levels change nothing, so they key nothing).
+int MergeLevels(const FrameSettings& s);
 /// Draws it with `prog` in use (nothing when it has no triangle).
 void DrawMesh(FrameContext& ctx, gl::Program& prog, int layer);
 /// Points `prog`'s attribute `name` at `buffer` (4 or 3 floats a vertex) in the mesh vertex

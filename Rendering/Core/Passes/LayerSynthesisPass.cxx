@@ -21,7 +21,7 @@ std::vector<double> LayerSynthesisPass::Key(const FrameContext& ctx) const
   return { ctx.Proxies.Version, double(v.Model), v.Position.x, v.Position.y, v.Position.z,
     v.FocalPoint.x, v.FocalPoint.y, v.FocalPoint.z, v.ViewUp.x, v.ViewUp.y, v.ViewUp.z,
     v.ViewAngle, v.ParallelScale, double(ctx.VW), double(ctx.VH), ctx.View.Near, ctx.View.Far,
-    ctx.Settings.SilhouetteThreshold, ctx.Settings.MeshMergeTolerance, double(ctx.Settings.MeshMergeLevels), ctx.Reference ? 1.0 : 0.0, ctx.WantIndex ? 1.0 : 0.0 };
+    ctx.Settings.SilhouetteThreshold, ctx.Settings.MeshMergeTolerance, double(MergeLevels(ctx.Settings)), ctx.Reference ? 1.0 : 0.0, ctx.WantIndex ? 1.0 : 0.0 };
 }
 
 void LayerSynthesisPass::DrawLayers(FrameContext& ctx, gl::Program& prog) const
