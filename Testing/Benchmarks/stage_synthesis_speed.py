@@ -4,8 +4,9 @@ turning, per pass and in total, beside ParaView's volume rendering of the same v
 run (bench_generator.time_volume_rendering), at 384^2 and 512^2 (quick: cfg["view_size"]), one
 and two depth layers, perspective and volume distortion proxies, for the exact layer meshes and
 the merged ones (MeshMergeTolerance / MeshMergeLevels, an approximation), with the PSNR of the
-picture at 0, 15 and 30 degrees against the exact meshes' picture and against the truth (the
-perspective generator's Reference at the turned camera).
+picture at 0, 15 and 30 degrees against the exact meshes' picture (every effect on) and, with
+the effects off (they change the colours), against the truth (the perspective generator's
+Reference at the turned camera).
 
 Registered in accuracy_vs_time.EXTRA_STAGES (run(scenes, cfg, rows, out, log) -> markdown). Its
 rows: stage "synthesis speed", variant "<camera> L<layers> <mesh>", frame_ms the median turning
@@ -80,33 +81,39 @@ def truths(H, scene, size):
     return out
 
 
+def set_effects(d, on):
+    """Relighting (of the Reference colouring too, as --lighting), AO and enhancement."""
+    for name in ("Relighting", "RelightReference", "AmbientOcclusion", "Enhancement"):
+        setattr(d, name, 1 if on else 0)
+
+
 def measure_config(H, scene, cfg, size, camera, iso, truth, vr_image, log):
     """One proxy set (camera model, isovalues): every mesh setting's times and PSNRs."""
     gen = H.make_gen(scene, size, iso=iso)
     gen.CameraModel = camera
     gen.UpdatePipeline()
     view, d = H.proxy_view(scene, gen, size)
-    d.Relighting = 1
-    d.RelightReference = 1  # relighting lights the Reference colouring too (as --lighting)
-    d.AmbientOcclusion = 1
-    d.Enhancement = 1
     d.VolumeSynthesis = 1
     results = []
     exact = {}
     for label, tol, levels in MESHES:
         d.MeshMergeTolerance = tol
         d.MeshMergeLevels = levels
+        set_effects(d, True)
         frame = H.R.median_frame_ms(view, cfg["frames"], H.turning(view, scene))
         passes = pass_times(H, view, d, scene, cfg["frames"])
         shots = {a: capture_at(H, view, scene, a) for a in ANGLES}
+        # Accuracy against the truth: the Reference colouring alone (the effects change it).
+        set_effects(d, False)
+        plain = {a: capture_at(H, view, scene, a) for a in ANGLES}
         if label == "exact":
             exact = shots
         vs_exact = {a: H.T.psnr(H.T.quantize(shots[a]), H.T.quantize(exact[a])) for a in ANGLES}
-        vs_truth = {a: H.colour_metrics(shots[a], truth[a])[0] for a in ANGLES}
-        vs_pv = H.T.psnr(H.T.quantize(shots[0.0]), vr_image)
+        vs_truth = {a: H.colour_metrics(plain[a], truth[a])[0] for a in ANGLES}
+        vs_pv = H.T.psnr(H.T.quantize(plain[0.0]), vr_image)
         results.append(dict(mesh=label, frame=frame, passes=passes, vs_exact=vs_exact,
                             vs_truth=vs_truth, vs_pv=vs_pv))
-        log("    %-11s %-9s frame %6.1f ms (synthesis %5.1f)  vs exact %s  vs truth %s" % (
+        log("    %-17s %-9s frame %6.1f ms (synthesis %5.1f)  vs exact %s  vs truth %s" % (
             camera, label, frame, passes[0],
             " / ".join("%.1f" % min(v, 99.0) for v in vs_exact.values()),
             " / ".join("%.1f" % v for v in vs_truth.values())))
@@ -140,8 +147,8 @@ def run(scenes, cfg, rows, out, log):
                             scene, "synthesis speed", size, angle_deg=angle, synthesis="volumetric",
                             effects="all", variant=variant, frame_ms=r["frame"],
                             psnr_db=r["vs_truth"][angle], psnr_vs_paraview_db=r["vs_pv"],
-                            accuracy_of="shown Reference colouring (every effect) vs generator at the "
-                                        "rotated camera; vs ParaView VR at 0 deg"))
+                            accuracy_of="shown Reference colouring (effects off) vs generator at the "
+                                        "rotated camera; vs ParaView VR at 0 deg; frame with every effect"))
                     lines.append((size, vr_ms, cam_label, layers, r))
     return report(scene, lines)
 
@@ -152,7 +159,8 @@ def report(scene, lines):
           "camera turning 1 degree a frame (median frame, `R.median_frame_ms`); per pass: median "
           "`PassTimes` (glFinish between passes) over the same frames; ParaView's volume rendering "
           "of the same view and size in the same run. PSNR (dB) of the picture at 0 / 15 / 30 "
-          "degrees against the exact meshes' picture and against the truth (the perspective "
+          "degrees against the exact meshes' picture (every effect on) and, effects off (they "
+          "change the colours), of the Reference colouring against the truth (the perspective "
           "generator's Reference at the turned camera). Meshes: exact, or merged with "
           "MeshMergeTolerance / MeshMergeLevels (tolerance in pixel footprints / levels)." % scene.name,
           "",
