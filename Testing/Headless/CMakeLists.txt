@@ -59,6 +59,12 @@ proxyimages_headless_test(MalformedSize NO_BUNDLES RC nonzero ARGS x.pxi.exr -o 
 proxyimages_headless_test(MalformedVector NO_BUNDLES RC nonzero
   ARGS x.pxi.exr -o x.png --position 1,2
   STDERR "error: malformed value '1,2' for --position")
+proxyimages_headless_test(MalformedMergeLevels NO_BUNDLES RC nonzero
+  ARGS x.pxi.exr -o x.png --mesh-merge-levels 13
+  STDERR "error: malformed value '13' for --mesh-merge-levels")
+proxyimages_headless_test(NegativeMergeTolerance NO_BUNDLES RC nonzero
+  ARGS x.pxi.exr -o x.png --mesh-merge-tolerance -1
+  STDERR "error: malformed value '-1' for --mesh-merge-tolerance")
 proxyimages_headless_test(MissingValue NO_BUNDLES RC nonzero ARGS x.pxi.exr -o x.png --azimuth
   STDERR "error: option --azimuth needs a value")
 proxyimages_headless_test(NoBundle NO_BUNDLES RC nonzero ARGS -o x.png
