@@ -41,8 +41,8 @@ struct MeshBuffers
 /// The volume synthesis shell's columns and back face on the GPU (see ShellColumns).
 struct ShellBuffers
 {
-  double Version = -1.0, Threshold = 0.0, Thickness = 0.0;
-  int Layer = -1;
+  double Version = -1.0, Threshold = 0.0, Thickness = 0.0, Tolerance = 0.0;
+  int Layer = -1, Levels = 1;
   gl::Buffer Columns, ColumnIndices, BackPositions;
   int ColumnCount = 0;
   glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };

@@ -36,8 +36,11 @@ void VolumeSynthesisPass::EnsureShell(
 {
   ShellBuffers& shell = ctx.Resources.Shell;
   const double threshold = ctx.Settings.SilhouetteThreshold;
+  const double tolerance = ctx.Settings.MeshMergeTolerance;
+  const int levels = MergeLevels(ctx.Settings);
   const bool stale = shell.Version != ctx.Proxies.Version || shell.Threshold != threshold ||
-    shell.Thickness != thickness || shell.Layer != front;
+    shell.Thickness != thickness || shell.Layer != front || shell.Tolerance != tolerance ||
+    shell.Levels != levels;
   if (!stale && (!wantBack || shell.BackPositions))
   {
     return;
@@ -63,11 +66,18 @@ void VolumeSynthesisPass::EnsureShell(
     shell.Threshold = threshold;
     shell.Thickness = thickness;
     shell.Layer = front;
+    shell.Tolerance = tolerance;
+    shell.Levels = levels;
   }
   if (wantBack)
   {
-    shell.BackPositions.Upload(
-      GL_ARRAY_BUFFER, BuildShellBack(ctx.ProxyCam, surface, thickness));
+    // The back face is drawn with the front mesh's triangles: with merged meshes, from the
+    // merged mesh's points (those on merged edges moved onto them), so it has no crack either.
+    const LayerSurface merged = tolerance > 0.0
+      ? BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, front, threshold, tolerance, levels)
+      : LayerSurface();
+    shell.BackPositions.Upload(GL_ARRAY_BUFFER,
+      BuildShellBack(ctx.ProxyCam, tolerance > 0.0 ? merged : surface, thickness));
   }
 }
 
