@@ -11,13 +11,14 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   MeshBuffers& mesh = ctx.Resources.Meshes[layer];
   const double threshold = ctx.Settings.SilhouetteThreshold;
   const double tolerance = ctx.Settings.MeshMergeTolerance;
+  const int levels = MergeLevels(ctx.Settings);
   if (mesh.Version == ctx.Proxies.Version && mesh.Threshold == threshold &&
-    mesh.Tolerance == tolerance && mesh.Positions &&
+    mesh.Tolerance == tolerance && mesh.Levels == levels && mesh.Positions &&
     mesh.Indices)
   {
     return mesh;
   }
-  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance);
+  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance, levels);
   mesh.Count = static_cast<int>(surface.Indices.size());
   mesh.Lo = surface.Lo;
   mesh.Hi = surface.Hi;
@@ -31,8 +32,14 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   mesh.Version = ctx.Proxies.Version;
   mesh.Threshold = threshold;
   mesh.Tolerance = tolerance;
+  mesh.Levels = levels;
   mesh.SameAs = layer == FrontLayer ? FrontSourceLayer(ctx.Proxies) : -1;
   return mesh;
+}
+
+int MergeLevels(const FrameSettings& s)
+{
+  return s.MeshMergeTolerance > 0.0 ? s.MeshMergeLevels : 1;
 }
 
 GLint BindPoints(gl::Program& prog, const char* name, const gl::Buffer& buffer, int components)
