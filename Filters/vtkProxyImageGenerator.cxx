@@ -242,10 +242,20 @@ bool vtkProxyImageGenerator::ValidateParameters()
     err << "CameraModel must be 0 (Perspective), 1 (Orthographic) or 2 (Volume Distortion), got "
         << this->CameraModel << ".";
   }
-  else if (this->IntervalSpacing != UNIFORM && this->IntervalSpacing != EQUAL_COUNT)
+  else if (this->IntervalSpacing < UNIFORM || this->IntervalSpacing > EQUAL_ATTENUATION)
   {
-    err << "IntervalSpacing must be 0 (Uniform) or 1 (Equal Count), got " << this->IntervalSpacing
-        << ".";
+    err << "IntervalSpacing must be 0 (Uniform), 1 (Equal Count) or 2 (Equal Attenuation), got "
+        << this->IntervalSpacing << ".";
+  }
+  else if (!std::isfinite(this->UniformIntervalShare) || this->UniformIntervalShare < 0.0 ||
+    this->UniformIntervalShare >= 1.0)
+  {
+    err << "UniformIntervalShare must be in [0, 1), got " << this->UniformIntervalShare << ".";
+  }
+  else if (!std::isfinite(this->AttenuationExponent) || this->AttenuationExponent <= 0.0 ||
+    this->AttenuationExponent > 1.0)
+  {
+    err << "AttenuationExponent must be in (0, 1], got " << this->AttenuationExponent << ".";
   }
   else if (!std::isfinite(this->IntervalRange[0]) || !std::isfinite(this->IntervalRange[1]))
   {
@@ -812,27 +822,6 @@ bool vtkProxyImageGenerator::SetUpMaps(Generation& g)
   WidenDegenerateRange(irange[0], irange[1]);
   const int L = this->NumberOfIntervals;
   g.Binning = IntervalBinning::Uniform(irange[0], irange[1], L);
-  if (this->IntervalSpacing == EQUAL_COUNT)
-  {
-    // Distributed: the histograms of the owned points add up to the serial one.
-    IntervalBinning::Histogram histogram(irange[0], irange[1]);
-    if (g.Distributed)
-    {
-      ReduceHistogram(
-        g.Controller, g.LocalEmpty ? nullptr : g.Values, g.ValueType, g.Extent, g.DV, histogram);
-    }
-    else
-    {
-      const std::size_t n = static_cast<std::size_t>(g.Points);
-      g.DispatchValues([&](const auto* values) {
-        for (std::size_t i = 0; i < n; ++i)
-        {
-          histogram.Add(VoxelValue(values[i]));
-        }
-      });
-    }
-    g.Binning = IntervalBinning::EqualCountFromHistogram(histogram, L);
-  }
   const double* tableRange = g.TableRange;
   std::vector<float> opacityTable(TableSize), rgbTable(3 * TableSize);
   if (this->ScalarOpacityFunction && this->ScalarOpacityFunction->GetSize() > 0)
@@ -861,7 +850,54 @@ bool vtkProxyImageGenerator::SetUpMaps(Generation& g)
   }
   g.Tables.Set(tableRange[0], tableRange[1], opacityTable, rgbTable,
     this->ScalarOpacityUnitDistance, g.SampleDistance);
+  if (this->IntervalSpacing != UNIFORM)
+  {
+    this->SetUpAdaptiveIntervals(g, irange);
+  }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkProxyImageGenerator::SetUpAdaptiveIntervals(Generation& g, const double range[2])
+{
+  // Distributed: the histograms of the owned points add up to the serial one, and the weights
+  // depend only on the maps, so every rank places the serial edges.
+  IntervalBinning::Histogram histogram(range[0], range[1]);
+  if (g.Distributed)
+  {
+    ReduceHistogram(
+      g.Controller, g.LocalEmpty ? nullptr : g.Values, g.ValueType, g.Extent, g.DV, histogram);
+  }
+  else
+  {
+    const std::size_t n = static_cast<std::size_t>(g.Points);
+    g.DispatchValues([&](const auto* values) {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        histogram.Add(VoxelValue(values[i]));
+      }
+    });
+  }
+  // Equal Count: each voxel the map makes visible counts 1. Equal Attenuation: each voxel
+  // counts the alpha a sample of its value spends (where nothing occludes it).
+  std::vector<double> weights(IntervalBinning::Histogram::Bins);
+  for (int b = 0; b < IntervalBinning::Histogram::Bins; ++b)
+  {
+    const double alpha = g.Tables.AlphaFull(IntervalBinning::BinCentre(histogram, b));
+    weights[b] = this->IntervalSpacing == EQUAL_COUNT ? (alpha > 0.0 ? 1.0 : 0.0) : alpha;
+  }
+  bool weighed = false;
+  IntervalBinning::Weighting weighting;
+  weighting.Exponent = this->IntervalSpacing == EQUAL_COUNT ? 1.0 : this->AttenuationExponent;
+  weighting.UniformShare = this->UniformIntervalShare;
+  g.Binning = IntervalBinning::WeightedQuantilesFromHistogram(
+    histogram, weights, weighting, this->NumberOfIntervals, &weighed);
+  if (!weighed && histogram.Max > histogram.Min)
+  {
+    vtkWarningMacro("The opacity map is transparent at every value of the volume inside the "
+                    "interval range: " << (this->IntervalSpacing == EQUAL_COUNT ? "Equal Count" : "Equal Attenuation")
+                                       << " falls back to uniform intervals.");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1187,6 +1223,8 @@ void vtkProxyImageGenerator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntervalRange: " << this->IntervalRange[0] << " " << this->IntervalRange[1]
      << "\n";
   os << indent << "IntervalSpacing: " << this->IntervalSpacing << "\n";
+  os << indent << "UniformIntervalShare: " << this->UniformIntervalShare << "\n";
+  os << indent << "AttenuationExponent: " << this->AttenuationExponent << "\n";
   os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";

@@ -49,7 +49,8 @@ public:
   enum IntervalSpacings
   {
     UNIFORM = 0,
-    EQUAL_COUNT = 1
+    EQUAL_COUNT = 1,
+    EQUAL_ATTENUATION = 2
   };
 
   /// Largest image side accepted.
@@ -113,9 +114,30 @@ public:
   ///@}
 
   ///@{
-  /// UNIFORM (equal-width) or EQUAL_COUNT (quantiles of the volume's histogram) intervals.
+  /// UNIFORM (equal-width), EQUAL_COUNT (quantiles of the histogram of the voxels the opacity
+  /// map makes visible) or EQUAL_ATTENUATION (quantiles of the histogram weighted by the alpha a
+  /// sample of each value spends: intervals sit where the rendering spends opacity).
   vtkSetMacro(IntervalSpacing, int);
   vtkGetMacro(IntervalSpacing, int);
+  ///@}
+
+  ///@{
+  /// Adaptive spacings only: the share, in [0, 1), of the intervals' weight spread uniformly
+  /// over the volume's values, so that values the generating map hides (a later map may show
+  /// them) still get about UniformIntervalShare * L intervals of their own. 0: none; default 0.2
+  /// (measured with AttenuationExponent 0.25: Documentation/user-guide-generator.md).
+  vtkSetMacro(UniformIntervalShare, double);
+  vtkGetMacro(UniformIntervalShare, double);
+  ///@}
+
+  ///@{
+  /// Equal Attenuation only: the edges sit at quantiles of the attenuation density raised to
+  /// this exponent, in (0, 1]. 1: equal attenuation per interval, which makes the intervals over
+  /// sparsely weighted values so wide that their error dominates (measured: 8 to 19 dB worse
+  /// than uniform intervals). The default 0.25 was chosen by measurement, near 1/3 (the
+  /// squared-error optimum for a colour that changes smoothly with the value).
+  vtkSetMacro(AttenuationExponent, double);
+  vtkGetMacro(AttenuationExponent, double);
   ///@}
 
   ///@{
@@ -185,6 +207,8 @@ protected:
   int NumberOfIntervals = 16;
   double IntervalRange[2] = { 0.0, 0.0 };
   int IntervalSpacing = UNIFORM;
+  double UniformIntervalShare = 0.2;
+  double AttenuationExponent = 0.25;
   vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   double ScalarOpacityUnitDistance = 1.0;
@@ -215,6 +239,8 @@ private:
   bool SetUpGeometry(Generation& g);
   /// Intervals and transfer tables.
   bool SetUpMaps(Generation& g);
+  /// The interval edges of the adaptive spacings (after the tables: they weigh by the opacity).
+  void SetUpAdaptiveIntervals(Generation& g, const double range[2]);
   bool AllocateProxies(Generation& g, vtkImageData* output);
   /// The trace (ProxyTracer) and, distributed, the composition: 2 to write the output, else
   /// the RequestData result (aborted, failed, or a rank other than 0).

@@ -132,12 +132,42 @@
         <EnumerationDomain name="enum">
           <Entry text="Uniform" value="0" />
           <Entry text="Equal Count" value="1" />
+          <Entry text="Equal Attenuation" value="2" />
         </EnumerationDomain>
         <Documentation>
-          Uniform: intervals of equal width. Equal Count: interval edges at quantiles of the
-          volume's histogram, so each interval holds about as many voxels (adaptive intervals).
+          Uniform: intervals of equal width. Equal Count: edges at quantiles of the histogram of
+          the voxels the opacity map makes visible (non-zero opacity), so each interval holds
+          about as many visible voxels. Equal Attenuation: edges at quantiles of the histogram
+          weighted by the alpha a sample of each value spends, so intervals are narrow where the
+          rendering spends opacity and wide where the map is transparent (a later map that shows
+          a range this one hides sees it through few, wide intervals: see
+          UniformIntervalShare). Both fall back to uniform intervals for a constant volume or a
+          map transparent at every value of the volume.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty command="SetUniformIntervalShare" default_values="0.2"
+        name="UniformIntervalShare" label="Uniform Interval Share" number_of_elements="1">
+        <DoubleRangeDomain name="range" min="0" max="0.99" />
+        <Documentation>
+          Equal Count and Equal Attenuation only: the share, in [0, 1), of the intervals' weight
+          spread evenly over the volume's values, so that ranges the opacity map hides keep about
+          UniformIntervalShare * NumberOfIntervals intervals for a later map that shows them.
+          0: none (the intervals follow the map alone). The default 0.2 was chosen by
+          measurement (Documentation/user-guide-generator.md).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetAttenuationExponent" default_values="0.25"
+        name="AttenuationExponent" label="Attenuation Exponent" number_of_elements="1">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>
+          Equal Attenuation only: the edges sit at quantiles of the attenuation density (voxels
+          weighted by the alpha a sample of their value spends) raised to this exponent. 1: equal
+          attenuation in every interval, which makes the intervals over sparsely weighted values
+          so wide that their error dominates (measured: 8 to 19 dB worse than uniform
+          intervals). The default 0.25 was chosen by measurement, near 1/3 (the squared-error
+          optimum for a colour that changes smoothly with the value).
+        </Documentation>
+      </DoubleVectorProperty>
 
       <ProxyProperty command="SetScalarOpacityFunction" name="ScalarOpacityFunction"
         label="Scalar Opacity Function">
@@ -207,6 +237,8 @@
         <Property name="NumberOfIntervals" />
         <Property name="IntervalRange" />
         <Property name="IntervalSpacing" />
+        <Property name="UniformIntervalShare" />
+        <Property name="AttenuationExponent" />
       </PropertyGroup>
       <PropertyGroup label="Transfer Functions">
         <Property name="ScalarOpacityFunction" />

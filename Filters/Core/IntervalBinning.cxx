@@ -90,16 +90,130 @@ IntervalBinning IntervalBinning::EqualCountFromHistogram(const Histogram& histog
 {
   count = std::max(1, count);
   const double lo = histogram.Lo, hi = histogram.Hi;
-  const int bins = Histogram::Bins;
-  const std::vector<double>& hist = histogram.Counts;
-  const double scale = bins / (hi - lo);
   const double total = histogram.Total;
   const double vmin = histogram.Min, vmax = histogram.Max;
-  if (total <= 0.0 || !(vmax > vmin) || static_cast<int>(hist.size()) != bins)
+  if (total <= 0.0 || !(vmax > vmin) || static_cast<int>(histogram.Counts.size()) != Histogram::Bins)
   {
     // No values, or all equal (a constant volume): nothing to separate.
     return Uniform(lo, hi, count);
   }
+  return QuantileEdges(histogram.Counts, total, lo, hi, count);
+}
+
+double IntervalBinning::BinCentre(const Histogram& histogram, int bin)
+{
+  return histogram.Lo + (bin + 0.5) * (histogram.Hi - histogram.Lo) / Histogram::Bins;
+}
+
+namespace
+{
+/// `mass` smoothed by a Gaussian of `sigma` bins (truncated at 3 sigma, renormalised at the ends).
+std::vector<double> SmoothMass(const std::vector<double>& mass, double sigma)
+{
+  const int n = static_cast<int>(mass.size());
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<double> kernel(2 * radius + 1);
+  for (int i = -radius; i <= radius; ++i)
+  {
+    kernel[i + radius] = std::exp(-0.5 * (i / sigma) * (i / sigma));
+  }
+  std::vector<double> out(n, 0.0);
+  for (int b = 0; b < n; ++b)
+  {
+    if (mass[b] == 0.0)
+    {
+      continue;
+    }
+    // Spread bin b's mass over its neighbours inside [0, n): mass is conserved.
+    const int first = std::max(0, b - radius), last = std::min(n - 1, b + radius);
+    double norm = 0.0;
+    for (int j = first; j <= last; ++j)
+    {
+      norm += kernel[j - b + radius];
+    }
+    for (int j = first; j <= last; ++j)
+    {
+      out[j] += mass[b] * kernel[j - b + radius] / norm;
+    }
+  }
+  return out;
+}
+} // namespace
+
+IntervalBinning IntervalBinning::WeightedQuantilesFromHistogram(const Histogram& histogram,
+  const std::vector<double>& binWeights, const Weighting& weighting, int count, bool* weighed)
+{
+  count = std::max(1, count);
+  const int bins = Histogram::Bins;
+  const double lo = histogram.Lo, hi = histogram.Hi;
+  if (weighed)
+  {
+    *weighed = false;
+  }
+  if (histogram.Total <= 0.0 || !(histogram.Max > histogram.Min) ||
+    static_cast<int>(histogram.Counts.size()) != bins || static_cast<int>(binWeights.size()) != bins)
+  {
+    return Uniform(lo, hi, count);
+  }
+  std::vector<double> mass(bins);
+  double weighted = 0.0;
+  for (int b = 0; b < bins; ++b)
+  {
+    const double w = binWeights[b];
+    mass[b] = std::isfinite(w) && w > 0.0 ? histogram.Counts[b] * w : 0.0;
+    weighted += mass[b];
+  }
+  if (!(weighted > 0.0) || !std::isfinite(weighted))
+  {
+    return Uniform(lo, hi, count); // nothing weighs: an all-transparent map
+  }
+  const double exponent = std::isfinite(weighting.Exponent)
+    ? std::min(std::max(weighting.Exponent, 1e-3), 1.0) : 1.0;
+  if (exponent < 1.0)
+  {
+    mass = SmoothMass(mass, bins / 256.0);
+    weighted = 0.0;
+    for (double& m : mass)
+    {
+      m = m > 0.0 ? std::pow(m, exponent) : 0.0;
+      weighted += m;
+    }
+  }
+  // The uniform share: spread evenly over the bins [Min, Max] covers (fractions at its ends).
+  const double share = std::isfinite(weighting.UniformShare)
+    ? std::min(std::max(weighting.UniformShare, 0.0), 0.999) : 0.0;
+  if (share > 0.0)
+  {
+    const double scale = bins / (hi - lo);
+    const double a = (histogram.Min - lo) * scale, z = (histogram.Max - lo) * scale;
+    const double spread = share / (1.0 - share) * weighted / std::max(z - a, 1e-12);
+    for (int b = std::max(0, static_cast<int>(a)); b < bins && b < z; ++b)
+    {
+      const double covered = std::min<double>(b + 1, z) - std::max<double>(b, a);
+      mass[b] += spread * std::max(0.0, covered);
+    }
+  }
+  double total = 0.0;
+  for (double m : mass)
+  {
+    total += m;
+  }
+  if (!(total > 0.0) || !std::isfinite(total))
+  {
+    return Uniform(lo, hi, count);
+  }
+  if (weighed)
+  {
+    *weighed = true;
+  }
+  return QuantileEdges(mass, total, lo, hi, count);
+}
+
+IntervalBinning IntervalBinning::QuantileEdges(
+  const std::vector<double>& hist, double total, double lo, double hi, int count)
+{
+  const int bins = Histogram::Bins;
+  const double scale = bins / (hi - lo);
   std::vector<double> edges(count + 1);
   edges[0] = lo;
   edges[count] = hi;

@@ -7,6 +7,9 @@
  * attenuation components always sum to the opacity. Edges are strictly increasing.
  * `EqualCount` places the edges at quantiles of a histogram of the volume's finite values
  * inside [lo, hi] (adaptive intervals): each interval holds about the same number of voxels.
+ * `WeightedQuantilesFromHistogram` places them at quantiles of the histogram weighted value by
+ * value (the generator's Equal Count counts only the voxels its opacity map shows; Equal
+ * Attenuation weighs each voxel by the alpha a sample of its value spends).
  */
 #ifndef IntervalBinning_h
 #define IntervalBinning_h
@@ -43,6 +46,35 @@ public:
     void Add(double value);
   };
   static IntervalBinning EqualCountFromHistogram(const Histogram& histogram, int count);
+
+  /// Scalar value at the centre of histogram bin `bin` (where per-bin weights are evaluated).
+  static double BinCentre(const Histogram& histogram, int bin);
+
+  /// How WeightedQuantilesFromHistogram turns weighted counts into the density it splits.
+  struct Weighting
+  {
+    /// Edges at quantiles of density^Exponent, Exponent in (0, 1]. 1: equal weight per
+    /// interval. 1/3: the high-resolution optimum for the squared error of a quantity that
+    /// changes smoothly with the value (Panter and Dite 1951): narrow intervals where the weight
+    /// is dense, but not so wide elsewhere that the sparse values' error dominates.
+    double Exponent = 1.0;
+    /// Share in [0, 1) of the total spread evenly over the values present, [Min, Max], so that
+    /// about UniformShare * L intervals stay uniform over what the weights hide.
+    double UniformShare = 0.0;
+  };
+
+  /// Adaptive intervals by weight (Equal Count of visible voxels, Equal Attenuation): bin b of
+  /// the histogram counts Counts[b] * binWeights[b] (binWeights: Histogram::Bins finite values
+  /// >= 0, e.g. a sample's alpha at each bin's centre). With an Exponent below 1 the weighted
+  /// counts are first smoothed (a Gaussian of Bins / 256 bins: the spikes of integer data become
+  /// a density) and raised to it. Edges are strictly increasing and finite. Falls back to
+  /// uniform intervals over [Lo, Hi] where nothing weighs (an all-transparent map, no values)
+  /// or the values do not separate (a constant volume); `weighed` (optional) says whether the
+  /// weights were used. The same histogram and weights give every rank the same edges, so a
+  /// reduced histogram keeps distributed equal to serial.
+  static IntervalBinning WeightedQuantilesFromHistogram(const Histogram& histogram,
+    const std::vector<double>& binWeights, const Weighting& weighting, int count,
+    bool* weighed = nullptr);
 
   /// Builds from explicit edges (count + 1 of them, strictly increasing).
   static IntervalBinning FromEdges(const std::vector<double>& edges);
@@ -82,6 +114,9 @@ public:
 
 private:
   int BinSearch(double value) const;
+  /// Edges at the quantiles of `mass` (Histogram::Bins values over [lo, hi], total > 0).
+  static IntervalBinning QuantileEdges(
+    const std::vector<double>& mass, double total, double lo, double hi, int count);
   std::vector<double> Edges_;
   bool IsUniform = true;
   double InvWidth = 1.0; // L / (hi - lo)

@@ -134,12 +134,17 @@ def counts_per_interval(edges, v):
 gen.CameraModel = "Orthographic"
 gen.ImageSize = [8, 8]
 gen.IntervalSpacing = "Equal Count"
+gen.UniformIntervalShare = 0.0  # pure Equal Count: quantiles of the voxels the map makes visible
+# The map is zero up to ISO[0] and positive above it: the visible voxels are those above ISO[0].
+# A voxel of value exactly ISO[0] is ambiguous (the generator judges visibility at the centre of
+# the histogram bin, 1/16384 of the range, holding the value): its tie is allowed at every edge.
+ambiguous = int((values == ISO[0]).sum())
 for irange in ([0.0, 0.0], [10.0, hi]):
     gen.IntervalRange = irange
     data, _ = pit.fetch_arrays(gen)
     edges = pit.field_array(data, "IntervalEdges")
     r = (lo, hi) if irange[1] <= irange[0] else tuple(irange)
-    inside = values[(values >= r[0]) & (values <= r[1])]
+    inside = values[(values >= r[0]) & (values <= r[1]) & (values > ISO[0])]
     n = inside.size
     # Voxels of one value cannot be split, so an edge may miss its quantile by the tie AT that
     # quantile (the voxels of the value there), not by the largest tie anywhere: over the full
@@ -153,7 +158,7 @@ for irange in ([0.0, 0.0], [10.0, hi]):
         k = np.searchsorted(values_u, v)
         return tie_counts[k] if k < len(values_u) and values_u[k] == v else 0
 
-    allowed = np.array([max(tie_at(ordered[min(n - 1, int(t))]), tie_at(e)) + 0.01 * n / L
+    allowed = np.array([max(tie_at(ordered[min(n - 1, int(t))]), tie_at(e)) + 0.01 * n / L + ambiguous
                         for t, e in zip(targets, edges[1:-1])])
     excess = np.abs(cumulative - targets) - allowed
     k_worst = int(np.argmax(excess))

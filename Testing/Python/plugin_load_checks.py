@@ -8,7 +8,8 @@ import proxyimages_testing as pit
 PROPERTY_NAMES = [
     "Input", "Scalars", "CameraModel", "CameraPosition", "CameraFocalPoint", "CameraViewUp",
     "CameraViewAngle", "CameraParallelScale", "DistortionStrength", "ImageSize", "IsoValues",
-    "NumberOfIntervals", "IntervalRange", "IntervalSpacing", "ScalarOpacityFunction",
+    "NumberOfIntervals", "IntervalRange", "IntervalSpacing", "UniformIntervalShare",
+    "AttenuationExponent", "ScalarOpacityFunction",
     "ColorTransferFunction", "ScalarOpacityUnitDistance", "SampleDistance", "GenerateDepth",
     "GenerateAttenuation", "GenerateReference",
 ]
@@ -58,7 +59,11 @@ def run(ns):
     check(cam_models == ["Perspective", "Orthographic", "Volume Distortion"],
           "CameraModel offers Perspective, Orthographic, Volume Distortion (got %r)" % cam_models)
     spacing = gen.GetProperty("IntervalSpacing").Available
-    check(spacing == ["Uniform", "Equal Count"], "IntervalSpacing offers Uniform, Equal Count (got %r)" % spacing)
+    check(spacing == ["Uniform", "Equal Count", "Equal Attenuation"],
+          "IntervalSpacing offers Uniform, Equal Count, Equal Attenuation (got %r)" % spacing)
+    check(abs(gen.UniformIntervalShare - 0.2) < 1e-12 and abs(gen.AttenuationExponent - 0.25) < 1e-12,
+          "UniformIntervalShare and AttenuationExponent default to 0.2 and 0.25 (got %r, %r)"
+          % (gen.UniformIntervalShare, gen.AttenuationExponent))
     check(list(gen.ImageSize) == [512, 512], "ImageSize defaults to 512 512")
     check(gen.NumberOfIntervals == 16, "NumberOfIntervals defaults to 16")
     check(gen.Scalars[1] == "RTData", "Scalars defaults to the active scalars RTData (got %r)" % (gen.Scalars,))
