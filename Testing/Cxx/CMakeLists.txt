@@ -43,6 +43,10 @@ foreach (src IN LISTS test_sources)
     target_compile_definitions(${name} PRIVATE
       PROXYIMAGES_CONTRACT_DIR="${PROJECT_SOURCE_DIR}/Contract")
   endif ()
+  # TestGeneratorAdaptiveIntervals: PSNR of the interval-centre rebuild (ImageMetrics.h).
+  if (name STREQUAL "TestGeneratorAdaptiveIntervals")
+    target_link_libraries(${name} PRIVATE PkgConfig::OIIO)
+  endif ()
   add_test(NAME cxx.${name} COMMAND ${name})
   set_tests_properties(cxx.${name} PROPERTIES
     ENVIRONMENT "PROXYIMAGES_DATA=${PROXYIMAGES_DATA_DIR};PROXYIMAGES_TEST_OUTPUT=${PROXYIMAGES_TEST_OUTPUT}"

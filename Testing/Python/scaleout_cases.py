@@ -101,14 +101,14 @@ def _maps(lo, hi, peak):
     return otf, ctf
 
 
-def analytic(model, camera="oblique"):
+def analytic(model, camera="oblique", spacing="Equal Count"):
     ProxyAnalyticVolume, ProxyImages = NS["ProxyAnalyticVolume"], NS["ProxyImages"]
 
     src = ProxyAnalyticVolume(Shape="Asymmetric Blobs", Dimensions=[40, 36, 46])
     src.UpdatePipelineInformation()
     otf, ctf = _maps(0.0, 1.0, 0.7)
     gen = ProxyImages(Input=src, ImageSize=[72, 60], IsoValues=[0.25, 0.55], NumberOfIntervals=8,
-                      IntervalSpacing="Equal Count", ScalarOpacityFunction=otf,
+                      IntervalSpacing=spacing, ScalarOpacityFunction=otf,
                       ColorTransferFunction=ctf, ScalarOpacityUnitDistance=4.0)
     # Volume: x 0..39, y 0..35, z 0..45 (spacing 1, origin 0).
     if camera == "oblique":
@@ -120,7 +120,7 @@ def analytic(model, camera="oblique"):
     return gen
 
 
-def mni_pvti(model):
+def mni_pvti(model, spacing="Uniform"):
     from paraview.simple import XMLPartitionedImageDataReader
 
     ProxyImages = NS["ProxyImages"]
@@ -129,7 +129,7 @@ def mni_pvti(model):
     src = XMLPartitionedImageDataReader(FileName=[path])
     otf, ctf = _maps(0.0, 100.0, 70.0)
     gen = ProxyImages(Input=src, ImageSize=[64, 72], IsoValues=[40.0, 75.0], NumberOfIntervals=12,
-                      ScalarOpacityFunction=otf, ColorTransferFunction=ctf,
+                      IntervalSpacing=spacing, ScalarOpacityFunction=otf, ColorTransferFunction=ctf,
                       ScalarOpacityUnitDistance=6.0)
     _camera(gen, model, (-160.0, 260.0, 150.0), (98.0, 116.0, 94.0), up=(0, 0, 1), angle=40.0,
             scale=150.0)
@@ -201,12 +201,12 @@ def nan_slab_volume():
     return image, iso
 
 
-def nan_slab(model):
+def nan_slab(model, spacing="Uniform"):
     ProxyImages = NS["ProxyImages"]
     image, iso = nan_slab_volume()
     src = pt.producer_for(image, "nan_slab")
     gen = ProxyImages(Input=src, ImageSize=[40, 36], IsoValues=iso, NumberOfIntervals=4,
-                      ScalarOpacityUnitDistance=20.0)
+                      IntervalSpacing=spacing, ScalarOpacityUnitDistance=20.0)
     _camera(gen, model, (40.0, -14.0, 95.0), (9.5, 8.5, 23.5), angle=40.0, scale=20.0)
     return gen
 
@@ -238,6 +238,9 @@ def cases(include_rank0=True):
         out.append(("analytic_" + m, lambda m=m: analytic(m)))
         out.append(("mnipvti_" + m, lambda m=m: mni_pvti(m)))
     out.append(("analytic_inside", lambda: analytic("Perspective", "inside")))
+    # Equal Attenuation: edges from the reduced histogram weighted by the maps (issue 12).
+    out.append(("analytic_equalatt", lambda: analytic("Perspective", spacing="Equal Attenuation")))
+    out.append(("mnipvti_equalatt", lambda: mni_pvti("Orthographic", spacing="Equal Attenuation")))
     out.append(("wavelet_oblique", lambda: wavelet("Perspective")))
     out.append(("wavelet_distortion", lambda: wavelet("Volume Distortion")))
     out.append(("wavelet_empty", lambda: wavelet("Orthographic", "empty")))
@@ -246,6 +249,7 @@ def cases(include_rank0=True):
             out.append(("mnirank0_" + m, lambda m=m: mni_rank0(m)))
             out.append(("mninifti0_" + m, lambda m=m: mni_nifti_rank0(m)))
             out.append(("nanslab_" + m, lambda m=m: nan_slab(m)))
+        out.append(("nanslab_equalatt", lambda: nan_slab("Perspective", "Equal Attenuation")))
     return out
 
 
