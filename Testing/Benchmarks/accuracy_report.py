@@ -57,7 +57,7 @@ STAGES = ["generation", "rotation", "storage", "effects", "colour model"]
 # Settings chosen at the proxies' own camera: their psnr_db is the shown (or rebuilt) image against
 # ground truth. Rotation is not a setting but how far the user turns: the recommender reports, per
 # synthesis mode, up to which measured angle both budgets hold. Effects change the image on purpose.
-RECOMMEND_STAGES = ["generation", "storage", "colour model"]
+RECOMMEND_STAGES = ["generation", "storage", "colour model", "intervals"]  # intervals: stage_intervals.py
 FRONT_STAGES = ["generation", "rotation", "storage", "colour model"]  # rotation: angles > 0 only
 PLOT_PSNR_CAP = 60.0  # plots clip PSNR here: exact points (99 dB in the tables) would flatten the rest
 

@@ -79,8 +79,7 @@ def make_gen(scene, size, L, spacing, share=0.2, pwf=None, exponent=0.25):
     for k, v in scene.cam.items():
         setattr(gen, k, v)
     gen.ImageSize = [size, size]
-    gen.IsoValues = []
-    gen.GenerateDepth = 0
+    gen.IsoValues = scene.iso  # the generation stage's proxies: comparable bytes and times
     gen.NumberOfIntervals = L
     gen.IntervalSpacing = spacing
     gen.UniformIntervalShare = share
@@ -153,17 +152,17 @@ def measure(scene, size, L, spacing, share, runs=1, exponent=0.25):
     data, arrays = T.fetch_arrays(gen)
     edges = T.field_array(data, "IntervalEdges")
     p, ssd = colour_metrics(rebuild(arrays["Attenuation"], edges, scene.lut), arrays["Reference"])
-    nbytes = float(arrays["Attenuation"].astype(np.float32).nbytes)
+    nbytes = float(sum(a.astype(np.float32).nbytes for a in arrays.values()))
     Delete(gen)
     return dict(psnr=p, ssd=ssd, gen_s=gen_s, bytes=nbytes, edges=edges, attenuation=arrays["Attenuation"])
 
 
-def row(scene, size, L, spacing, variant, m, accuracy_of=ACCURACY_OF):
+def row(scene, size, L, spacing, variant, m, accuracy_of=ACCURACY_OF, stage="intervals", frame_ms=0.0):
     AR, _, _, _ = _modules()
-    r = dict(dataset=scene.name, stage="intervals", image_size=size, intervals=L, spacing=spacing,
+    r = dict(dataset=scene.name, stage=stage, image_size=size, intervals=L, spacing=spacing,
              clusters=0, training_images=0, angle_deg=0.0, synthesis="none", precision="Float",
              compression="None", effects="none", variant=variant, generation_s=m["gen_s"], fit_s=0.0,
-             frame_ms=0.0, io_s=0.0, proxy_bytes=m["bytes"], psnr_db=m["psnr"], ssd=m["ssd"],
+             frame_ms=frame_ms, io_s=0.0, proxy_bytes=m["bytes"], psnr_db=m["psnr"], ssd=m["ssd"],
              depth_corr=-1.0, psnr_vs_paraview_db=-1.0, accuracy_of=accuracy_of)
     for k in AR.NUMERIC_COLUMNS:
         r[k] = float(r[k])
@@ -198,6 +197,15 @@ def hidden_range(scene, size, L, settings, log):
     return shown, results
 
 
+def frame_time(rows, dataset, size):
+    """The proxy frame time the generation stage measured for this dataset and size (the display
+    reads Depth and Reference only, so the spacing cannot change it); 0 where that stage did not
+    run at this size (standalone runs, which write no table)."""
+    fms = sorted(r["frame_ms"] for r in rows
+                 if r["stage"] == "generation" and r["dataset"] == dataset and r["image_size"] == size)
+    return fms[len(fms) // 2] if fms else 0.0
+
+
 def run(scenes, cfg, rows, out, log):
     quick = cfg.get("sizes", [256])[0] < 128
     c = dict(QUICK if quick else FULL)
@@ -208,18 +216,20 @@ def run(scenes, cfg, rows, out, log):
           "intervals of the stored `Attenuation` times the colour map at the interval's centre) "
           "against the generator's Reference, at %d px, the report's semi-transparent maps and "
           "quickly changing colour maps. Generation time: one timed run after a warm-up (machine "
-          "shared: compare within a table). Bytes: the Attenuation array (float32). Share: "
+          "shared: compare within a table). Bytes: all proxy arrays (float32; Depth, Attenuation, "
+          "Opacity, Reference, as in the generation stage). Share: "
           "`UniformIntervalShare`; exponent: `AttenuationExponent` (the defaults are share 0.20, "
           "exponent 0.25).\n" % size]
     settings = c["settings"]
     for name, scene in scenes.items():
         table = []
         uniform = {}
+        fm = frame_time(rows, name, size)
         for L in c["intervals"]:
             for spacing, share, exponent in settings:
                 m = measure(scene, size, L, spacing, share, exponent=exponent)
                 variant = label(spacing, share, exponent)
-                rows.append(row(scene, size, L, spacing, variant, m))
+                rows.append(row(scene, size, L, spacing, variant, m, frame_ms=fm))
                 if spacing == "Uniform":
                     uniform[L] = m["psnr"]
                 table.append([name, str(L), variant, "%.1f" % m["psnr"], "%+.1f" % (m["psnr"] - uniform[L]),
@@ -242,7 +252,8 @@ def run(scenes, cfg, rows, out, log):
         shown, results = hidden_range(scene, size, c["hidden_L"], c["hidden"], log)
         for spacing, share, exponent, m in results:
             variant = "hidden range, %s" % label(spacing, share, exponent)
-            rows.append(row(scene, size, c["hidden_L"], spacing, variant, m, HIDDEN_OF))
+            rows.append(row(scene, size, c["hidden_L"], spacing, variant, m, HIDDEN_OF,
+                            stage="intervals hidden range"))
             md.append("| %s | %.3g..%.3g | %s | %d | %.1f |\n" % (
                 name, shown[0], shown[1], variant[len("hidden range, "):], m["inner_edges"], m["psnr"]))
     return "".join(md)
