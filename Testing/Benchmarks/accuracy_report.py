@@ -415,12 +415,27 @@ def findings(rows, scaling, storage):
             Ls = sorted({r["intervals"] for r in uni})
             p_of = lambda L: _mean(r["psnr_db"] for r in uni if r["intervals"] == L)
             if len(Ls) >= 2:
+                adaptive = "; ".join(
+                    "%s intervals average %+.1f dB against uniform ones at the same L" % (
+                        sp, _mean(r["psnr_db"] for r in eq if r["spacing"] == sp) -
+                        _mean(r["psnr_db"] for r in uni))
+                    for sp in sorted({r["spacing"] for r in eq}))
                 out.append("%s: rebuilding colour from the attenuation proxies gains %.1f dB from L = %d "
-                           "(%.1f dB) to L = %d (%.1f dB) with uniform intervals; equal-count intervals "
-                           "average %+.1f dB against uniform ones at the same L (equal-count edges follow "
-                           "the voxel histogram, which the transparent background dominates here)."
+                           "(%.1f dB) to L = %d (%.1f dB) with uniform intervals%s."
                            % (ds, p_of(Ls[-1]) - p_of(Ls[0]), Ls[0], p_of(Ls[0]), Ls[-1], p_of(Ls[-1]),
-                              _mean(r["psnr_db"] for r in eq) - _mean(r["psnr_db"] for r in uni)))
+                              "; " + adaptive if adaptive else ""))
+        iv = [r for r in rows if r["dataset"] == ds and r["stage"] == "intervals"]
+        if iv:
+            # The adaptive-interval stage (stage_intervals.py): each setting against uniform, per L.
+            gains = {}
+            for r in iv:
+                u = [x["psnr_db"] for x in iv if x["spacing"] == "Uniform" and x["intervals"] == r["intervals"]]
+                if r["spacing"] != "Uniform" and u:
+                    gains.setdefault(r["variant"], []).append((int(r["intervals"]), r["psnr_db"] - u[0]))
+            for variant, gl in sorted(gains.items()):
+                out.append("%s: %s against uniform intervals (interval-centre rebuild, %d px): %s." % (
+                    ds, variant, iv[0]["image_size"],
+                    ", ".join("L = %d %+.1f dB" % (L, d) for L, d in sorted(gl))))
             pv = _mean(r["psnr_vs_paraview_db"] for r in g)
             out.append("%s: the generator's Reference against ParaView's own volume rendering: %.1f dB "
                        "(mean over the image sizes)." % (ds, pv))
@@ -550,7 +565,7 @@ def write_markdown(out, doc, images, paper_storage_note=PAPER_STORAGE_NOTE):
                 lambda r: ["%d" % r["image_size"], "%d" % r["intervals"], r["spacing"],
                            "%.3f" % r["generation_s"], "%.1f" % r["frame_ms"], mib(r["proxy_bytes"]),
                            "%.1f" % r["psnr_db"], "%.4g" % r["ssd"], "%.1f" % r["psnr_vs_paraview_db"]],
-                "Image size and intervals (uniform against equal-count)",
+                "Image size and intervals (uniform against adaptive)",
                 "PSNR and SSD here: the colour rebuilt from the attenuation proxies alone, one colour "
                 "per interval (the transfer function at the interval's centre; sum over intervals of "
                 "attenuation times colour), against the generator's Reference at the same camera and "

@@ -188,6 +188,11 @@ def hidden_range(scene, size, L, settings, log):
         m = measure(scene, size, L, spacing, share, exponent=exponent)
         a_new = propagate_mixed(m["attenuation"], m["edges"], old_points, new_points, lo, hi)
         m["psnr"], m["ssd"] = colour_metrics(rebuild(a_new, m["edges"], scene.lut), truth["Reference"])
+        if spacing == "Uniform":
+            # Baseline: the generating map's own rebuild, nothing propagated (what the later map
+            # adds is simply missing).
+            m["unpropagated"] = colour_metrics(rebuild(m["attenuation"], m["edges"], scene.lut),
+                                               truth["Reference"])[0]
         inside = int(np.sum((m["edges"] > shown[0]) & (m["edges"] < shown[1])))
         m["inner_edges"] = inside
         results.append((spacing, share, exponent, m))
@@ -245,7 +250,9 @@ def run(scenes, cfg, rows, out, log):
               "the middle of the range, where the generating map has only its floor 0.002). The "
               "stored attenuation is propagated to the later map (Mixed propagation) and rebuilt "
               "with interval-centre colours, against the generator's Reference under the later "
-              "map. 'edges inside': interval edges inside the shown range.\n\n"
+              "map. 'edges inside': interval edges inside the shown range. 'not propagated': the "
+              "uniform proxies' own rebuild against the later map's Reference (the shown range "
+              "simply missing), the floor any propagation should beat.\n\n"
               "| dataset | shown range | spacing | edges inside | propagated rebuild PSNR dB |\n"
               "|---|---|---|---:|---:|\n" % c["hidden_L"])
     for name, scene in scenes.items():
@@ -254,6 +261,9 @@ def run(scenes, cfg, rows, out, log):
             variant = "hidden range, %s" % label(spacing, share, exponent)
             rows.append(row(scene, size, c["hidden_L"], spacing, variant, m, HIDDEN_OF,
                             stage="intervals hidden range"))
+            if "unpropagated" in m:
+                md.append("| %s | %.3g..%.3g | not propagated (uniform) | | %.1f |\n" % (
+                    name, shown[0], shown[1], m["unpropagated"]))
             md.append("| %s | %.3g..%.3g | %s | %d | %.1f |\n" % (
                 name, shown[0], shown[1], variant[len("hidden range, "):], m["inner_edges"], m["psnr"]))
     return "".join(md)
