@@ -291,7 +291,8 @@ def check_report(out, doc=None, images=None):
             if len(line) != len(cols):
                 problems.append("%s row %d has %d cells" % (name, i, len(line)))
             for c, v in zip(cols, line):
-                if v.strip().lower() in ("nan", "inf", "-inf", ""):
+                # `variant` is empty for the main sweeps' rows (only EXTRA_STAGES name a variant).
+                if v.strip().lower() in ("nan", "inf", "-inf") or (v.strip() == "" and c != "variant"):
                     problems.append("%s row %d column %s is %r" % (name, i, c, v))
     if not problems:
         rows = read_csv(os.path.join(out, "points.csv"))
