@@ -894,9 +894,10 @@ void vtkProxyImageGenerator::SetUpAdaptiveIntervals(Generation& g, const double 
     histogram, weights, weighting, this->NumberOfIntervals, &weighed);
   if (!weighed && histogram.Max > histogram.Min)
   {
+    const char* spacing = this->IntervalSpacing == EQUAL_COUNT ? "Equal Count" : "Equal Attenuation";
     vtkWarningMacro("The opacity map is transparent at every value of the volume inside the "
-                    "interval range: " << (this->IntervalSpacing == EQUAL_COUNT ? "Equal Count" : "Equal Attenuation")
-                                       << " falls back to uniform intervals.");
+                    "interval range: "
+      << spacing << " falls back to uniform intervals.");
   }
 }
 

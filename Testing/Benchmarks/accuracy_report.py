@@ -432,7 +432,8 @@ def findings(rows, scaling, storage):
             for r in iv:
                 u = [x["psnr_db"] for x in iv if x["spacing"] == "Uniform" and x["intervals"] == r["intervals"]]
                 if r["spacing"] != "Uniform" and u:
-                    gains.setdefault(r["variant"], []).append((int(r["intervals"]), r["psnr_db"] - u[0]))
+                    gains.setdefault("%s (%s)" % (r["spacing"], r["variant"]), []).append(
+                        (int(r["intervals"]), r["psnr_db"] - u[0]))
             for variant, gl in sorted(gains.items()):
                 out.append("%s: %s against uniform intervals (interval-centre rebuild, %d px): %s." % (
                     ds, variant, iv[0]["image_size"],

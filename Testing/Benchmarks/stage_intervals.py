@@ -12,8 +12,10 @@ maps and quickly changing colour maps, see accuracy_vs_time.make_scene) and each
   (the plugin's Mixed propagation, AttenuationPropagation.h, done here in numpy) and rebuilt with
   interval-centre colours, against the generator's Reference under the later map.
 
-Rows go to points.csv with stage "intervals" (the setting in `variant`: the spacing, the share,
-"hidden range"). Called by accuracy_vs_time.py (EXTRA_STAGES) as run(scenes, cfg, rows, out, log);
+Rows go to points.csv with stage "intervals" (recommendable: a setting at the proxies' camera; the
+frame time is the generation stage's at the same size, which the spacing cannot change) and
+"intervals hidden range" (a prediction for another map, not recommended); `variant` holds the
+share and exponent beside the `spacing` column. Called by accuracy_vs_time.py (EXTRA_STAGES) as run(scenes, cfg, rows, out, log);
 standalone (same arguments as accuracy_vs_time.py, plus --size N and --intervals 4,8):
 
     scripts/xvfb-exec.sh pvpython --force-offscreen-rendering Testing/Benchmarks/stage_intervals.py \\
@@ -37,6 +39,12 @@ HIDDEN_SETTINGS = [("Uniform", 0.0, 0.25), DEFAULT_EC, ("Equal Attenuation", 0.0
                    ("Equal Attenuation", 0.4, 0.25)]
 QUICK = dict(size=48, intervals=[4, 8], settings=QUICK_SETTINGS, hidden=QUICK_SETTINGS, hidden_L=8)
 FULL = dict(size=256, intervals=[4, 8, 16, 32], settings=FULL_SETTINGS, hidden=HIDDEN_SETTINGS, hidden_L=8)
+
+
+def variant_of(spacing, share, exponent):
+    """The row's `variant`: the setting beside the spacing (which has its own column)."""
+    full = label(spacing, share, exponent)
+    return full[len(spacing) + 2:] if full.startswith(spacing + ", ") else "equal widths"
 
 
 def label(spacing, share, exponent):
@@ -234,7 +242,7 @@ def run(scenes, cfg, rows, out, log):
             for spacing, share, exponent in settings:
                 m = measure(scene, size, L, spacing, share, exponent=exponent)
                 variant = label(spacing, share, exponent)
-                rows.append(row(scene, size, L, spacing, variant, m, frame_ms=fm))
+                rows.append(row(scene, size, L, spacing, variant_of(spacing, share, exponent), m, frame_ms=fm))
                 if spacing == "Uniform":
                     uniform[L] = m["psnr"]
                 table.append([name, str(L), variant, "%.1f" % m["psnr"], "%+.1f" % (m["psnr"] - uniform[L]),
@@ -259,7 +267,8 @@ def run(scenes, cfg, rows, out, log):
         shown, results = hidden_range(scene, size, c["hidden_L"], c["hidden"], log)
         for spacing, share, exponent, m in results:
             variant = "hidden range, %s" % label(spacing, share, exponent)
-            rows.append(row(scene, size, c["hidden_L"], spacing, variant, m, HIDDEN_OF,
+            rows.append(row(scene, size, c["hidden_L"], spacing,
+                            "hidden range, " + variant_of(spacing, share, exponent), m, HIDDEN_OF,
                             stage="intervals hidden range"))
             if "unpropagated" in m:
                 md.append("| %s | %.3g..%.3g | not propagated (uniform) | | %.1f |\n" % (
