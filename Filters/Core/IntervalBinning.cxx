@@ -107,36 +107,39 @@ double IntervalBinning::BinCentre(const Histogram& histogram, int bin)
 
 namespace
 {
-/// `mass` smoothed by a Gaussian of `sigma` bins (truncated at 3 sigma, renormalised at the ends).
-std::vector<double> SmoothMass(const std::vector<double>& mass, double sigma)
+/// `mass` spread evenly over [b - radius, b + radius] (clipped to [0, n), so mass is conserved),
+/// in O(n) with a difference array.
+std::vector<double> SpreadBox(const std::vector<double>& mass, int radius)
 {
   const int n = static_cast<int>(mass.size());
-  const int radius = static_cast<int>(std::ceil(3.0 * sigma));
-  std::vector<double> kernel(2 * radius + 1);
-  for (int i = -radius; i <= radius; ++i)
-  {
-    kernel[i + radius] = std::exp(-0.5 * (i / sigma) * (i / sigma));
-  }
-  std::vector<double> out(n, 0.0);
+  std::vector<double> delta(n + 1, 0.0);
   for (int b = 0; b < n; ++b)
   {
-    if (mass[b] == 0.0)
+    if (mass[b] != 0.0)
     {
-      continue;
-    }
-    // Spread bin b's mass over its neighbours inside [0, n): mass is conserved.
-    const int first = std::max(0, b - radius), last = std::min(n - 1, b + radius);
-    double norm = 0.0;
-    for (int j = first; j <= last; ++j)
-    {
-      norm += kernel[j - b + radius];
-    }
-    for (int j = first; j <= last; ++j)
-    {
-      out[j] += mass[b] * kernel[j - b + radius] / norm;
+      const int first = std::max(0, b - radius), last = std::min(n - 1, b + radius);
+      const double share = mass[b] / (last - first + 1);
+      delta[first] += share;
+      delta[last + 1] -= share;
     }
   }
+  std::vector<double> out(n);
+  double running = 0.0;
+  for (int b = 0; b < n; ++b)
+  {
+    running += delta[b];
+    out[b] = std::max(0.0, running); // no negative round-off
+  }
   return out;
+}
+
+/// `mass` smoothed by about a Gaussian of `sigma` bins: three box spreads of width 2r + 1 with
+/// 3 ((2r + 1)^2 - 1) / 12 = sigma^2 (a few milliseconds for 2^14 dense bins, where the direct
+/// Gaussian took tens).
+std::vector<double> SmoothMass(const std::vector<double>& mass, double sigma)
+{
+  const int radius = std::max(1, static_cast<int>(std::lround(0.5 * (std::sqrt(4.0 * sigma * sigma + 1.0) - 1.0))));
+  return SpreadBox(SpreadBox(SpreadBox(mass, radius), radius), radius);
 }
 } // namespace
 
