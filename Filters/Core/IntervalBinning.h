@@ -66,8 +66,8 @@ public:
   /// Adaptive intervals by weight (Equal Count of visible voxels, Equal Attenuation): bin b of
   /// the histogram counts Counts[b] * binWeights[b] (binWeights: Histogram::Bins finite values
   /// >= 0, e.g. a sample's alpha at each bin's centre). With an Exponent below 1 the weighted
-  /// counts are first smoothed (a Gaussian of Bins / 256 bins: the spikes of integer data become
-  /// a density) and raised to it. Edges are strictly increasing and finite. Falls back to
+  /// counts are first smoothed (about a Gaussian of sigma Bins / 256, by three box spreads: the
+  /// spikes of integer data become a density) and raised to it. Edges are strictly increasing and finite. Falls back to
   /// uniform intervals over [Lo, Hi] where nothing weighs (an all-transparent map, no values)
   /// or the values do not separate (a constant volume); `weighed` (optional) says whether the
   /// weights were used. The same histogram and weights give every rank the same edges, so a
