@@ -249,6 +249,18 @@ int main()
         {
           CHECK(b.Bin(v) >= 0 && b.Bin(v) < 64);
         }
+        // Without a share, no weight lies beyond the smoothing's reach of the three values (3
+        // box spreads of 129 bins: 192 bins, 0.12 here), round-off included: no edge there.
+        if (share == 0.0)
+        {
+          int astray = 0;
+          for (int k = 1; k < 64; ++k)
+          {
+            const double e = b.Edges()[k];
+            astray += std::min({ std::fabs(e - 1.0), std::fabs(e - 4.0), std::fabs(e - 7.0) }) > 0.12 ? 1 : 0;
+          }
+          CHECK(astray == 0);
+        }
       }
     }
   }
