@@ -75,9 +75,15 @@ constexpr const char* Attenuation = "Attenuation"; ///< L components (intervals)
 constexpr const char* Opacity = "Opacity";         ///< 1 component
 constexpr const char* Reference = "Reference";     ///< 4 components, premultiplied linear RGBA
 constexpr const char* Predicted = "Predicted";     ///< Predict Colors' output, 4 components
+/// Depth segments (DepthSegments != Off; S = MaximumSegments): segment k's premultiplied RGBA
+/// composited alone at 4k..4k+3 (unused 0), its near and far depth at 2k, 2k+1 (Depth's
+/// measure, unused -1), and the number of used segments (front to back in slot order).
+constexpr const char* SegmentColor = "SegmentColor"; ///< 4S components
+constexpr const char* SegmentDepth = "SegmentDepth"; ///< 2S components
+constexpr const char* SegmentCount = "SegmentCount"; ///< 1 component, 0..S
 /// The arrays above, whose names the volume's array may not take (ProxyScalarArrayName).
 constexpr const char* Reserved[] = { Depth, Distortion, Attenuation, Opacity, Reference,
-  Predicted };
+  Predicted, SegmentColor, SegmentDepth, SegmentCount };
 /// The name of the array in volume units when the volume's array has none.
 constexpr const char* DefaultScalars = "Scalars";
 /// Appended to the volume's array name when it is one of `Reserved`.
@@ -106,6 +112,9 @@ constexpr const char* NonFiniteVoxels = "NonFiniteVoxels"; ///< 1 double (a coun
 constexpr const char* GenerationOpacityTable = "GenerationOpacityTable"; ///< float, 256 values
 constexpr const char* GenerationColorTable = "GenerationColorTable"; ///< float, 256 x 3
 constexpr const char* GenerationTableRange = "GenerationTableRange"; ///< 2 doubles
+/// Depth segments (written only when DepthSegments is not Off; absent means Off).
+constexpr const char* DepthSegments = "DepthSegments";     ///< string, DepthSegmentNames
+constexpr const char* MaximumSegments = "MaximumSegments"; ///< int, S
 /// Distributed runs only (what each rank contributed).
 constexpr const char* PieceOwnedExtents = "PieceOwnedExtents";
 constexpr const char* PiecePixels = "PiecePixels";
@@ -131,6 +140,14 @@ constexpr const char* PredictionEvaluationsPerPixel = "PredictionEvaluationsPerP
 constexpr const char* PredictionUnknownIntervals = "PredictionUnknownIntervals";
 constexpr const char* PredictionOpacityTable = "PredictionOpacityTable";
 }
+
+/// The names of the DepthSegments values (0 Off, 1 Interval Runs, 2 Equal Opacity), as stored in
+/// the `DepthSegments` field data and used in the server-manager XML.
+constexpr int DepthSegmentModeCount = 3;
+constexpr const char* DepthSegmentNames[DepthSegmentModeCount] = { "Off", "Interval Runs",
+  "Equal Opacity" };
+/// Largest MaximumSegments the generator accepts.
+constexpr int MaximumSegmentsLimit = 64;
 
 /// Entries of the generating-map tables.
 constexpr int GenerationTableSize = 256;

@@ -223,6 +223,59 @@ void WriteScalarArrayName(vtkFieldData* fd, const std::string& name)
   PutString(fd, fields::ScalarArrayName, name);
 }
 
+bool ReadDepthSegments(vtkFieldData* fd, int& mode, int& maximum, std::string& error)
+{
+  mode = 0;
+  maximum = 0;
+  vtkAbstractArray* a = fd ? fd->GetAbstractArray(fields::DepthSegments) : nullptr;
+  if (!a)
+  {
+    return true;
+  }
+  auto* s = vtkStringArray::SafeDownCast(a);
+  int found = -1;
+  for (int m = 0; s && s->GetNumberOfValues() == 1 && m < contract::DepthSegmentModeCount; ++m)
+  {
+    if (s->GetValue(0) == contract::DepthSegmentNames[m])
+    {
+      found = m;
+    }
+  }
+  if (found < 0)
+  {
+    error = std::string("the proxies' field data has an unknown ") + fields::DepthSegments +
+      " (expected Off, Interval Runs or Equal Opacity)";
+    return false;
+  }
+  mode = found;
+  if (mode == 0)
+  {
+    return true;
+  }
+  double v = 0.0;
+  if (!Get(fd, fields::MaximumSegments, 1, &v) || !(v >= 1.0) ||
+    v > contract::MaximumSegmentsLimit || v != std::floor(v))
+  {
+    error = Missing(fields::MaximumSegments);
+    return false;
+  }
+  maximum = static_cast<int>(v);
+  return true;
+}
+
+void WriteDepthSegments(vtkFieldData* fd, int mode, int maximum)
+{
+  if (mode <= 0 || mode >= contract::DepthSegmentModeCount)
+  {
+    return;
+  }
+  PutString(fd, fields::DepthSegments, contract::DepthSegmentNames[mode]);
+  vtkNew<vtkIntArray> s;
+  s->SetName(fields::MaximumSegments);
+  s->InsertNextValue(maximum);
+  Put(fd, s);
+}
+
 bool ReadVolumeBounds(vtkFieldData* fd, double bounds[6], std::string& error)
 {
   if (!Get(fd, fields::VolumeBounds, 6, bounds))

@@ -74,6 +74,13 @@ void WriteScalar(vtkFieldData* fd, const char* name, double value);
 bool ReadDoubles(vtkFieldData* fd, const char* name, std::vector<double>& values, std::string& error);
 void WriteDoubles(vtkFieldData* fd, const char* name, const double* values, int n);
 
+/// DepthSegments (a string of contract::DepthSegmentNames) and MaximumSegments (int >= 1):
+/// `mode` 0 (Off) and `maximum` 0 when DepthSegments is absent (proxies without segments);
+/// false with `error` when it is present but unknown, or MaximumSegments is missing or invalid.
+bool ReadDepthSegments(vtkFieldData* fd, int& mode, int& maximum, std::string& error);
+/// Writes both entries (`mode` 1 or 2; nothing for 0, Off).
+void WriteDepthSegments(vtkFieldData* fd, int mode, int maximum);
+
 //--------------------------------------------------------------------------------------------
 // The generating maps
 

@@ -922,6 +922,10 @@ PartialProxyImage PackPartialImage(const ProxyLayout& layout, const ProxyImageBu
     }
     const PieceBoundary* pb = boundaries ? &(*boundaries)[id] : nullptr;
     const bool record = pb && (pb->HasFirst || pb->HasLast);
+    // Depth segments: a pixel with runs is sent even when its opacity rounds to 0 in float.
+    const std::vector<DepthSegment>* runs =
+      layout.Segments.Enabled() && buffers.PieceRuns ? &(*buffers.PieceRuns)[id] : nullptr;
+    identity = identity && !(runs && !runs->empty());
     if (identity && !record)
     {
       continue;
@@ -962,6 +966,14 @@ PartialProxyImage PackPartialImage(const ProxyLayout& layout, const ProxyImageBu
     for (int c = 0; refPtr && c < 4; ++c)
     {
       *v++ = refPtr[id * 4 + c];
+    }
+    if (layout.Segments.Enabled())
+    {
+      part.SegmentCounts.push_back(runs ? static_cast<std::int32_t>(runs->size()) : 0);
+      if (runs)
+      {
+        part.SegmentRuns.insert(part.SegmentRuns.end(), runs->begin(), runs->end());
+      }
     }
   }
   return part;

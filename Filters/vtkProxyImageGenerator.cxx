@@ -1,6 +1,7 @@
 #include "vtkProxyImageGenerator.h"
 #include "vtkProxyThreading.h"
 
+#include "DepthSegments.h"
 #include "IntervalBinning.h"
 #include "ProxyCamera.h"
 #include "ProxyCompositing.h"
@@ -247,6 +248,17 @@ bool vtkProxyImageGenerator::ValidateParameters()
     err << "IntervalSpacing must be 0 (Uniform) or 1 (Equal Count), got " << this->IntervalSpacing
         << ".";
   }
+  else if (this->DepthSegments < SEGMENTS_OFF || this->DepthSegments > EQUAL_OPACITY)
+  {
+    err << "DepthSegments must be 0 (Off), 1 (Interval Runs) or 2 (Equal Opacity), got "
+        << this->DepthSegments << ".";
+  }
+  else if (this->DepthSegments != SEGMENTS_OFF &&
+    (this->MaximumSegments < 1 || this->MaximumSegments > contract::MaximumSegmentsLimit))
+  {
+    err << "MaximumSegments must be between 1 and " << contract::MaximumSegmentsLimit << ", got "
+        << this->MaximumSegments << ".";
+  }
   else if (!std::isfinite(this->IntervalRange[0]) || !std::isfinite(this->IntervalRange[1]))
   {
     err << "IntervalRange must be finite.";
@@ -319,6 +331,9 @@ struct vtkProxyImageGenerator::Generation
   bool WantDistortion = false, WantAttenuation = false, WantOpacity = false, WantReference = false;
   vtkSmartPointer<vtkFloatArray> DepthArray, DistortionArray, AttenuationArray, OpacityArray,
     ReferenceArray;
+  int Segments = 0; ///< MaximumSegments when DepthSegments is on, else 0
+  vtkSmartPointer<vtkFloatArray> SegmentColorArray, SegmentDepthArray, SegmentCountArray;
+  proxyimages::SegmentRunLists PieceRuns; ///< distributed: this piece's runs per pixel
   proxyimages::ProxyImageBuffers Buffers;
   proxyimages::CompositionReport Composition;
   std::string ScalarArrayName;
@@ -876,11 +891,12 @@ bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output
   g.WantDistortion = nIso > 0 && g.Camera.Model == CameraModelType::VolumeDistortion;
   g.WantAttenuation = this->GenerateAttenuation;
   g.WantReference = this->GenerateReference;
-  g.WantOpacity = g.WantAttenuation || g.WantReference;
+  g.Segments = this->DepthSegments != SEGMENTS_OFF ? this->MaximumSegments : 0;
+  g.WantOpacity = g.WantAttenuation || g.WantReference || g.Segments > 0;
   g.Intervals = g.WantAttenuation ? L : 0;
   const double bytes = 4.0 * nPixels *
     (nIso * (g.WantDistortion ? 2 : 1) + g.Intervals + (g.WantOpacity ? 1 : 0) +
-      (g.WantReference ? 4 : 0));
+      (g.WantReference ? 4 : 0) + 6.0 * g.Segments + (g.Segments > 0 ? 1 : 0));
   if (bytes > 16.0 * 1024 * 1024 * 1024)
   {
     vtkErrorMacro("The requested proxies need " << bytes / (1024.0 * 1024 * 1024)
@@ -917,6 +933,14 @@ bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output
     {
       g.ReferenceArray = MakeOutputArray(contract::arrays::Reference, 4, nPixels);
     }
+    if (g.Segments > 0)
+    {
+      g.SegmentColorArray =
+        MakeOutputArray(contract::arrays::SegmentColor, 4 * g.Segments, nPixels);
+      g.SegmentDepthArray =
+        MakeOutputArray(contract::arrays::SegmentDepth, 2 * g.Segments, nPixels);
+      g.SegmentCountArray = MakeOutputArray(contract::arrays::SegmentCount, 1, nPixels);
+    }
   }
   catch (const std::bad_alloc&)
   {
@@ -930,6 +954,9 @@ bool vtkProxyImageGenerator::AllocateProxies(Generation& g, vtkImageData* output
   g.Buffers.Attenuation = pointer(g.AttenuationArray);
   g.Buffers.Opacity = pointer(g.OpacityArray);
   g.Buffers.Reference = pointer(g.ReferenceArray);
+  g.Buffers.SegmentColor = pointer(g.SegmentColorArray);
+  g.Buffers.SegmentDepth = pointer(g.SegmentDepthArray);
+  g.Buffers.SegmentCount = pointer(g.SegmentCountArray);
   return true;
 }
 
@@ -947,6 +974,21 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
   settings.ComputeReference = g.WantReference;
   settings.ComputeDepth = g.Layers > 0;
   ProxyTracer tracer(*g.ProxyCamera, g.WholeGrid, settings);
+  SegmentSettings segments;
+  if (g.Segments > 0)
+  {
+    segments.Mode = static_cast<DepthSegmentMode>(this->DepthSegments);
+    segments.MaximumSegments = g.Segments;
+    segments.SampleDistance = g.SampleDistance;
+    segments.Termination = settings.TerminationTransmittance;
+    tracer.SetSegments(segments);
+  }
+  // Distributed: each pixel's unreduced runs, for the composition on rank 0.
+  if (distributed && g.Segments > 0)
+  {
+    g.PieceRuns.resize(static_cast<std::size_t>(nPixels));
+    g.Buffers.PieceRuns = &g.PieceRuns;
+  }
   tracer.SetOutput(g.Buffers, g.Intervals);
   // Min/max blocks for exact empty-space skipping (none when there are non-finite voxels), and
   // the volume, both read in the volume's own scalar type.
@@ -1019,6 +1061,7 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
   layout.Intervals = g.Intervals;
   layout.Opacity = g.WantOpacity;
   layout.Reference = g.WantReference;
+  layout.Segments = segments;
   std::string why;
   if (!ComposeDistributedProxies(g.Controller, g.DV, layout, g.Buffers,
         static_cast<std::size_t>(nPixels), entry, needBoundary ? &boundaryOf : nullptr,
@@ -1065,6 +1108,14 @@ void vtkProxyImageGenerator::WriteProxyArrays(Generation& g, vtkImageData* outpu
   if (g.ReferenceArray)
   {
     pd->AddArray(g.ReferenceArray);
+  }
+  for (vtkFloatArray* a :
+    { g.SegmentColorArray.Get(), g.SegmentDepthArray.Get(), g.SegmentCountArray.Get() })
+  {
+    if (a)
+    {
+      pd->AddArray(a);
+    }
   }
   if (auto seen = MakeProxyScalarArray(
         g.ScalarArrayName, g.AttenuationArray, edges, g.DepthArray, iso, g.ScalarRange))
@@ -1123,6 +1174,7 @@ void vtkProxyImageGenerator::WriteFieldData(Generation& g, vtkImageData* output)
   std::copy(tableRange, tableRange + 2, f.Maps.Range);
   vtkNew<vtkFieldData> fd;
   fielddata::WriteGeneratorFields(fd, f);
+  fielddata::WriteDepthSegments(fd, this->DepthSegments, g.Segments); // nothing when Off
   if (g.Distributed)
   {
     this->WritePieceFieldData(g, fd);
@@ -1194,6 +1246,12 @@ void vtkProxyImageGenerator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateDepth: " << this->GenerateDepth << "\n";
   os << indent << "GenerateAttenuation: " << this->GenerateAttenuation << "\n";
   os << indent << "GenerateReference: " << this->GenerateReference << "\n";
+  os << indent << "DepthSegments: "
+     << (this->DepthSegments >= 0 && this->DepthSegments < contract::DepthSegmentModeCount
+            ? contract::DepthSegmentNames[this->DepthSegments]
+            : "(invalid)")
+     << "\n";
+  os << indent << "MaximumSegments: " << this->MaximumSegments << "\n";
   os << indent << "NumberOfNonFiniteVoxels: " << this->NumberOfNonFiniteVoxels << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
   os << indent << "TraversalSeconds: " << this->TraversalSeconds << "\n";

@@ -154,6 +154,24 @@ public:
   ///@}
 
   ///@{
+  /// Depth-resolved proxies (Filters/Core/DepthSegments.h): OFF (the default), INTERVAL_RUNS
+  /// (a segment per run of consecutive samples in one interval) or EQUAL_OPACITY (segments of
+  /// about equal opacity). Each pixel keeps at most MaximumSegments (1..64, default 16) in the
+  /// arrays SegmentColor, SegmentDepth and SegmentCount; more runs merge their closest
+  /// neighbours. Segments come with Opacity.
+  enum DepthSegmentModes
+  {
+    SEGMENTS_OFF = 0,
+    INTERVAL_RUNS = 1,
+    EQUAL_OPACITY = 2
+  };
+  vtkSetMacro(DepthSegments, int);
+  vtkGetMacro(DepthSegments, int);
+  vtkSetMacro(MaximumSegments, int);
+  vtkGetMacro(MaximumSegments, int);
+  ///@}
+
+  ///@{
   /// Statistics of the last execution: non-finite voxels skipped, samples taken, seconds spent
   /// in the ray traversal.
   vtkGetMacro(NumberOfNonFiniteVoxels, vtkIdType);
@@ -192,6 +210,8 @@ protected:
   bool GenerateDepth = true;
   bool GenerateAttenuation = true;
   bool GenerateReference = true;
+  int DepthSegments = SEGMENTS_OFF;
+  int MaximumSegments = 16;
 
   vtkIdType NumberOfNonFiniteVoxels = 0;
   long long NumberOfSamples = 0;

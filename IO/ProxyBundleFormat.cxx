@@ -133,7 +133,8 @@ std::string PartName(const std::string& arrayName)
 {
   namespace arrays = contract::arrays;
   static const char* known[] = { arrays::Depth, arrays::Distortion, arrays::Attenuation,
-    arrays::Opacity, arrays::Reference };
+    arrays::Opacity, arrays::Reference, arrays::SegmentColor, arrays::SegmentDepth,
+    arrays::SegmentCount };
   for (const char* k : known)
   {
     if (arrayName == k)

@@ -139,6 +139,37 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty command="SetDepthSegments" default_values="0" name="DepthSegments"
+        label="Depth Segments" number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Off" value="0" />
+          <Entry text="Interval Runs" value="1" />
+          <Entry text="Equal Opacity" value="2" />
+        </EnumerationDomain>
+        <Documentation>
+          Depth-resolved proxies: each pixel stores up to Maximum Segments segments along its
+          ray (arrays SegmentColor: premultiplied RGBA of each segment composited alone,
+          SegmentDepth: its near and far depth, SegmentCount). Interval Runs: a segment is a run
+          of consecutive contributing samples in one intensity interval; pixels with more runs
+          merge the adjacent pair of least visible opacity times depth extent. Equal Opacity:
+          the ray is cut so that each segment carries about an equal share of the pixel's
+          opacity (at a granularity of 4 samples). Compositing a pixel's segments in order gives
+          Reference. Off: no segment arrays.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetMaximumSegments" default_values="16" name="MaximumSegments"
+        label="Maximum Segments" number_of_elements="1">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="DepthSegments" value="0" inverse="1" />
+        </Hints>
+        <Documentation>
+          Most segments a pixel stores (1..64): its arrays have 4 x this (SegmentColor) and 2 x
+          this (SegmentDepth) components.
+        </Documentation>
+      </IntVectorProperty>
+
       <ProxyProperty command="SetScalarOpacityFunction" name="ScalarOpacityFunction"
         label="Scalar Opacity Function">
         <ProxyGroupDomain name="groups">
@@ -207,6 +238,10 @@
         <Property name="NumberOfIntervals" />
         <Property name="IntervalRange" />
         <Property name="IntervalSpacing" />
+      </PropertyGroup>
+      <PropertyGroup label="Depth Segments">
+        <Property name="DepthSegments" />
+        <Property name="MaximumSegments" />
       </PropertyGroup>
       <PropertyGroup label="Transfer Functions">
         <Property name="ScalarOpacityFunction" />

@@ -10,7 +10,8 @@ add_library(ProxyImagesCore STATIC
   ProxyScalar.cxx
   GridGeometry.cxx
   VolumeSampler.cxx
-  ProxyTracer.cxx)
+  ProxyTracer.cxx
+  DepthSegments.cxx)
 target_include_directories(ProxyImagesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 if (TARGET glm::glm)
   target_link_libraries(ProxyImagesCore PUBLIC glm::glm)

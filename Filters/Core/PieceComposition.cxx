@@ -252,6 +252,11 @@ void PartialProxyImage::Serialize(const ProxyLayout& layout, std::vector<char>& 
   Append(bytes, this->Entry.data(), this->Entry.size());
   Append(bytes, this->Values.data(), this->Values.size());
   Append(bytes, this->Boundaries.data(), this->Boundaries.size());
+  if (layout.Segments.Enabled())
+  {
+    Append(bytes, this->SegmentCounts.data(), this->SegmentCounts.size());
+    Append(bytes, this->SegmentRuns.data(), this->SegmentRuns.size());
+  }
 }
 
 bool PartialProxyImage::Deserialize(const ProxyLayout& layout, const char* bytes, std::size_t n,
@@ -266,6 +271,8 @@ bool PartialProxyImage::Deserialize(const ProxyLayout& layout, const char* bytes
     this->Entry.clear();
     this->Values.clear();
     this->Boundaries.clear();
+    this->SegmentCounts.clear();
+    this->SegmentRuns.clear();
     return false;
   };
   std::int32_t header[4];
@@ -285,9 +292,12 @@ bool PartialProxyImage::Deserialize(const ProxyLayout& layout, const char* bytes
   const std::size_t count = header[1] < 0 ? 0 : static_cast<std::size_t>(header[1]);
   const std::size_t comps = static_cast<std::size_t>(header[2]);
   const std::size_t records = header[3] < 0 ? 0 : static_cast<std::size_t>(header[3]);
+  const bool segments = layout.Segments.Enabled();
+  const std::size_t fixedSize = sizeof(header) +
+    count * (sizeof(std::int32_t) + sizeof(double) + comps * sizeof(float)) +
+    records * sizeof(BoundaryRecord) + (segments ? count * sizeof(std::int32_t) : 0);
   if (header[1] < 0 || count > numberOfPixels || header[3] < 0 || records > count ||
-    n != sizeof(header) + count * (sizeof(std::int32_t) + sizeof(double) + comps * sizeof(float)) +
-        records * sizeof(BoundaryRecord))
+    (segments ? n < fixedSize : n != fixedSize))
   {
     return fail("partial proxy image has a wrong size");
   }
@@ -308,6 +318,36 @@ bool PartialProxyImage::Deserialize(const ProxyLayout& layout, const char* bytes
   if (records)
   {
     std::memcpy(this->Boundaries.data(), p, records * sizeof(BoundaryRecord));
+    p += records * sizeof(BoundaryRecord);
+  }
+  this->SegmentCounts.clear();
+  this->SegmentRuns.clear();
+  if (segments)
+  {
+    this->SegmentCounts.resize(count);
+    if (count)
+    {
+      std::memcpy(this->SegmentCounts.data(), p, count * sizeof(std::int32_t));
+      p += count * sizeof(std::int32_t);
+    }
+    std::size_t runs = 0;
+    for (std::int32_t c : this->SegmentCounts)
+    {
+      if (c < 0)
+      {
+        return fail("partial proxy image has a negative run count");
+      }
+      runs += static_cast<std::size_t>(c);
+    }
+    if (n - fixedSize != runs * sizeof(DepthSegment))
+    {
+      return fail("partial proxy image has a wrong size");
+    }
+    this->SegmentRuns.resize(runs);
+    if (runs)
+    {
+      std::memcpy(this->SegmentRuns.data(), p, runs * sizeof(DepthSegment));
+    }
   }
   for (std::size_t b = 0; b < records; ++b)
   {
@@ -428,6 +468,19 @@ void ComposePartialImages(const std::vector<PartialProxyImage>& pieces, const Pr
   const int comps = layout.Components();
   const int nIso = layout.IsoValues;
   const int L = layout.Intervals;
+  // Depth segments: where each listed pixel's runs start in its piece's SegmentRuns.
+  const bool segments = layout.Segments.Enabled();
+  std::vector<std::vector<std::size_t>> runStart(segments ? pieces.size() : 0);
+  for (std::size_t r = 0; r < runStart.size(); ++r)
+  {
+    const auto& counts = pieces[r].SegmentCounts;
+    runStart[r].assign(counts.size() + 1, 0);
+    for (std::size_t i = 0; i < counts.size(); ++i)
+    {
+      runStart[r][i + 1] = runStart[r][i] + static_cast<std::size_t>(counts[i]);
+    }
+  }
+  std::vector<DepthSegment> runs;
   PixelProxy acc, px;
   for (std::size_t p = 0; p < numberOfPixels; ++p)
   {
@@ -449,6 +502,7 @@ void ComposePartialImages(const std::vector<PartialProxyImage>& pieces, const Pr
       }
     }
     acc.Reset(L, nIso);
+    runs.clear();
     bool pending = false; // a piece in front left the test from its last finite sample
     double lastT = 0.0;
     float lastV = 0.0f;
@@ -480,6 +534,12 @@ void ComposePartialImages(const std::vector<PartialProxyImage>& pieces, const Pr
       }
       Unpack(layout, pieces[it->Piece].Values.data() + it->Index * comps, px);
       CompositeBehind(acc, px);
+      if (segments && it->Index < pieces[it->Piece].SegmentCounts.size())
+      {
+        const std::size_t r0 = runStart[it->Piece][it->Index];
+        const std::size_t r1 = runStart[it->Piece][it->Index + 1];
+        AppendRuns(runs, pieces[it->Piece].SegmentRuns.data() + r0, r1 - r0, layout.Segments);
+      }
       if (rec && (rec->Flags & BoundaryRecord::Last))
       {
         pending = true;
@@ -516,6 +576,15 @@ void ComposePartialImages(const std::vector<PartialProxyImage>& pieces, const Pr
       {
         out.Reference[p * 4 + c] = static_cast<float>(std::min(1.0, std::max(0.0, acc.Reference[c])));
       }
+    }
+    if (segments)
+    {
+      ReduceRuns(runs, layout.Segments);
+      const std::size_t S = static_cast<std::size_t>(layout.Segments.MaximumSegments);
+      WriteSegmentSlots(runs, layout.Segments.MaximumSegments,
+        out.SegmentColor ? out.SegmentColor + p * 4 * S : nullptr,
+        out.SegmentDepth ? out.SegmentDepth + p * 2 * S : nullptr,
+        out.SegmentCount ? out.SegmentCount + p : nullptr);
     }
   }
   if (multiPiece)

@@ -26,6 +26,8 @@
 #ifndef PieceComposition_h
 #define PieceComposition_h
 
+#include "DepthSegments.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -87,6 +89,9 @@ struct ProxyLayout
   int Intervals = 0;
   bool Opacity = false;
   bool Reference = false;
+  /// Depth segments (Mode Off: none): not among the Components; each listed pixel carries its
+  /// run list (PartialProxyImage::SegmentCounts, SegmentRuns).
+  SegmentSettings Segments;
 
   int Components() const
   {
@@ -118,9 +123,14 @@ struct PartialProxyImage
   std::vector<double> Entry;        ///< ray parameter where the pixel's ray enters the piece
   std::vector<float> Values;        ///< Components() floats per listed pixel (ProxyLayout order)
   std::vector<BoundaryRecord> Boundaries; ///< increasing Index; only for pixels that need one
+  /// Depth segments (layout.Segments enabled): the number of runs of each listed pixel, and
+  /// the runs of all listed pixels in order, front to back (unreduced: DepthSegments.h).
+  std::vector<std::int32_t> SegmentCounts;
+  std::vector<DepthSegment> SegmentRuns;
 
   /// Bytes: a header (magic, pixels, components, records), then the pixel ids, entries, values
-  /// and boundary records.
+  /// and boundary records; with depth segments, then the run counts (int32 per pixel) and the
+  /// runs (56 bytes each).
   void Serialize(const ProxyLayout& layout, std::vector<char>& bytes) const;
   /// Reads what Serialize wrote; false (with a reason) on a malformed or mismatched buffer.
   bool Deserialize(const ProxyLayout& layout, const char* bytes, std::size_t n,
@@ -135,6 +145,12 @@ struct ProxyImageBuffers
   float* Attenuation = nullptr; ///< Intervals per pixel
   float* Opacity = nullptr;
   float* Reference = nullptr; ///< 4 per pixel, clamped to [0, 1]
+  /// Depth segments (WriteSegmentSlots): 4S, 2S and 1 per pixel, S = MaximumSegments.
+  float* SegmentColor = nullptr;
+  float* SegmentDepth = nullptr;
+  float* SegmentCount = nullptr;
+  /// A distributed piece's unreduced run lists, one per pixel (null: not distributed).
+  SegmentRunLists* PieceRuns = nullptr;
 };
 
 /// A depth crossing between the finite samples of two pieces (a non-finite run between them),
@@ -147,7 +163,8 @@ struct BoundaryCrossing
 };
 
 /// Composes the pieces' partial images front to back, per pixel ordered by entry (ties by piece
-/// index), into `out` (numberOfPixels pixels). Pixels no piece touches get the background
+/// index), into `out` (numberOfPixels pixels). Depth segments: the pieces' run lists are joined
+/// in the same order (AppendRuns) and reduced (ReduceRuns), as the serial ray reduces its own. Pixels no piece touches get the background
 /// (depth and distortion -1, zeros).
 /// `multiPiece` (optional) counts pixels with more than one piece, `reordered` those whose
 /// front-to-back order is not the piece index order.

@@ -18,6 +18,8 @@
 namespace proxyimages
 {
 
+class SegmentAccumulator;
+
 struct PixelProxy
 {
   std::vector<double> Attenuation; ///< L values
@@ -25,6 +27,9 @@ struct PixelProxy
   double Reference[4] = { 0.0, 0.0, 0.0, 0.0 };
   std::vector<double> Depth;      ///< one per isovalue, -1 = no hit
   std::vector<double> Distortion; ///< one per isovalue, -1 = no hit (distortion camera)
+  /// Depth segments (DepthSegments.h): the integrator hands it every contributing sample; null
+  /// when DepthSegments is Off. Not owned; Reset leaves it (the caller resets it per ray).
+  SegmentAccumulator* Segments = nullptr;
 
   void Reset(int intervals, int isoValues);
 };

@@ -71,12 +71,16 @@ long long ProxyTracer::TraceRows(long long rowBegin, long long rowEnd)
   const int L = this->Intervals;
   PixelProxy px;
   RayStatistics stats;
+  SegmentAccumulator segments;
+  segments.Configure(this->Segments);
+  px.Segments = this->Segments.Enabled() ? &segments : nullptr;
   for (long long j = rowBegin; j < rowEnd; ++j)
   {
     for (int i = 0; i < W; ++i)
     {
       const long long id = j * W + i;
       px.Reset(L, this->Layers);
+      segments.Reset();
       const glm::dvec2 q(i + 0.5, j + 0.5);
       const Ray ray = this->Camera.PixelRay(q.x, q.y);
       double t0, t1;
@@ -104,9 +108,34 @@ long long ProxyTracer::TraceRows(long long rowBegin, long long rowEnd)
         }
       }
       this->WritePixel(id, px, q, ray);
+      if (px.Segments)
+      {
+        this->WriteSegments(id, segments);
+      }
     }
   }
   return stats.Samples;
+}
+
+void ProxyTracer::WriteSegments(long long id, SegmentAccumulator& segments)
+{
+  const ProxyImageBuffers& out = this->Buffers;
+  std::vector<DepthSegment>& runs = segments.Runs();
+  if (this->Distributed)
+  {
+    // Unreduced: the reduction needs the whole ray's list (rank 0, ComposePartialImages).
+    if (out.PieceRuns)
+    {
+      (*out.PieceRuns)[static_cast<std::size_t>(id)] = runs;
+    }
+    return;
+  }
+  ReduceRuns(runs, this->Segments);
+  const long long S = this->Segments.MaximumSegments;
+  WriteSegmentSlots(runs, this->Segments.MaximumSegments,
+    out.SegmentColor ? out.SegmentColor + id * 4 * S : nullptr,
+    out.SegmentDepth ? out.SegmentDepth + id * 2 * S : nullptr,
+    out.SegmentCount ? out.SegmentCount + id : nullptr);
 }
 
 void ProxyTracer::WritePixel(long long id, const PixelProxy& px, const glm::dvec2& q, const Ray& ray)

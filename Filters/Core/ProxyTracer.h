@@ -18,6 +18,7 @@
 #ifndef ProxyTracer_h
 #define ProxyTracer_h
 
+#include "DepthSegments.h"
 #include "PieceComposition.h"
 #include "ProxyCamera.h"
 #include "RayIntegrator.h"
@@ -69,6 +70,11 @@ public:
   /// null) what the composition needs at the piece's boundaries.
   void SetPiece(const CellBox& mine, const CellBox& whole, double* entry, PieceBoundary* boundaries);
 
+  /// Depth segments (DepthSegments.h; Mode Off, the default: none). Serial: each ray's runs are
+  /// reduced and written to the buffers' segment slots; distributed (SetPiece): the unreduced
+  /// runs go to the buffers' PieceRuns, for the composition.
+  void SetSegments(const SegmentSettings& segments) { this->Segments = segments; }
+
   void SetProgressCallback(ProgressCallback f) { this->Progress = std::move(f); }
   void SetAbortCallback(AbortCallback f) { this->Abort = std::move(f); }
   void SetParallelFor(ParallelForCallback f) { this->ParallelFor = std::move(f); }
@@ -90,6 +96,7 @@ public:
 private:
   long long TraceRows(long long rowBegin, long long rowEnd);
   void WritePixel(long long id, const PixelProxy& px, const glm::dvec2& q, const Ray& ray);
+  void WriteSegments(long long id, SegmentAccumulator& segments);
 
   const ProxyCamera& Camera;
   const GridGeometry& Whole;
@@ -101,6 +108,7 @@ private:
   CellBox Mine, WholeCells;
   double* Entry = nullptr;
   PieceBoundary* Boundaries = nullptr;
+  SegmentSettings Segments;
   std::function<void(const Ray&, double, double, double, double, const IntegrationSettings&,
     PixelProxy&, RayStatistics*, PieceBoundary*)>
     IntegrateRay;

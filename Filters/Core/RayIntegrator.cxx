@@ -1,5 +1,6 @@
 #include "RayIntegrator.h"
 
+#include "DepthSegments.h"
 #include "MacroCellGrid.h"
 
 #include <algorithm>
@@ -151,11 +152,12 @@ bool RayIntegrator::FieldAt(const VolumeSampler<T>& grid, const Ray& ray, double
 
 namespace
 {
-/// Adds the sample (value v, cut length `length`) to attenuation and reference, and lowers the
-/// transmittance T.
-inline void AccumulateColor(const IntegrationSettings& s, float v, double length, double& T,
+/// Adds the sample (value v, cut [a, b]) to attenuation and reference (and the depth segments),
+/// and lowers the transmittance T.
+inline void AccumulateColor(const IntegrationSettings& s, float v, double a, double b, double& T,
   double* att, PixelProxy& out)
 {
+  const double length = b - a;
   const double ds = s.SampleDistance;
   const TransferTables& tables = *s.Tables;
   const double alpha =
@@ -167,14 +169,23 @@ inline void AccumulateColor(const IntegrationSettings& s, float v, double length
     {
       att[s.Binning->Bin(v)] += w;
     }
-    if (s.ComputeReference)
+    if (s.ComputeReference || out.Segments)
     {
       float rgb[3];
       tables.Color(v, rgb);
-      out.Reference[0] += w * rgb[0];
-      out.Reference[1] += w * rgb[1];
-      out.Reference[2] += w * rgb[2];
-      out.Reference[3] += w;
+      if (s.ComputeReference)
+      {
+        out.Reference[0] += w * rgb[0];
+        out.Reference[1] += w * rgb[1];
+        out.Reference[2] += w * rgb[2];
+        out.Reference[3] += w;
+      }
+      if (out.Segments)
+      {
+        // Depth segments: one call per contributing sample (DepthSegments.h).
+        const double premultiplied[3] = { alpha * rgb[0], alpha * rgb[1], alpha * rgb[2] };
+        out.Segments->Add(alpha, premultiplied, a, b, s.Binning->Bin(v));
+      }
     }
     T *= (1.0 - alpha);
     if (T < 1e-300)
@@ -221,7 +232,10 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   const glm::dvec3 o = grid.WorldToIndex * (ray.Origin - grid.Origin);
   const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
   const int nIso = s.ComputeDepth ? static_cast<int>(s.IsoValues.size()) : 0;
-  const bool needColor = s.ComputeAttenuation || s.ComputeReference;
+  const bool needColor = s.ComputeAttenuation || s.ComputeReference || out.Segments;
+  // Depth segments record samples behind saturation too, up to the end of the run that was
+  // open there (DepthSegments.h), so that the pieces of a distributed ray agree with it.
+  auto segmentsOpen = [&out]() { return out.Segments && !out.Segments->Finished(); };
 
   double T = 1.0;
   double* att = out.Attenuation.data();
@@ -343,11 +357,11 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     prevV = v;
     ++samples;
 
-    if (needColor && T > 0.0)
+    if (needColor && (T > 0.0 || segmentsOpen()))
     {
-      AccumulateColor(s, v, b - a, T, att, out);
+      AccumulateColor(s, v, a, b, T, att, out);
     }
-    if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance))
+    if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance) && !segmentsOpen())
     {
       break;
     }
@@ -356,7 +370,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     // identical; the jumped samples still count in Samples.
     if (s.EmptySpace && n + 2 < nEnd && tm >= noRunBefore)
     {
-      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && T > 0.0, out,
+      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && (T > 0.0 || segmentsOpen()), out,
         noRunBefore, samples, emptySkipped);
     }
   }

@@ -67,7 +67,8 @@ inline void WriteBytes(const std::string& path, const std::vector<char>& bytes)
  * the given camera model, plus extra field data of every storable type, as a later colour model
  * will add.
  */
-inline vtkSmartPointer<vtkImageData> MakeProxies(int cameraModel, int w = 48, int h = 40)
+inline vtkSmartPointer<vtkImageData> MakeProxies(
+  int cameraModel, int w = 48, int h = 40, int depthSegments = 0, int maximumSegments = 16)
 {
   vtkNew<vtkProxyAnalyticVolume> vol;
   vol->SetShape(vtkProxyAnalyticVolume::NESTED_SHELLS);
@@ -91,6 +92,8 @@ inline vtkSmartPointer<vtkImageData> MakeProxies(int cameraModel, int w = 48, in
   gen->SetNumberOfIntervals(16);
   gen->SetScalarOpacityFunction(op);
   gen->SetColorTransferFunction(ctf);
+  gen->SetDepthSegments(depthSegments);
+  gen->SetMaximumSegments(maximumSegments);
   gen->Update();
   auto img = vtkSmartPointer<vtkImageData>::New();
   img->DeepCopy(gen->GetOutput());

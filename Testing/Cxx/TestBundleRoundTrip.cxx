@@ -3,7 +3,8 @@
 // precision and compression and read back. Float is exact (values, names, order, component
 // counts, active scalars, field-data types and values); Half is within half precision of every
 // value with sentinels (-1) exact, and large values are rescaled by a power of two instead of
-// overflowing; DWAA changes only the reference colour. Sizes: Half is smaller than Float.
+// overflowing; DWAA changes only the reference colour. Sizes: Half is smaller than Float. Depth
+// segments (both modes) round-trip the same way, in parts segmentColor, segmentDepth, segmentCount.
 #include "BundleTestHelpers.h"
 
 #include "vtkAbstractArray.h"
@@ -194,6 +195,48 @@ int TestBundleRoundTrip(int, char*[])
         const std::string tag = "cam" + std::to_string(model) + (prec ? "_half_" : "_float_") +
           CompressionName(comp);
         CheckRoundTrip(proxies, prec, comp, tag);
+      }
+    }
+  }
+
+  // Depth segments (both modes, S = 8): SegmentColor, SegmentDepth (-1 for unused slots),
+  // SegmentCount and the DepthSegments / MaximumSegments field data round-trip like the rest.
+  for (int mode : { vtkProxyImageGenerator::INTERVAL_RUNS, vtkProxyImageGenerator::EQUAL_OPACITY })
+  {
+    vtkSmartPointer<vtkImageData> proxies =
+      MakeProxies(vtkProxyImageGenerator::PERSPECTIVE, 40, 32, mode, 8);
+    vtkDataArray* color = proxies->GetPointData()->GetArray("SegmentColor");
+    vtkDataArray* sdepth = proxies->GetPointData()->GetArray("SegmentDepth");
+    vtkDataArray* count = proxies->GetPointData()->GetArray("SegmentCount");
+    CHECK(color && color->GetNumberOfComponents() == 32);
+    CHECK(sdepth && sdepth->GetNumberOfComponents() == 16);
+    CHECK(count && count->GetNumberOfComponents() == 1);
+    if (!color || !sdepth || !count)
+    {
+      continue;
+    }
+    double r[2];
+    count->GetRange(r, 0);
+    CHECK(r[0] == 0.0 && r[1] >= 2.0); // misses and rays with several segments
+    sdepth->GetRange(r, 15);
+    CHECK(r[0] == -1.0);
+    for (int prec : { 0, 1 })
+    {
+      for (int comp : { 0, 1 })
+      {
+        const std::string tag = std::string("segments") + std::to_string(mode) +
+          (prec ? "_half_" : "_float_") + CompressionName(comp);
+        CheckRoundTrip(proxies, prec, comp, tag);
+        if (prec == 0 && comp == 0)
+        {
+          Imf::MultiPartInputFile f(OutputPath("roundtrip_" + tag + ".pxi.exr").c_str());
+          bool named = false;
+          for (int p = 0; p < f.parts(); ++p)
+          {
+            named = named || f.header(p).name() == "segmentColor";
+          }
+          CHECK(named);
+        }
       }
     }
   }

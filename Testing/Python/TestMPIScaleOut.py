@@ -7,7 +7,9 @@ by rank 0 only (a TrivialProducer, and vtkNIFTIImageReader run on rank 0 only), 
 NaN slabs on the piece boundaries, all three camera models) it asserts:
 - the run was really distributed (per-piece records on rank 0, one per rank);
 - every array equals the serial one: |difference| <= 1e-5 (Attenuation, Opacity, Reference,
-  Distortion), Depth within 1e-4 voxel (spacing 1 here) and the same pixels hit;
+  Distortion, SegmentColor), Depth within 1e-4 voxel (spacing 1 here) and the same pixels hit;
+  depth segments (cases segments_* and nanslab_segments_*): SegmentCount exactly, SegmentDepth
+  to 1e-6 relative;
 - Fetch of all ranks brings the image once (W x H points, not duplicated);
 - case-specific: pixels composed out of rank order exist (inside camera), a rank contributes no
   pixel (empty piece), all ranks contribute (pvti, analytic); a volume on rank 0 only is
@@ -31,7 +33,8 @@ from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
 from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
 
-PROXY_ARRAYS = ("Depth", "Distortion", "Attenuation", "Opacity", "Reference")
+PROXY_ARRAYS = ("Depth", "Distortion", "Attenuation", "Opacity", "Reference", "SegmentColor")
+SEGMENT_ARRAYS = ("SegmentCount", "SegmentDepth")
 
 pt.load_plugin(globals())
 sc.NS = globals()
@@ -79,6 +82,11 @@ for name, build in sc.cases():
             both = hit_a & hit_b
             d = float(np.max(np.abs(a[both] - b[both]))) if np.any(both) else 0.0
             tol = 1e-4 if k == "Depth" else 1e-5
+        elif k in SEGMENT_ARRAYS:
+            # Depth segments: the same number per pixel (so the same unused -1 slots), and their
+            # depths within 1e-4 voxel (spacing 1 here), relative beyond depth 1.
+            d = float(np.max(np.abs(a.astype(np.float64) - b) / np.maximum(1.0, np.abs(b))))
+            tol = 0.0 if k == "SegmentCount" else 1e-6
         elif k not in PROXY_ARRAYS:
             # The array in volume units (named after the volume's array): a mean of interval
             # centres weighted by the attenuation, so its error is the attenuation's times the

@@ -228,6 +228,14 @@ def wavelet(model, camera="oblique"):
     return gen
 
 
+def with_segments(gen, mode, maximum):
+    """Depth segments on a case's generator (issue 11 item 1): the pieces send their run lists
+    and rank 0 joins and reduces them per pixel (Core/DepthSegments.h)."""
+    gen.DepthSegments = mode
+    gen.MaximumSegments = maximum
+    return gen
+
+
 def cases(include_rank0=True):
     # include_rank0: volumes held by rank 0 only: MNI152 in a TrivialProducer (the other ranks'
     # producer outputs a bare vtkDataObject), MNI152 read by vtkNIFTIImageReader on rank 0 only
@@ -241,11 +249,20 @@ def cases(include_rank0=True):
     out.append(("wavelet_oblique", lambda: wavelet("Perspective")))
     out.append(("wavelet_distortion", lambda: wavelet("Volume Distortion")))
     out.append(("wavelet_empty", lambda: wavelet("Orthographic", "empty")))
+    # Depth segments: runs straddling piece boundaries join, the reduction to S is the serial one.
+    out.append(("segments_analytic_runs4",
+                lambda: with_segments(analytic("Perspective"), "Interval Runs", 4)))
+    out.append(("segments_inside_equal8",
+                lambda: with_segments(analytic("Perspective", "inside"), "Equal Opacity", 8)))
+    out.append(("segments_mnipvti_runs16",
+                lambda: with_segments(mni_pvti("Orthographic"), "Interval Runs", 16)))
     if include_rank0:
         for m in MODELS:
             out.append(("mnirank0_" + m, lambda m=m: mni_rank0(m)))
             out.append(("mninifti0_" + m, lambda m=m: mni_nifti_rank0(m)))
             out.append(("nanslab_" + m, lambda m=m: nan_slab(m)))
+        out.append(("nanslab_segments_equal4",
+                    lambda: with_segments(nan_slab("Perspective"), "Equal Opacity", 4)))
     return out
 
 

@@ -1,0 +1,152 @@
+"""Report stage "segments" (issue 11 item 1): depth-resolved proxies, DepthSegments x
+MaximumSegments, at the generator's own camera.
+
+For every scene and image size: the generator with DepthSegments Off, and 'Interval Runs' and
+'Equal Opacity' with MaximumSegments 4, 8, 16, 32. Per point:
+- generation time (median of cfg["gen_runs"] runs after a warm-up) against Off;
+- bytes per view: the bundle (*.pxi.exr) at Float/None and at Half/ZIP, against the volume's bytes;
+- reconstruction error at the own camera: the segments composited front to back in slot order
+  against the generator's Reference (max |diff| in memory; PSNR after the Half/ZIP round trip);
+- the segment-count histogram (mean, share of pixels at S).
+Rows: stage "segments", variant "<mode> S=<S>", precision/compression of the bundle.
+
+Standalone: pvpython stage_segments.py --plugin ... --data ... [--quick] [--sizes 256,384]
+(it then runs through accuracy_vs_time's scenes).
+"""
+import os
+import time
+
+import numpy as np
+
+MODES = ("Interval Runs", "Equal Opacity")
+MAXIMA = (4, 8, 16, 32)
+STORAGE = (("Float", "None"), ("Half", "ZIP"))
+
+
+def composite(color, count):
+    h, w, comps = color.shape
+    S = comps // 4
+    seg = color.reshape(h, w, S, 4).astype(np.float64)
+    out = np.zeros((h, w, 4))
+    for k in range(S):
+        used = (count[..., 0] > k)[..., None]
+        out += np.where(used, (1.0 - out[..., 3:4]) * seg[:, :, k, :], 0.0)
+    return out
+
+
+def _sizes(scene, cfg):
+    if cfg.get("segment_sizes"):
+        return cfg["segment_sizes"]
+    quick = cfg["sizes"][0] < 128
+    if quick:
+        return [cfg["sizes"][0]]
+    return [256, 384] if scene.name == "MNI152" else [256]
+
+
+def _bundle(A, gen, scene, out, tag, prec, comp):
+    from paraview.simple import Delete, OpenDataFile, SaveData
+    path = os.path.join(out, "bundles", "segments_%s_%s_%s_%s.pxi.exr"
+                        % (scene.name.replace(" ", "_"), tag, prec, comp))
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    SaveData(path, proxy=gen, Precision=prec, Compression=comp)
+    nbytes = float(os.path.getsize(path))
+    reader = OpenDataFile(path)
+    reader.UpdatePipeline()
+    _, back = A.T.fetch_arrays(reader)
+    Delete(reader)
+    os.remove(path)
+    return nbytes, back
+
+
+def _host():
+    """accuracy_vs_time's module: __main__ when it runs this stage, else imported."""
+    import sys
+    m = sys.modules.get("__main__")
+    if m is not None and hasattr(m, "make_gen") and hasattr(m, "point"):
+        return m
+    import accuracy_vs_time
+    return accuracy_vs_time
+
+
+def run(scenes, cfg, rows, out, log):
+    A = _host()
+    from paraview.simple import Delete
+
+    table = []
+    for name, scene in scenes.items():
+        for size in _sizes(scene, cfg):
+            base_s = None
+            for mode in ("Off",) + MODES:
+                for S in ((16,) if mode == "Off" else MAXIMA):
+                    gen = A.make_gen(scene, size)
+                    gen.DepthSegments = mode
+                    gen.MaximumSegments = S
+                    gen_s, _ = A.BG.time_generation(gen, max(1, cfg["gen_runs"]))
+                    _, arrays = A.T.fetch_arrays(gen)
+                    ref = arrays["Reference"].astype(np.float64)
+                    variant = "Off" if mode == "Off" else "%s S=%d" % (mode, S)
+                    if mode == "Off":
+                        base_s = gen_s
+                        err, hist, mean, full = 0.0, [], 0.0, 0.0
+                    else:
+                        count = arrays["SegmentCount"]
+                        err = float(np.max(np.abs(composite(arrays["SegmentColor"], count) - ref)))
+                        n = count[..., 0].astype(int)
+                        seen = ref[..., 3] > 0
+                        hist = np.bincount(n.ravel(), minlength=S + 1).tolist()
+                        mean = float(n[seen].mean()) if np.any(seen) else 0.0
+                        full = float(np.mean(n[seen] == S)) if np.any(seen) else 0.0
+                    for prec, comp in STORAGE:
+                        nbytes, back = _bundle(A, gen, scene, out, variant.replace(" ", "").replace("=", ""),
+                                               prec, comp)
+                        if mode == "Off":
+                            shown = back["Reference"]
+                            what = "Reference read back vs in-memory Reference"
+                        else:
+                            shown = composite(back["SegmentColor"], back["SegmentCount"])
+                            what = "segments composited in slot order (read back) vs in-memory Reference"
+                        p, ssd = A.colour_metrics(np.clip(shown, 0, 1), ref)
+                        rows.append(A.point(scene, "segments", size, precision=prec, compression=comp,
+                                            variant=variant, generation_s=gen_s, proxy_bytes=nbytes,
+                                            psnr_db=p, ssd=ssd, accuracy_of=what))
+                        table.append((name, size, variant, gen_s, gen_s / base_s if base_s else 1.0,
+                                      prec, comp, nbytes, nbytes / scene.volume_bytes, err, p, mean, full))
+                        log("  %s %d %-20s gen %.3f s (x%.2f of Off)  %s/%s %.2f MiB = %.3f x volume  "
+                            "max|composite-Ref| %.1e  PSNR %.1f dB  mean count %.2f, %.0f%% at S"
+                            % (name, size, variant, gen_s, gen_s / base_s if base_s else 1.0, prec, comp,
+                               nbytes / 2 ** 20, nbytes / scene.volume_bytes, err, p, mean, 100 * full))
+                    if hist:
+                        log("  %s %d %s: segment-count histogram 0..%d: %s" % (name, size, variant, S, hist))
+                    Delete(gen)
+    lines = ["## Depth segments (DepthSegments x MaximumSegments)", "",
+             "At the generator's own camera. Generation time: median after a warm-up, against "
+             "DepthSegments Off in the same run. Bytes: the bundle file (Float/None and Half/ZIP) "
+             "against the volume's bytes. Error: the segments composited front to back in slot "
+             "order against the generator's Reference (max |diff| in memory; PSNR of the bundle read "
+             "back). Mean count over pixels with matter; share of those pixels that use all S slots.",
+             "",
+             "| dataset | size | setting | gen s | x Off | storage | MiB | x volume | max err (memory) "
+             "| PSNR read back dB | mean count | at S |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for (name, size, variant, gen_s, ratio, prec, comp, nbytes, over, err, p, mean, full) in table:
+        lines.append("| %s | %d | %s | %.3f | %.2f | %s/%s | %.2f | %.3f | %.1e | %.1f | %.2f | %.0f%% |"
+                     % (name, size, variant, gen_s, ratio, prec, comp, nbytes / 2 ** 20, over, err, p,
+                        mean, 100 * full))
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    # Standalone: accuracy_vs_time parses the arguments and loads the plugin on import.
+    import sys
+    A = _host()
+    scenes = {n: A.make_scene(n, A.ARGS.cfg["analytic_dims"]) for n in A.ARGS.cfg["datasets"]}
+    rows = []
+    t0 = time.perf_counter()
+    text = run(scenes, A.ARGS.cfg, rows, A.ARGS.out, A.log)
+    os.makedirs(A.ARGS.out, exist_ok=True)
+    with open(os.path.join(A.ARGS.out, "stage_segments.md"), "w") as f:
+        f.write(text)
+    A.log(text)
+    A.log("[segments: %.0f s]" % (time.perf_counter() - t0))
+    sys.stdout.flush()
+    os._exit(0)
