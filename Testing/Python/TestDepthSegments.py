@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 import paraview.simple
-from paraview.simple import CreatePiecewiseFunction, GetColorTransferFunction, ProxyAnalyticVolume
+from paraview.simple import CreatePiecewiseFunction, GetColorTransferFunction
 
 import proxyimages_testing as pit
 
@@ -28,8 +28,8 @@ check = pit.check
 paraview.simple._DisableFirstRenderCameraReset()
 pit.load_plugin(globals())
 
-# Measured (this machine): max |composite - Reference| 3.6e-7 over all runs below (float32 of
-# S slots composited, plus dropped hidden matter < 1e-6); held to 3e-6.
+# Measured (this machine): max |composite - Reference| 2.75e-7 (NaN voxels, saturating map), 5e-8 to
+# 8e-8 elsewhere: float32 of S slots composited, plus dropped hidden matter (< 1e-6); held to 3e-6.
 FLOAT_TOL = 3e-6
 
 
@@ -82,9 +82,10 @@ def check_segments(label, arrays, S, depth_range=None):
     return err
 
 
-def generate(src, maps, camera, image, mode, S, **extra):
+def generate(src, maps, camera, image, mode, S, iso=(), **extra):
     gen = ProxyImages(Input=src)
     gen.ImageSize = list(image)
+    gen.IsoValues = list(iso)  # depth layers keep the ray going after saturation: segments agree
     gen.NumberOfIntervals = 16
     gen.ScalarOpacityFunction, gen.ColorTransferFunction = maps
     gen.CameraPosition, gen.CameraFocalPoint, gen.CameraViewUp = camera
@@ -120,7 +121,7 @@ lut.RGBPoints = [lo, 0.1, 0.1, 0.8, 0.4 * hi, 0.9, 0.5, 0.1, hi, 1.0, 1.0, 1.0]
 cam = (list(center + diag * np.array([0.6, -1.0, 0.45])), list(center), [0.0, 0.0, 1.0])
 for mode in ("Interval Runs", "Equal Opacity"):
     for S in (4, 16):
-        gen, data, arrays = generate(producer, (pwf, lut), cam, (96, 80), mode, S,
+        gen, data, arrays = generate(producer, (pwf, lut), cam, (96, 80), mode, S, iso=[0.2 * hi, 0.55 * hi],
                                      ScalarOpacityUnitDistance=8.0)
         worst = max(worst, check_segments("MNI152 %s S=%d" % (mode, S), arrays, S, depth_range_of(mni, cam)))
         check(pit.field_array(data, "DepthSegments") == [mode] and
@@ -141,7 +142,8 @@ sc = 0.5 * (sb[0::2] + sb[1::2])
 scam = (list(sc + np.array([60.0, -45.0, 70.0])), list(sc), [0.0, 0.0, 1.0])
 for mode in ("Interval Runs", "Equal Opacity"):
     for S in (4, 16):
-        gen, data, arrays = generate(shells, (spwf, slut), scam, (64, 56), mode, S, ScalarOpacityUnitDistance=3.0)
+        gen, data, arrays = generate(shells, (spwf, slut), scam, (64, 56), mode, S,
+                                     iso=[0.5 * (slo + shi)] if S == 4 else (), ScalarOpacityUnitDistance=3.0)
         worst = max(worst, check_segments("shells %s S=%d" % (mode, S), arrays, S, depth_range_of(shells_image, scam)))
         if S == 16:
             n = arrays["SegmentCount"][..., 0]
@@ -169,7 +171,8 @@ nan_image.GetPointData().SetScalars(arr)
 nan_src = pit.producer_for(nan_image, "nan_shells")
 opaque = CreatePiecewiseFunction(Points=[slo, 0.0, 0.5, 0.0, 0.5 * (slo + shi), 1.0, 0.5, 0.0, shi, 1.0, 0.5, 0.0])
 for mode in ("Interval Runs", "Equal Opacity"):
-    gen, data, arrays = generate(nan_src, (opaque, slut), scam, (48, 40), mode, 4, ScalarOpacityUnitDistance=0.5)
+    gen, data, arrays = generate(nan_src, (opaque, slut), scam, (48, 40), mode, 4, iso=[0.8 * shi],
+                                 ScalarOpacityUnitDistance=0.5)
     worst = max(worst, check_segments("NaN voxels, saturating %s" % mode, arrays, 4))
     check(float(arrays["Reference"][..., 3].max()) > 0.999, "saturating map reaches opacity 1")
     paraview.simple.Delete(gen)
@@ -177,14 +180,13 @@ for mode in ("Interval Runs", "Equal Opacity"):
 # ---- Bad input -------------------------------------------------------------------------------------
 from vtkmodules.vtkCommonCore import vtkObject  # noqa: E402
 
-vtk_gen = None
-bad = ProxyImages(Input=shells, ImageSize=[16, 16], DepthSegments="Interval Runs")
-bad.GetClientSideObject().SetMaximumSegments(0)
+bad = ProxyImages(Input=shells, ImageSize=[16, 16], IsoValues=[], DepthSegments="Interval Runs")
+bad.MaximumSegments = 0  # outside the XML's range domain: the filter refuses it
 prev = vtkObject.GetGlobalWarningDisplay()
 vtkObject.GlobalWarningDisplayOff()
-bad.GetClientSideObject().Update()
+bad.UpdatePipeline()
 vtkObject.SetGlobalWarningDisplay(prev)
-check(bad.GetClientSideObject().GetOutput().GetNumberOfPoints() == 0,
+check(paraview.simple.servermanager.Fetch(bad).GetNumberOfPoints() == 0,
       "MaximumSegments 0 is refused (empty output, error)")
 paraview.simple.Delete(bad)
 
