@@ -263,6 +263,12 @@ def cases(include_rank0=True):
             out.append(("nanslab_" + m, lambda m=m: nan_slab(m)))
         out.append(("nanslab_segments_equal4",
                     lambda: with_segments(nan_slab("Perspective"), "Equal Opacity", 4)))
+    # PROXYIMAGES_SCALEOUT_CASES (a regular expression): only the cases it matches, for a focused
+    # run by hand (the abort check of TestMPIScaleOut needs analytic_Perspective).
+    only = os.environ.get("PROXYIMAGES_SCALEOUT_CASES")
+    if only:
+        import re
+        out = [c for c in out if re.search(only, c[0])]
     return out
 
 
