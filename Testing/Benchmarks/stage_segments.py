@@ -3,7 +3,7 @@ MaximumSegments, at the generator's own camera.
 
 For every scene and image size: the generator with DepthSegments Off, and 'Interval Runs' and
 'Equal Opacity' with MaximumSegments 4, 8, 16, 32. Per point:
-- generation time (median of cfg["gen_runs"] runs after a warm-up) against Off;
+- generation time (median of 3 runs after a warm-up; 1 in quick mode) against Off;
 - bytes per view: the bundle (*.pxi.exr) at Float/None and at Half/ZIP, against the volume's bytes;
 - reconstruction error at the own camera: the segments composited front to back in slot order
   against the generator's Reference (max |diff| in memory; PSNR after the Half/ZIP round trip);
@@ -73,6 +73,8 @@ def run(scenes, cfg, rows, out, log):
     from paraview.simple import Delete
 
     table = []
+    # Generation time: the median of 3 runs (1 in quick mode), so that Off and segments compare.
+    runs = 1 if cfg["sizes"][0] < 128 else max(3, cfg["gen_runs"])
     for name, scene in scenes.items():
         for size in _sizes(scene, cfg):
             base_s = None
@@ -81,7 +83,7 @@ def run(scenes, cfg, rows, out, log):
                     gen = A.make_gen(scene, size)
                     gen.DepthSegments = mode
                     gen.MaximumSegments = S
-                    gen_s, _ = A.BG.time_generation(gen, max(1, cfg["gen_runs"]))
+                    gen_s, _ = A.BG.time_generation(gen, runs)
                     _, arrays = A.T.fetch_arrays(gen)
                     ref = arrays["Reference"].astype(np.float64)
                     variant = "Off" if mode == "Off" else "%s S=%d" % (mode, S)

@@ -198,9 +198,42 @@ void CheckModelRoundTrip()
 }
 }
 
+/// DepthSegments / MaximumSegments: absent reads as Off, both modes round-trip, the generator's
+/// enum matches the names, bad entries are refused with a message.
+void CheckDepthSegments()
+{
+  static_assert(vtkProxyImageGenerator::INTERVAL_RUNS == 1 && vtkProxyImageGenerator::EQUAL_OPACITY == 2,
+    "DepthSegments values and contract::DepthSegmentNames disagree");
+  CHECK(std::strcmp(contract::DepthSegmentNames[1], "Interval Runs") == 0);
+  CHECK(std::strcmp(contract::DepthSegmentNames[2], "Equal Opacity") == 0);
+  vtkNew<vtkFieldData> fd;
+  int mode = -1, maximum = -1;
+  std::string error;
+  CHECK(fielddata::ReadDepthSegments(fd, mode, maximum, error) && mode == 0 && maximum == 0);
+  fielddata::WriteDepthSegments(fd, 0, 16);
+  CHECK(fd->GetNumberOfArrays() == 0); // Off writes nothing
+  for (int m : { 1, 2 })
+  {
+    fielddata::WriteDepthSegments(fd, m, 8);
+    CHECK(fielddata::ReadDepthSegments(fd, mode, maximum, error) && mode == m && maximum == 8);
+  }
+  CHECK(fd->GetNumberOfArrays() == 2); // replaced, not appended
+  fd->RemoveArray(fields::MaximumSegments);
+  CHECK(!fielddata::ReadDepthSegments(fd, mode, maximum, error));
+  CHECK(error.find(fields::MaximumSegments) != std::string::npos);
+  vtkNew<vtkStringArray> unknown;
+  unknown->SetName(fields::DepthSegments);
+  unknown->InsertNextValue("Sometimes");
+  fd->RemoveArray(fields::DepthSegments);
+  fd->AddArray(unknown);
+  CHECK(!fielddata::ReadDepthSegments(fd, mode, maximum, error));
+  CHECK(error.find(fields::DepthSegments) != std::string::npos);
+}
+
 int main()
 {
   CheckEnumAndGlsl();
+  CheckDepthSegments();
   for (int m = 0; m < CameraModelCount; ++m)
   {
     CheckGeneratorFields(m);
