@@ -3,7 +3,8 @@ MaximumSegments, at the generator's own camera.
 
 For every scene and image size: the generator with DepthSegments Off, and 'Interval Runs' and
 'Equal Opacity' with MaximumSegments 4, 8, 16, 32. Per point:
-- generation time (median of 3 runs after a warm-up; 1 in quick mode) against Off;
+- generation time against Off: every setting warmed up, then timed once per round, 5 rounds (1 in
+  quick mode), the median per setting (rounds, so that the machine's load drifts alike for all);
 - bytes per view: the bundle (*.pxi.exr) at Float/None and at Half/ZIP, against the volume's bytes;
 - reconstruction error at the own camera: the segments composited front to back in slot order
   against the generator's Reference (max |diff| in memory; PSNR after the Half/ZIP round trip);
@@ -73,53 +74,63 @@ def run(scenes, cfg, rows, out, log):
     from paraview.simple import Delete
 
     table = []
-    # Generation time: the median of 3 runs (1 in quick mode), so that Off and segments compare.
-    runs = 1 if cfg["sizes"][0] < 128 else max(3, cfg["gen_runs"])
+    # Generation time: the median of 5 rounds (1 in quick mode), so that Off and segments compare.
+    runs = 1 if cfg["sizes"][0] < 128 else max(5, cfg["gen_runs"])
     for name, scene in scenes.items():
         for size in _sizes(scene, cfg):
-            base_s = None
-            for mode in ("Off",) + MODES:
-                for S in ((16,) if mode == "Off" else MAXIMA):
-                    gen = A.make_gen(scene, size)
-                    gen.DepthSegments = mode
-                    gen.MaximumSegments = S
-                    gen_s, _ = A.BG.time_generation(gen, runs)
-                    _, arrays = A.T.fetch_arrays(gen)
-                    ref = arrays["Reference"].astype(np.float64)
-                    variant = "Off" if mode == "Off" else "%s S=%d" % (mode, S)
+            settings = [("Off", 16)] + [(m, S) for m in MODES for S in MAXIMA]
+            gens = []
+            for mode, S in settings:
+                gen = A.make_gen(scene, size)
+                gen.DepthSegments = mode
+                gen.MaximumSegments = S
+                gen.UpdatePipeline()  # warm-up
+                gens.append(gen)
+            # Timing in rounds over all settings (one run of each per round), so that the load of
+            # the machine drifts alike for all of them; the median per setting.
+            times = [[] for _ in gens]
+            for _ in range(runs):
+                for i, gen in enumerate(gens):
+                    times[i].append(A.BG.time_generation(gen, 1)[0])
+            medians = [float(np.median(t)) for t in times]
+            base_s = medians[0]
+            for (mode, S), gen, gen_s in zip(settings, gens, medians):
+                _, arrays = A.T.fetch_arrays(gen)
+                ref = arrays["Reference"].astype(np.float64)
+                variant = "Off" if mode == "Off" else "%s S=%d" % (mode, S)
+                if mode == "Off":
+                    err, hist, mean, full = 0.0, [], 0.0, 0.0
+                else:
+                    count = arrays["SegmentCount"]
+                    err = float(np.max(np.abs(composite(arrays["SegmentColor"], count) - ref)))
+                    n = count[..., 0].astype(int)
+                    seen = ref[..., 3] > 0
+                    hist = np.bincount(n.ravel(), minlength=S + 1).tolist()
+                    mean = float(n[seen].mean()) if np.any(seen) else 0.0
+                    full = float(np.mean(n[seen] == S)) if np.any(seen) else 0.0
+                for prec, comp in STORAGE:
+                    nbytes, back = _bundle(A, gen, scene, out, variant.replace(" ", "").replace("=", ""),
+                                           prec, comp)
                     if mode == "Off":
-                        base_s = gen_s
-                        err, hist, mean, full = 0.0, [], 0.0, 0.0
+                        shown = back["Reference"]
+                        what = "Reference read back vs in-memory Reference"
                     else:
-                        count = arrays["SegmentCount"]
-                        err = float(np.max(np.abs(composite(arrays["SegmentColor"], count) - ref)))
-                        n = count[..., 0].astype(int)
-                        seen = ref[..., 3] > 0
-                        hist = np.bincount(n.ravel(), minlength=S + 1).tolist()
-                        mean = float(n[seen].mean()) if np.any(seen) else 0.0
-                        full = float(np.mean(n[seen] == S)) if np.any(seen) else 0.0
-                    for prec, comp in STORAGE:
-                        nbytes, back = _bundle(A, gen, scene, out, variant.replace(" ", "").replace("=", ""),
-                                               prec, comp)
-                        if mode == "Off":
-                            shown = back["Reference"]
-                            what = "Reference read back vs in-memory Reference"
-                        else:
-                            shown = composite(back["SegmentColor"], back["SegmentCount"])
-                            what = "segments composited in slot order (read back) vs in-memory Reference"
-                        p, ssd = A.colour_metrics(np.clip(shown, 0, 1), ref)
-                        rows.append(A.point(scene, "segments", size, precision=prec, compression=comp,
-                                            variant=variant, generation_s=gen_s, proxy_bytes=nbytes,
-                                            psnr_db=p, ssd=ssd, accuracy_of=what))
-                        table.append((name, size, variant, gen_s, gen_s / base_s if base_s else 1.0,
-                                      prec, comp, nbytes, nbytes / scene.volume_bytes, err, p, mean, full))
-                        log("  %s %d %-20s gen %.3f s (x%.2f of Off)  %s/%s %.2f MiB = %.3f x volume  "
-                            "max|composite-Ref| %.1e  PSNR %.1f dB  mean count %.2f, %.0f%% at S"
-                            % (name, size, variant, gen_s, gen_s / base_s if base_s else 1.0, prec, comp,
-                               nbytes / 2 ** 20, nbytes / scene.volume_bytes, err, p, mean, 100 * full))
-                    if hist:
-                        log("  %s %d %s: segment-count histogram 0..%d: %s" % (name, size, variant, S, hist))
-                    Delete(gen)
+                        shown = composite(back["SegmentColor"], back["SegmentCount"])
+                        what = "segments composited in slot order (read back) vs in-memory Reference"
+                    p, ssd = A.colour_metrics(np.clip(shown, 0, 1), ref)
+                    rows.append(A.point(scene, "segments", size, precision=prec, compression=comp,
+                                        variant=variant, generation_s=gen_s, proxy_bytes=nbytes,
+                                        psnr_db=p, ssd=ssd, accuracy_of=what))
+                    table.append((name, size, variant, gen_s, gen_s / base_s, prec, comp, nbytes,
+                                  nbytes / scene.volume_bytes, err, p, mean, full))
+                    log("  %s %d %-20s gen %.3f s (x%.2f of Off)  %s/%s %.2f MiB = %.3f x volume  "
+                        "max|composite-Ref| %.1e  PSNR %.1f dB  mean count %.2f, %.0f%% at S"
+                        % (name, size, variant, gen_s, gen_s / base_s, prec, comp, nbytes / 2 ** 20,
+                           nbytes / scene.volume_bytes, err, p, mean, 100 * full))
+                if hist:
+                    log("  %s %d %s: segment-count histogram 0..%d: %s" % (name, size, variant, S, hist))
+            for gen in gens:
+                Delete(gen)
     lines = ["## Depth segments (DepthSegments x MaximumSegments)", "",
              "At the generator's own camera. Generation time: median after a warm-up, against "
              "DepthSegments Off in the same run. Bytes: the bundle file (Float/None and Half/ZIP) "
