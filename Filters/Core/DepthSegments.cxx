@@ -114,42 +114,87 @@ void DropHidden(std::vector<DepthSegment>& runs, double termination)
   runs.resize(keep);
 }
 
-/// Interval Runs: merges the cheapest adjacent pair until `S` remain (see the header).
+/// Interval Runs: merges the cheapest adjacent pair until `S` remain (see the header). A heap of
+/// pairs keyed (cost, index of the pair's front run), stale entries skipped: O(n log n), and the
+/// same merges as scanning for the smallest cost, front pair first on ties (a merged pair keeps
+/// its front run's index and transmittance in front).
 void MergeCheapestPairs(std::vector<DepthSegment>& runs, std::size_t S)
 {
-  std::vector<double> front(runs.size());
+  const std::size_t n = runs.size();
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
+  std::vector<double> front(n);
+  std::vector<std::size_t> prev(n), next(n);
+  std::vector<unsigned> version(n, 0);
+  std::vector<char> alive(n, 1);
   double T = 1.0;
-  for (std::size_t k = 0; k < runs.size(); ++k)
+  for (std::size_t k = 0; k < n; ++k)
   {
     front[k] = T;
     T *= 1.0 - runs[k].Color[3];
+    prev[k] = k == 0 ? none : k - 1;
+    next[k] = k + 1 < n ? k + 1 : none;
   }
-  auto cost = [&](std::size_t i) {
-    const double a = 1.0 - (1.0 - runs[i].Color[3]) * (1.0 - runs[i + 1].Color[3]);
-    return front[i] * a * (runs[i + 1].Far - runs[i].Near);
+  struct Pair
+  {
+    double Cost;
+    std::size_t Front;
+    unsigned Version;
   };
-  std::vector<double> costs(runs.size() - 1);
-  for (std::size_t i = 0; i + 1 < runs.size(); ++i)
+  auto later = [](const Pair& a, const Pair& b) {
+    return a.Cost > b.Cost || (a.Cost == b.Cost && a.Front > b.Front);
+  };
+  std::vector<Pair> heap;
+  heap.reserve(2 * n);
+  auto push = [&](std::size_t i) {
+    const std::size_t j = next[i];
+    const double a = 1.0 - (1.0 - runs[i].Color[3]) * (1.0 - runs[j].Color[3]);
+    heap.push_back(Pair{ front[i] * a * (runs[j].Far - runs[i].Near), i, version[i] });
+    std::push_heap(heap.begin(), heap.end(), later);
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i)
   {
-    costs[i] = cost(i);
+    push(i);
   }
-  while (runs.size() > S)
+  std::size_t count = n;
+  while (count > S && !heap.empty())
   {
-    const std::size_t i = static_cast<std::size_t>(
-      std::min_element(costs.begin(), costs.end()) - costs.begin()); // the front one on ties
-    MergeBehind(runs[i], runs[i + 1]);
-    runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(i + 1));
-    front.erase(front.begin() + static_cast<std::ptrdiff_t>(i + 1));
-    costs.erase(costs.begin() + static_cast<std::ptrdiff_t>(i));
-    if (i > 0)
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const Pair top = heap.back();
+    heap.pop_back();
+    const std::size_t i = top.Front;
+    if (!alive[i] || top.Version != version[i] || next[i] == none)
     {
-      costs[i - 1] = cost(i - 1);
+      continue; // stale: one of its runs was merged since
     }
-    if (i + 1 < runs.size())
+    const std::size_t j = next[i];
+    MergeBehind(runs[i], runs[j]);
+    alive[j] = 0;
+    next[i] = next[j];
+    if (next[j] != none)
     {
-      costs[i] = cost(i);
+      prev[next[j]] = i;
+    }
+    --count;
+    ++version[i];
+    if (next[i] != none)
+    {
+      push(i);
+    }
+    if (prev[i] != none)
+    {
+      ++version[prev[i]];
+      push(prev[i]);
     }
   }
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (alive[k])
+    {
+      runs[out++] = runs[k];
+    }
+  }
+  runs.resize(out);
 }
 
 /// Equal Opacity: groups the runs into at most `S` segments of about equal opacity.

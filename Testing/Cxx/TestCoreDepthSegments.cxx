@@ -139,8 +139,91 @@ const char* ModeName(DepthSegmentMode m)
   return m == DepthSegmentMode::IntervalRuns ? "Interval Runs" : "Equal Opacity";
 }
 
+/// The Interval Runs reduction by plain scanning (the definition): merge the adjacent pair of
+/// least cost, the front one on ties, until S remain.
+std::vector<DepthSegment> ScanReduce(std::vector<DepthSegment> runs, std::size_t S, double termination)
+{
+  double T = 1.0;
+  std::size_t keep = 0;
+  for (; keep < runs.size() && T >= termination; ++keep)
+  {
+    T *= 1.0 - runs[keep].Color[3];
+  }
+  runs.resize(keep);
+  std::vector<double> front;
+  T = 1.0;
+  for (const auto& r : runs)
+  {
+    front.push_back(T);
+    T *= 1.0 - r.Color[3];
+  }
+  while (runs.size() > S)
+  {
+    std::size_t best = 0;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < runs.size(); ++i)
+    {
+      const double a = 1.0 - (1.0 - runs[i].Color[3]) * (1.0 - runs[i + 1].Color[3]);
+      const double c = front[i] * a * (runs[i + 1].Far - runs[i].Near);
+      if (c < bestCost)
+      {
+        bestCost = c;
+        best = i;
+      }
+    }
+    MergeBehind(runs[best], runs[best + 1]);
+    runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(best + 1));
+    front.erase(front.begin() + static_cast<std::ptrdiff_t>(best + 1));
+  }
+  return runs;
+}
+
 void SyntheticChecks(std::mt19937& rng)
 {
+  // The heap reduction makes exactly the merges of the scanning definition (ties included:
+  // equal samples give equal costs).
+  {
+    SegmentSettings ss;
+    ss.Mode = DepthSegmentMode::IntervalRuns;
+    ss.SampleDistance = 0.5;
+    int differ = 0;
+    for (int trial = 0; trial < 400; ++trial)
+    {
+      auto ray = RandomRay(rng, 150, 0.5, trial % 2 ? 0.3 : 0.02, 6);
+      if (trial % 5 == 0)
+      {
+        for (auto& s : ray)
+        {
+          s.Alpha = 0.01;
+          s.Rgb[0] = s.Rgb[1] = s.Rgb[2] = 0.005; // ties everywhere
+        }
+      }
+      for (int S : { 1, 3, 8 })
+      {
+        ss.MaximumSegments = S;
+        SegmentAccumulator acc;
+        acc.Configure(ss);
+        for (const Sample& s : ray)
+        {
+          acc.Add(s.Alpha, s.Rgb, s.Near, s.Far, s.Interval);
+        }
+        std::vector<DepthSegment> heap = acc.Runs();
+        ReduceRuns(heap, ss);
+        const auto scan = ScanReduce(acc.Runs(), S, ss.Termination);
+        bool same = heap.size() == scan.size();
+        for (std::size_t k = 0; same && k < heap.size(); ++k)
+        {
+          same = heap[k].Near == scan[k].Near && heap[k].Far == scan[k].Far &&
+            std::equal(heap[k].Color, heap[k].Color + 4, scan[k].Color);
+        }
+        differ += !same;
+      }
+    }
+    std::cout << "Interval Runs: heap reduction vs scanning definition: " << differ
+              << " of 1200 rays differ" << std::endl;
+    CHECK(differ == 0);
+  }
+
   const double ds = 0.5;
   for (DepthSegmentMode mode : Modes)
   {
