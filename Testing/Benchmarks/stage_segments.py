@@ -132,7 +132,7 @@ def run(scenes, cfg, rows, out, log):
             for gen in gens:
                 Delete(gen)
     lines = ["## Depth segments (DepthSegments x MaximumSegments)", "",
-             "At the generator's own camera. Generation time: median after a warm-up, against "
+             "At the generator's own camera. Generation time: median of rounds (each setting once per round), against "
              "DepthSegments Off in the same run. Bytes: the bundle file (Float/None and Half/ZIP) "
              "against the volume's bytes. Error: the segments composited front to back in slot "
              "order against the generator's Reference (max |diff| in memory; PSNR of the bundle read "
