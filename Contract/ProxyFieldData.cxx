@@ -276,6 +276,49 @@ void WriteDepthSegments(vtkFieldData* fd, int mode, int maximum)
   Put(fd, s);
 }
 
+bool ReadSegmentArrays(vtkImageData* proxies, int& mode, int& maximum, const float*& color,
+  const float*& depth, const float*& count, std::string& error)
+{
+  color = depth = count = nullptr;
+  if (!proxies || !ReadDepthSegments(proxies->GetFieldData(), mode, maximum, error))
+  {
+    if (!proxies)
+    {
+      error = "no proxy data set";
+    }
+    return false;
+  }
+  if (mode == 0)
+  {
+    return true;
+  }
+  const struct
+  {
+    const char* Name;
+    int Components;
+    const float** Out;
+  } wanted[] = { { contract::arrays::SegmentColor, 4 * maximum, &color },
+    { contract::arrays::SegmentDepth, 2 * maximum, &depth },
+    { contract::arrays::SegmentCount, 1, &count } };
+  for (const auto& w : wanted)
+  {
+    auto* a = vtkFloatArray::SafeDownCast(proxies->GetPointData()->GetArray(w.Name));
+    if (!a || a->GetNumberOfComponents() != w.Components ||
+      a->GetNumberOfTuples() != proxies->GetNumberOfPoints())
+    {
+      std::ostringstream os;
+      os << "the proxies have DepthSegments " << contract::DepthSegmentNames[mode]
+         << " with MaximumSegments " << maximum << " but no float " << w.Name << " array of "
+         << w.Components << " components and one tuple per pixel";
+      error = os.str();
+      color = depth = count = nullptr;
+      return false;
+    }
+    *w.Out = a->GetPointer(0);
+  }
+  return true;
+}
+
 bool ReadVolumeBounds(vtkFieldData* fd, double bounds[6], std::string& error)
 {
   if (!Get(fd, fields::VolumeBounds, 6, bounds))

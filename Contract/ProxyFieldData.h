@@ -81,6 +81,13 @@ bool ReadDepthSegments(vtkFieldData* fd, int& mode, int& maximum, std::string& e
 /// Writes both entries (`mode` 1 or 2; nothing for 0, Off).
 void WriteDepthSegments(vtkFieldData* fd, int mode, int maximum);
 
+/// The segment arrays of a proxy data set, checked against its field data: `mode` and
+/// `maximum` as ReadDepthSegments; when on, SegmentColor (4S), SegmentDepth (2S) and
+/// SegmentCount (1) must be float arrays with one tuple per pixel (null pointers when Off).
+/// False with `error` naming what is wrong (for readers of segments: the merged synthesis).
+bool ReadSegmentArrays(vtkImageData* proxies, int& mode, int& maximum, const float*& color,
+  const float*& depth, const float*& count, std::string& error);
+
 //--------------------------------------------------------------------------------------------
 // The generating maps
 

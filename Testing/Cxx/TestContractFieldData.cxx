@@ -198,6 +198,15 @@ void CheckModelRoundTrip()
 }
 }
 
+/// Claims one more segment than the arrays hold.
+void WriteDepthSegmentsMismatch(vtkImageData* proxies)
+{
+  int mode = 0, maximum = 0;
+  std::string error;
+  fielddata::ReadDepthSegments(proxies->GetFieldData(), mode, maximum, error);
+  fielddata::WriteDepthSegments(proxies->GetFieldData(), mode, maximum + 1);
+}
+
 /// DepthSegments / MaximumSegments: absent reads as Off, both modes round-trip, the generator's
 /// enum matches the names, bad entries are refused with a message.
 void CheckDepthSegments()
@@ -228,6 +237,29 @@ void CheckDepthSegments()
   fd->AddArray(unknown);
   CHECK(!fielddata::ReadDepthSegments(fd, mode, maximum, error));
   CHECK(error.find(fields::DepthSegments) != std::string::npos);
+
+  // The generator's segment arrays agree with its field data; a mismatch is refused.
+  vtkNew<vtkProxyAnalyticVolume> vol;
+  vol->SetDimensions(20, 20, 20);
+  vtkNew<vtkProxyImageGenerator> gen;
+  gen->SetInputConnection(vol->GetOutputPort());
+  gen->SetImageSize(12, 10);
+  gen->SetDepthSegments(vtkProxyImageGenerator::EQUAL_OPACITY);
+  gen->SetMaximumSegments(5);
+  gen->Update();
+  vtkImageData* out = gen->GetOutput();
+  const float *color = nullptr, *depth = nullptr, *count = nullptr;
+  CHECK(fielddata::ReadSegmentArrays(out, mode, maximum, color, depth, count, error));
+  CHECK(mode == 2 && maximum == 5 && color && depth && count);
+  vtkNew<vtkImageData> copy;
+  copy->DeepCopy(out);
+  WriteDepthSegmentsMismatch(copy);
+  CHECK(!fielddata::ReadSegmentArrays(copy, mode, maximum, color, depth, count, error));
+  CHECK(error.find("SegmentColor") != std::string::npos && !color);
+  gen->SetDepthSegments(vtkProxyImageGenerator::SEGMENTS_OFF);
+  gen->Update();
+  CHECK(fielddata::ReadSegmentArrays(gen->GetOutput(), mode, maximum, color, depth, count, error));
+  CHECK(mode == 0 && !color && !depth && !count);
 }
 
 int main()
