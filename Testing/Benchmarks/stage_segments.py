@@ -152,6 +152,8 @@ if __name__ == "__main__":
     # Standalone: accuracy_vs_time parses the arguments and loads the plugin on import.
     import sys
     A = _host()
+    if A.ARGS.sizes:  # standalone --sizes: these sizes for every scene
+        A.ARGS.cfg["segment_sizes"] = A.ARGS.cfg["sizes"]
     scenes = {n: A.make_scene(n, A.ARGS.cfg["analytic_dims"]) for n in A.ARGS.cfg["datasets"]}
     rows = []
     t0 = time.perf_counter()

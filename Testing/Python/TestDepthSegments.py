@@ -9,7 +9,8 @@ MaximumSegments S = 4 and 16, checked in numpy:
   segments in depth order without overlap, depths inside the volume's depth range along the ray;
   colours premultiplied (rgb <= alpha <= 1);
 - pixels that miss the volume have no segment (a ray that sees nothing);
-- field data DepthSegments / MaximumSegments; with 'Off' no segment array nor field;
+- field data DepthSegments / MaximumSegments; with 'Off' no segment array nor field, and the
+  other arrays equal Off's to 1e-6 (segments let a saturated ray finish its open run);
 - a volume with NaN voxels and a saturating map (opacity 1): still finite, still equal to
   Reference;
 - MaximumSegments out of range is refused with an error (no output).
@@ -119,10 +120,18 @@ pwf = CreatePiecewiseFunction(Points=[lo, 0.0, 0.5, 0.0, 0.2 * hi, 0.0, 0.5, 0.0
 lut = GetColorTransferFunction("SegmentsMNI")
 lut.RGBPoints = [lo, 0.1, 0.1, 0.8, 0.4 * hi, 0.9, 0.5, 0.1, hi, 1.0, 1.0, 1.0]
 cam = (list(center + diag * np.array([0.6, -1.0, 0.45])), list(center), [0.0, 0.0, 1.0])
+gen, _, off = generate(producer, (pwf, lut), cam, (96, 80), "Off", 16, iso=[0.2 * hi, 0.55 * hi],
+                      ScalarOpacityUnitDistance=8.0)
+paraview.simple.Delete(gen)
 for mode in ("Interval Runs", "Equal Opacity"):
     for S in (4, 16):
         gen, data, arrays = generate(producer, (pwf, lut), cam, (96, 80), mode, S, iso=[0.2 * hi, 0.55 * hi],
                                      ScalarOpacityUnitDistance=8.0)
+        # Segments let a saturated ray go on to the end of its open run: Reference changes by
+        # less than the 1e-6 left behind; every other array is the same.
+        d = max(float(np.max(np.abs(arrays[k].astype(np.float64) - off[k]))) for k in off)
+        check(sorted(off) == sorted(k for k in arrays if not k.startswith("Segment")) and d <= 1e-6,
+              "MNI152 %s S=%d: the other arrays equal DepthSegments Off's (max |diff| %.1e)" % (mode, S, d))
         worst = max(worst, check_segments("MNI152 %s S=%d" % (mode, S), arrays, S, depth_range_of(mni, cam)))
         check(pit.field_array(data, "DepthSegments") == [mode] and
               int(pit.field_array(data, "MaximumSegments")[0]) == S,
@@ -170,10 +179,15 @@ arr.SetName("shells")
 nan_image.GetPointData().SetScalars(arr)
 nan_src = pit.producer_for(nan_image, "nan_shells")
 opaque = CreatePiecewiseFunction(Points=[slo, 0.0, 0.5, 0.0, 0.5 * (slo + shi), 1.0, 0.5, 0.0, shi, 1.0, 0.5, 0.0])
+gen, _, off = generate(nan_src, (opaque, slut), scam, (48, 40), "Off", 4, iso=[0.8 * shi],
+                      ScalarOpacityUnitDistance=0.5)
+paraview.simple.Delete(gen)
 for mode in ("Interval Runs", "Equal Opacity"):
     gen, data, arrays = generate(nan_src, (opaque, slut), scam, (48, 40), mode, 4, iso=[0.8 * shi],
                                  ScalarOpacityUnitDistance=0.5)
     worst = max(worst, check_segments("NaN voxels, saturating %s" % mode, arrays, 4))
+    d = max(float(np.max(np.abs(arrays[k].astype(np.float64) - off[k]))) for k in off)
+    check(d <= 1e-6, "NaN voxels, saturating %s: the other arrays equal Off's (max |diff| %.1e)" % (mode, d))
     check(float(arrays["Reference"][..., 3].max()) > 0.999, "saturating map reaches opacity 1")
     paraview.simple.Delete(gen)
 
