@@ -122,10 +122,24 @@ void MergeCheapestPairs(std::vector<DepthSegment>& runs, std::size_t S)
 {
   const std::size_t n = runs.size();
   constexpr std::size_t none = static_cast<std::size_t>(-1);
-  std::vector<double> front(n);
-  std::vector<std::size_t> prev(n), next(n);
-  std::vector<unsigned> version(n, 0);
-  std::vector<char> alive(n, 1);
+  struct Pair
+  {
+    double Cost;
+    std::size_t Front;
+    unsigned Version;
+  };
+  // Scratch kept per thread: one reduction per pixel, no allocation once they are grown.
+  thread_local std::vector<double> front;
+  thread_local std::vector<std::size_t> prev, next;
+  thread_local std::vector<unsigned> version;
+  thread_local std::vector<char> alive;
+  thread_local std::vector<Pair> heap;
+  front.resize(n);
+  prev.resize(n);
+  next.resize(n);
+  version.assign(n, 0);
+  alive.assign(n, 1);
+  heap.clear();
   double T = 1.0;
   for (std::size_t k = 0; k < n; ++k)
   {
@@ -134,17 +148,9 @@ void MergeCheapestPairs(std::vector<DepthSegment>& runs, std::size_t S)
     prev[k] = k == 0 ? none : k - 1;
     next[k] = k + 1 < n ? k + 1 : none;
   }
-  struct Pair
-  {
-    double Cost;
-    std::size_t Front;
-    unsigned Version;
-  };
   auto later = [](const Pair& a, const Pair& b) {
     return a.Cost > b.Cost || (a.Cost == b.Cost && a.Front > b.Front);
   };
-  std::vector<Pair> heap;
-  heap.reserve(2 * n);
   auto push = [&](std::size_t i) {
     const std::size_t j = next[i];
     const double a = 1.0 - (1.0 - runs[i].Color[3]) * (1.0 - runs[j].Color[3]);
@@ -206,8 +212,8 @@ void GroupEqualOpacity(std::vector<DepthSegment>& runs, std::size_t S)
     total *= 1.0 - r.Color[3];
   }
   const double O = 1.0 - total;
-  std::vector<DepthSegment> out;
-  out.reserve(S);
+  thread_local std::vector<DepthSegment> out;
+  out.clear();
   long long group = -1;
   double T = 1.0;
   for (const DepthSegment& r : runs)
@@ -229,7 +235,7 @@ void GroupEqualOpacity(std::vector<DepthSegment>& runs, std::size_t S)
     }
     T *= 1.0 - r.Color[3];
   }
-  runs.swap(out);
+  runs.assign(out.begin(), out.end());
 }
 }
 
