@@ -11,7 +11,8 @@ add_library(ProxyImagesCore STATIC
   GridGeometry.cxx
   VolumeSampler.cxx
   ProxyTracer.cxx
-  CameraSets.cxx)
+  CameraSets.cxx
+  DepthSegments.cxx)
 target_include_directories(ProxyImagesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 if (TARGET glm::glm)
   target_link_libraries(ProxyImagesCore PUBLIC glm::glm)
