@@ -123,6 +123,12 @@ constexpr const char* ColorModelTrainingAttenuation = "ColorModelTrainingAttenua
 constexpr const char* ColorModelPropagation = "ColorModelPropagation";
 constexpr const char* ColorModelFitSeconds = "ColorModelFitSeconds";
 constexpr const char* ColorModelClusterSizes = "ColorModelClusterSizes";
+/// int: 0 the paper's model, 1 residual to the interval-colour rebuild (absent in bundles from
+/// before it: those models are the paper's). Prediction reads the same packed form for both.
+constexpr const char* ColorModelForm = "ColorModelForm";
+constexpr const char* ColorModelShrinkage = "ColorModelShrinkage"; ///< double (residual form)
+/// double, tuples [K, held-out PSNR dB] of the K validation (only when it ran).
+constexpr const char* ColorModelValidation = "ColorModelValidation";
 
 /// The prediction (Predict Colors).
 constexpr const char* PredictionClampedFraction = "PredictionClampedFraction";

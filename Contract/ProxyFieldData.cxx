@@ -536,5 +536,34 @@ void WriteModel(vtkFieldData* fd, const ColorModel& model, const std::vector<dou
   }
 }
 
+void WriteModelForm(vtkFieldData* fd, int form, double shrinkage,
+  const std::vector<std::pair<int, double>>& validation)
+{
+  vtkNew<vtkIntArray> f;
+  f->SetName(fields::ColorModelForm);
+  f->SetNumberOfValues(1);
+  f->SetValue(0, form);
+  Put(fd, f);
+  vtkNew<vtkDoubleArray> sh;
+  sh->SetName(fields::ColorModelShrinkage);
+  sh->SetNumberOfValues(1);
+  sh->SetValue(0, shrinkage);
+  Put(fd, sh);
+  fd->RemoveArray(fields::ColorModelValidation);
+  if (!validation.empty())
+  {
+    vtkNew<vtkDoubleArray> v;
+    v->SetName(fields::ColorModelValidation);
+    v->SetNumberOfComponents(2);
+    v->SetNumberOfTuples(static_cast<vtkIdType>(validation.size()));
+    for (std::size_t i = 0; i < validation.size(); ++i)
+    {
+      v->SetComponent(static_cast<vtkIdType>(i), 0, validation[i].first);
+      v->SetComponent(static_cast<vtkIdType>(i), 1, validation[i].second);
+    }
+    Put(fd, v);
+  }
+}
+
 }
 }

@@ -19,6 +19,7 @@
 #include "ProxyContract.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkFieldData;
@@ -139,6 +140,11 @@ bool ReadModel(vtkFieldData* fd, ColorModel& model, std::vector<double>& edges, 
 void WriteModel(vtkFieldData* fd, const ColorModel& model, const std::vector<double>& edges,
   int trainingImages, int trainingAttenuation, int propagation, double fitSeconds,
   const std::vector<long long>& clusterSizes);
+
+/// Adds ColorModelForm, ColorModelShrinkage and (when `validation` is not empty: pairs K,
+/// held-out PSNR) ColorModelValidation, replacing existing ones.
+void WriteModelForm(vtkFieldData* fd, int form, double shrinkage,
+  const std::vector<std::pair<int, double>>& validation);
 }
 }
 

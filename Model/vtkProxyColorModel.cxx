@@ -17,11 +17,82 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkProxyColorModel);
 
 using namespace proxyimages;
+
+namespace
+{
+/// The generating colour map at each interval's centre (3L floats, linear interpolation in
+/// GenerationColorTable as the generator's tables); empty when the proxies carry no colour map.
+std::vector<float> IntervalCentreColors(const fielddata::GenerationMaps& maps)
+{
+  const int n = static_cast<int>(maps.Color.size() / 3);
+  const int L = static_cast<int>(maps.Edges.size()) - 1;
+  std::vector<float> base;
+  if (n < 2 || L < 1 || !(maps.Range[1] > maps.Range[0]))
+  {
+    return base;
+  }
+  base.resize(3 * static_cast<std::size_t>(L));
+  for (int k = 0; k < L; ++k)
+  {
+    const double s = 0.5 * (maps.Edges[k] + maps.Edges[k + 1]);
+    const double x = std::min(static_cast<double>(n - 1),
+      std::max(0.0, (s - maps.Range[0]) / (maps.Range[1] - maps.Range[0]) * (n - 1)));
+    const int i = std::min(n - 2, static_cast<int>(x));
+    const double f = x - i;
+    for (int r = 0; r < 3; ++r)
+    {
+      base[3 * k + r] = static_cast<float>(
+        maps.Color[3 * i + r] + f * (maps.Color[3 * (i + 1) + r] - maps.Color[3 * i + r]));
+    }
+  }
+  return base;
+}
+
+/// ValidateClusters: sets options.Clusters to the K with the best held-out PSNR among 1, 2,
+/// 4, ..., 48 below NumberOfClusters and NumberOfClusters itself, and fills `validation`
+/// (K, PSNR). False with `error` when a validation fit fails; `warning` when it cannot run.
+bool ChooseClusters(int L, const std::vector<ColorModel::TrainingImage>& images,
+  ColorModel::FitOptions& options, std::vector<std::pair<int, double>>& validation,
+  std::string& error, std::string& warning)
+{
+  if (images.size() < 2)
+  {
+    warning = "ValidateClusters needs at least two training images; K = " +
+      std::to_string(options.Clusters) + " is used.";
+    return true;
+  }
+  std::vector<int> candidates;
+  for (int k : { 1, 2, 4, 8, 16, 24, 32, 48 })
+  {
+    if (k < options.Clusters)
+    {
+      candidates.push_back(k);
+    }
+  }
+  candidates.push_back(options.Clusters);
+  std::vector<double> psnr;
+  ColorModel::FitReport vr;
+  const int best = ColorModel::ValidateClusters(L, images, options, candidates, &psnr, &vr);
+  if (best < 1)
+  {
+    error = vr.Error;
+    return false;
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    validation.emplace_back(candidates[i], psnr[i]);
+  }
+  options.Clusters = best;
+  return true;
+}
+
+}
 
 vtkProxyColorModel::vtkProxyColorModel()
 {
@@ -172,6 +243,33 @@ int vtkProxyColorModel::RequestData(
   options.MaxIterations = this->MaximumIterations;
   options.SampleSize = static_cast<std::size_t>(this->SampleSize);
   options.Ridge = this->Ridge;
+  options.ModelForm = this->ModelForm == PAPER ? ColorModel::Form::Paper : ColorModel::Form::Residual;
+  options.Shrinkage = this->Shrinkage;
+  if (this->ModelForm == RESIDUAL)
+  {
+    options.BaseColors = IntervalCentreColors(base);
+    if (options.BaseColors.empty())
+    {
+      vtkWarningMacro("Training input 0 has no GenerationColorTable: the residual form corrects "
+                      "a zero rebuild (the paper's model with shrinkage).");
+    }
+  }
+  const auto tFit = std::chrono::steady_clock::now();
+  std::vector<std::pair<int, double>> validation;
+  this->UpdateProgress(0.05);
+  if (this->ValidateClusters)
+  {
+    std::string warning;
+    if (!ChooseClusters(L, images, options, validation, error, warning))
+    {
+      vtkErrorMacro("Color Model: " << error << ".");
+      return 1;
+    }
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< warning);
+    }
+  }
   ColorModel::FitReport report;
   this->UpdateProgress(0.1);
   if (!model.Fit(L, images, options, &report))
@@ -179,6 +277,8 @@ int vtkProxyColorModel::RequestData(
     vtkErrorMacro("Color Model: " << report.Error << ".");
     return 1;
   }
+  report.TotalSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - tFit).count();
   this->FitSeconds = report.TotalSeconds;
   this->FittedClusters = report.Clusters;
   if (report.Clusters < options.Clusters)
@@ -192,6 +292,8 @@ int vtkProxyColorModel::RequestData(
   fd->ShallowCopy(inputs[0]->GetFieldData());
   fielddata::WriteModel(fd, model, base.Edges, nInputs, this->TrainingAttenuation,
     this->Propagation, report.TotalSeconds, report.ClusterSizes);
+  fielddata::WriteModelForm(fd, this->ModelForm, this->ModelForm == RESIDUAL ? this->Shrinkage : 0.0,
+    validation);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;
@@ -207,6 +309,9 @@ void vtkProxyColorModel::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Ridge: " << this->Ridge << "\n";
   os << indent << "TrainingAttenuation: " << this->TrainingAttenuation << "\n";
   os << indent << "Propagation: " << this->Propagation << "\n";
+  os << indent << "ModelForm: " << (this->ModelForm == PAPER ? "Paper" : "Residual") << "\n";
+  os << indent << "Shrinkage: " << this->Shrinkage << "\n";
+  os << indent << "ValidateClusters: " << this->ValidateClusters << "\n";
   os << indent << "FitSeconds: " << this->FitSeconds << "\n";
   os << indent << "FittedClusters: " << this->FittedClusters << "\n";
 }

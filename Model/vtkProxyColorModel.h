@@ -15,6 +15,14 @@
  * map (with Propagation), i.e. with what prediction will see, so the fit also learns to
  * correct the propagation's error.
  *
+ * ModelForm: RESIDUAL (default) fits the clusters' linear models as a correction to the
+ * interval-colour rebuild sum_k a_k B_k (B_k: the generating colour map, GenerationColorTable,
+ * at interval k's centre), each cluster's slope shrunk towards the global fit by Shrinkage;
+ * PAPER is the paper's eq. 8-9 from scratch (no shrinkage), kept for comparison. Both are
+ * stored in the same packed form (ColorModelForm records which). ValidateClusters picks K by
+ * leave-one-image-out validation on the training images among 1, 2, 4, 8, 16, 24, 32, 48 up to
+ * NumberOfClusters (ColorModelValidation records the held-out PSNR of each).
+ *
  * Errors (vtkErrorMacro, empty output): no input, inputs from different cameras, image sizes
  * or interval edges, a missing Attenuation or Reference, a training colour outside [0, 1] or
  * NaN, no visible pixel.
@@ -31,6 +39,12 @@ public:
   static vtkProxyColorModel* New();
   vtkTypeMacro(vtkProxyColorModel, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ModelForms
+  {
+    PAPER = 0,
+    RESIDUAL = 1
+  };
 
   enum TrainingAttenuations
   {
@@ -83,7 +97,28 @@ public:
   ///@}
 
   ///@{
-  /// Timings and size of the last fit.
+  /// PAPER or RESIDUAL (default); see the class documentation.
+  vtkSetClampMacro(ModelForm, int, 0, 1);
+  vtkGetMacro(ModelForm, int);
+  ///@}
+
+  ///@{
+  /// Residual form: pseudo-pixels of the global fit per cluster, as a fraction of the mean
+  /// cluster size (default 0.2; 0: no shrinkage; at most 1000).
+  vtkSetClampMacro(Shrinkage, double, 0.0, 1000.0);
+  vtkGetMacro(Shrinkage, double);
+  ///@}
+
+  ///@{
+  /// Choose K by held-out validation on the training images (default off; needs at least two
+  /// training images, otherwise NumberOfClusters is used with a warning).
+  vtkSetMacro(ValidateClusters, vtkTypeBool);
+  vtkGetMacro(ValidateClusters, vtkTypeBool);
+  vtkBooleanMacro(ValidateClusters, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Timings and size of the last fit (FitSeconds includes the validation when it ran).
   vtkGetMacro(FitSeconds, double);
   vtkGetMacro(FittedClusters, int);
   ///@}
@@ -102,6 +137,9 @@ protected:
   double Ridge = 1e-4;
   int TrainingAttenuation = PROPAGATED;
   int Propagation = 2;
+  int ModelForm = RESIDUAL;
+  double Shrinkage = 0.2;
+  vtkTypeBool ValidateClusters = 0;
   double FitSeconds = 0.0;
   int FittedClusters = 0;
 

@@ -94,6 +94,45 @@
           Colors); use the same method for prediction.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ModelForm" command="SetModelForm" number_of_elements="1"
+        default_values="1" label="Model Form">
+        <EnumerationDomain name="enum">
+          <Entry text="Paper" value="0" />
+          <Entry text="Residual" value="1" />
+        </EnumerationDomain>
+        <Documentation>
+          Residual (default): each cluster's linear model is fitted as a correction to the
+          model-free interval-colour rebuild (sum over intervals of the attenuation times the
+          generating colour map at the interval's centre) and its slope is shrunk towards the
+          global fit (Shrinkage); what the training images cannot determine falls back to that
+          physics, so the model does not lose to it on unseen maps and does not degrade as K
+          grows. Paper: the paper's model (eq. 8-9, each cluster fitted from scratch, no
+          shrinkage), kept for comparison. Both are stored in the same form (ColorModelForm
+          says which); prediction, the GLSL pass and bundles treat them alike.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Shrinkage" command="SetShrinkage" number_of_elements="1"
+        default_values="0.2" label="Shrinkage" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Residual form: how strongly each cluster's slope is pulled towards the global (K = 1)
+          fit, as pseudo-pixels of the global fit per cluster in units of the mean cluster
+          size N/K (small clusters shrink most). 0: no shrinkage. Ignored by the Paper form.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ValidateClusters" command="SetValidateClusters"
+        number_of_elements="1" default_values="0" label="Validate Clusters"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Choose K by leave-one-image-out validation on the training images: each candidate K
+          (1, 2, 4, 8, 16, 24, 32, 48 below Number Of Clusters, and Number Of Clusters itself)
+          is fitted on all training images but one and scored on the one left out; the best
+          held-out PSNR wins (recorded in ColorModelValidation). Costs one fit per candidate
+          and image. Needs two or more training images (otherwise a warning, and Number Of
+          Clusters is used).
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Proxy Images" />
       </Hints>

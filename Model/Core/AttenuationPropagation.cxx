@@ -75,6 +75,7 @@ bool AttenuationPropagation::SetMaps(const std::vector<double>& edges, double lo
   this->Extinction.assign(L, 1.0);
   this->OpacityRatio.assign(L, 1.0);
   this->Unknown.clear();
+  this->OldTransparent.assign(L, 0);
   const int M = 64; // samples per interval (the tables have 256 entries over the whole range)
   for (int k = 0; k < L; ++k)
   {
@@ -98,6 +99,7 @@ bool AttenuationPropagation::SetMaps(const std::vector<double>& edges, double lo
     {
       this->Extinction[k] = 0.0;
       this->OpacityRatio[k] = 0.0;
+      this->OldTransparent[k] = 1;
       if (sn > 0.0)
       {
         this->Unknown.push_back(k);
@@ -113,19 +115,25 @@ void AttenuationPropagation::SetRatios(
   this->Extinction = extinction;
   this->OpacityRatio = opacity;
   this->Unknown.clear();
+  this->OldTransparent.assign(extinction.size(), 0);
 }
 
 bool AttenuationPropagation::IsIdentity() const
 {
   for (std::size_t k = 0; k < this->Extinction.size(); ++k)
   {
-    // An interval with zero ratio only matters where a_k > 0, which the old map cannot give.
-    if (this->Extinction[k] != 1.0 && this->Extinction[k] != 0.0)
+    // An interval transparent in the old map has a_k = 0 whatever its ratio: it cannot make
+    // the maps differ. A zero ratio where the old map is not transparent (the new map
+    // transparent there) is a change like any other.
+    if (k < this->OldTransparent.size() && this->OldTransparent[k])
+    {
+      continue;
+    }
+    if (this->Extinction[k] != 1.0)
     {
       return false;
     }
-    if (this->Method == PropagationMethod::Linear && this->OpacityRatio[k] != 1.0 &&
-      this->OpacityRatio[k] != 0.0)
+    if (this->Method == PropagationMethod::Linear && this->OpacityRatio[k] != 1.0)
     {
       return false;
     }

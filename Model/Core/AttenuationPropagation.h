@@ -65,7 +65,9 @@ public:
   const std::vector<double>& OpacityRatios() const { return this->OpacityRatio; }
   /// Intervals transparent in the old map but not in the new one (what they hold is unknown).
   const std::vector<int>& UnknownIntervals() const { return this->Unknown; }
-  /// True when every ratio is 1 (the maps agree): the estimate is the input.
+  /// True when every ratio is 1 (the maps agree) except in intervals transparent in the old
+  /// map: the estimate is the input. A new map transparent where the old one is not is not
+  /// the identity (its estimate is 0 there).
   bool IsIdentity() const;
 
   /// a (L values in [0,1], summing to <= 1) to the estimate under the new map (L values).
@@ -78,6 +80,7 @@ private:
   PropagationMethod Method = PropagationMethod::Mixed;
   std::vector<double> Extinction, OpacityRatio;
   std::vector<int> Unknown, Order;
+  std::vector<char> OldTransparent; ///< per interval: the old map gives it no opacity
 };
 
 } // namespace proxyimages

@@ -37,16 +37,47 @@ struct TrainingSet
   const std::vector<ColorModel::TrainingImage>& Images;
   int L;
   std::vector<Pixel> Visible;
+  /// Residual form: c_i - B a_i per visible pixel (3 floats); empty: the colours themselves.
+  std::vector<float> Residual;
   const float* Att(std::size_t i) const
   {
     return this->Images[this->Visible[i].first].Attenuation + this->Visible[i].second * this->L;
   }
   const float* Col(std::size_t i) const
   {
+    if (!this->Residual.empty())
+    {
+      return this->Residual.data() + 3 * i;
+    }
     const ColorModel::TrainingImage& t = this->Images[this->Visible[i].first];
     return t.Color + this->Visible[i].second * t.ColorStride;
   }
 };
+
+/// Residual form: r_i = c_i - B a_i for every visible pixel (B: 3L floats, interval-major RGB).
+void ComputeResiduals(TrainingSet& set, const std::vector<float>& base)
+{
+  const int Ln = set.L;
+  const std::size_t n = set.Visible.size();
+  set.Residual.assign(3 * n, 0.0f);
+  ParallelFor(n, ParallelChunks(n), [&](int, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i)
+    {
+      const ColorModel::TrainingImage& t = set.Images[set.Visible[i].first];
+      const float* c = t.Color + set.Visible[i].second * t.ColorStride;
+      const float* a = set.Att(i);
+      for (int r = 0; r < 3; ++r)
+      {
+        double v = c[r];
+        for (int k = 0; k < Ln; ++k)
+        {
+          v -= static_cast<double>(a[k]) * base[3 * k + r];
+        }
+        set.Residual[3 * i + r] = static_cast<float>(v);
+      }
+    }
+  });
+}
 
 /// Validates one training image and appends its visible pixels; false with `error`.
 bool GatherImage(std::size_t im, TrainingSet& set, long long& background, std::string& error)
@@ -218,6 +249,41 @@ void AssignAndAverage(const TrainingSet& set, const KMeans::Result& res, Cluster
   }
 }
 
+/// One cluster holding every pixel (the global fit that shrinkage pulls the clusters towards).
+void GlobalMeans(const TrainingSet& set, ClusterMeans& cm)
+{
+  const int Ln = set.L;
+  const std::size_t n = set.Visible.size();
+  cm.K = 1;
+  cm.Chunks = ParallelChunks(n);
+  cm.Label.assign(n, 0);
+  cm.Count.assign(1, static_cast<long long>(n));
+  cm.MeanA.assign(Ln, 0.0);
+  cm.MeanC.assign(3, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float* a = set.Att(i);
+    const float* c = set.Col(i);
+    for (int k = 0; k < Ln; ++k)
+    {
+      cm.MeanA[k] += a[k];
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      cm.MeanC[r] += c[r];
+    }
+  }
+  const double inv = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
+  for (double& v : cm.MeanA)
+  {
+    v *= inv;
+  }
+  for (double& v : cm.MeanC)
+  {
+    v *= inv;
+  }
+}
+
 /// Centred second moments per chunk: upper triangle of C (L x L) and X (L x 3) per cluster.
 struct CentredMoments
 {
@@ -280,13 +346,12 @@ void AccumulateMoments(const TrainingSet& set, const ClusterMeans& cm, CentredMo
   });
 }
 
-/// Cluster l's ridge-regularised Jacobian (ColPivHouseholderQR), packed with its means into
-/// `row` ([a_l, c_l, J_l row-major 3 x L]).
-void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m, double ridge,
-  float* row)
+/// Cluster l's covariance C (L x L, full) and cross-covariance X (L x 3), divided by its count.
+void ClusterCovariance(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m,
+  Eigen::MatrixXd& C, Eigen::MatrixXd& X)
 {
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Ln, Ln);
-  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(Ln, 3);
+  C = Eigen::MatrixXd::Zero(Ln, Ln);
+  X = Eigen::MatrixXd::Zero(Ln, 3);
   for (std::size_t ch = 0; ch < m.C.size(); ++ch)
   {
     const double* Cp = m.C[ch].data() + l * m.CSize;
@@ -303,27 +368,60 @@ void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m
       }
     }
   }
+  for (int r = 0; r < Ln; ++r)
+  {
+    for (int s = r + 1; s < Ln; ++s)
+    {
+      C(s, r) = C(r, s);
+    }
+  }
+  const long long count = cm.Count[l];
+  if (count > 0)
+  {
+    C /= static_cast<double>(count);
+    X /= static_cast<double>(count);
+  }
+}
+
+/// The global fit a cluster is shrunk towards: its regularised covariance C_g + lambda_g I,
+/// its slope G (L x 3) and the pseudo-pixel count n0 (0: no shrinkage).
+struct ShrinkPrior
+{
+  Eigen::MatrixXd C;
+  Eigen::MatrixXd J;
+  double PseudoPixels = 0.0;
+};
+
+/// Cluster l's ridge-regularised (and, with a prior, shrunk) slope, solved with
+/// ColPivHouseholderQR; packed with its means into `row` ([a_l, c_l, J_l row-major 3 x L]).
+/// With a prior, a cluster of fewer than two pixels takes the global slope.
+void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m, double ridge,
+  const ShrinkPrior* prior, float* row, Eigen::MatrixXd* slope = nullptr)
+{
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(Ln, 3);
   const long long count = cm.Count[l];
-  if (count > 1)
+  const bool shrink = prior && prior->PseudoPixels > 0.0;
+  if (shrink && count < 2)
   {
-    const double inv = 1.0 / count;
-    for (int r = 0; r < Ln; ++r)
-    {
-      for (int s = r + 1; s < Ln; ++s)
-      {
-        C(s, r) = C(r, s);
-      }
-    }
-    C *= inv;
-    X *= inv;
+    J = prior->J;
+  }
+  else if (count > 1)
+  {
+    Eigen::MatrixXd C, X;
+    ClusterCovariance(l, Ln, cm, m, C, X);
     const double lambda = ridge * C.trace() / Ln + 1e-10;
     C.diagonal().array() += lambda;
+    if (shrink)
+    {
+      const double w = prior->PseudoPixels / static_cast<double>(count);
+      C += w * prior->C;
+      X += w * prior->C * prior->J;
+    }
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C);
     J = qr.solve(X);
     if (!J.allFinite())
     {
-      J.setZero();
+      J = shrink ? prior->J : Eigen::MatrixXd::Zero(Ln, 3);
     }
   }
   for (int k = 0; k < Ln; ++k)
@@ -337,6 +435,42 @@ void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m
     {
       row[Ln + 3 + r * Ln + k] = static_cast<float>(J(k, r));
     }
+  }
+  if (slope)
+  {
+    *slope = J;
+  }
+}
+
+/// The global (K = 1) fit of the same form as the shrinkage prior: n0 = shrinkage * N / K.
+ShrinkPrior GlobalPrior(const TrainingSet& set, double ridge, double shrinkage, int clusters)
+{
+  ShrinkPrior prior;
+  ClusterMeans g;
+  GlobalMeans(set, g);
+  CentredMoments gm;
+  AccumulateMoments(set, g, gm);
+  Eigen::MatrixXd X;
+  ClusterCovariance(0, set.L, g, gm, prior.C, X);
+  prior.C.diagonal().array() += ridge * prior.C.trace() / set.L + 1e-10;
+  std::vector<float> row(4 * set.L + 3);
+  SolveCluster(0, set.L, g, gm, ridge, nullptr, row.data(), &prior.J);
+  prior.PseudoPixels = shrinkage * static_cast<double>(set.Visible.size()) / std::max(1, clusters);
+  return prior;
+}
+
+/// Residual form, stored folded: c_k += B^T a_k (the cluster's mean colour), J_k += B^T.
+void FoldBaseColors(int Ln, const std::vector<float>& base, float* row)
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    double c = row[Ln + r];
+    for (int k = 0; k < Ln; ++k)
+    {
+      c += static_cast<double>(row[k]) * base[3 * k + r];
+      row[Ln + 3 + r * Ln + k] += base[3 * k + r];
+    }
+    row[Ln + r] = static_cast<float>(c);
   }
 }
 }
@@ -366,6 +500,24 @@ bool ColorModel::Fit(
     return fail("NumberOfClusters must be at least 1");
   }
   const int Ln = nIntervals;
+  const bool residual = options.ModelForm == Form::Residual;
+  if (residual && !options.BaseColors.empty() &&
+    options.BaseColors.size() != static_cast<std::size_t>(3 * Ln))
+  {
+    return fail("the residual form needs 3L = " + std::to_string(3 * Ln) +
+      " interval colours, got " + std::to_string(options.BaseColors.size()));
+  }
+  for (float v : options.BaseColors)
+  {
+    if (!std::isfinite(v))
+    {
+      return fail("an interval colour of the residual form is not finite");
+    }
+  }
+  if (!(options.Shrinkage >= 0.0) || !std::isfinite(options.Shrinkage))
+  {
+    return fail("Shrinkage must be finite and >= 0");
+  }
   // ---- Validate and gather the visible pixels ---------------------------------------------
   TrainingSet set{ images, Ln, {} };
   for (std::size_t im = 0; im < images.size(); ++im)
@@ -380,6 +532,14 @@ bool ColorModel::Fit(
   if (set.Visible.empty())
   {
     return fail("no visible training pixel (every attenuation is zero)");
+  }
+
+  const std::vector<float> base = residual && !options.BaseColors.empty()
+    ? options.BaseColors
+    : std::vector<float>(static_cast<std::size_t>(3 * Ln), 0.0f);
+  if (residual)
+  {
+    ComputeResiduals(set, base);
   }
 
   // ---- k-means on a deterministic sample ----------------------------------------------------
@@ -400,10 +560,20 @@ bool ColorModel::Fit(
   this->L = Ln;
   this->K = Kc;
   this->Data.assign(static_cast<std::size_t>(Kc) * this->Stride(), 0.0f);
+  ShrinkPrior prior;
+  const bool shrink = residual && options.Shrinkage > 0.0;
+  if (shrink)
+  {
+    prior = GlobalPrior(set, options.Ridge, options.Shrinkage, Kc);
+  }
   for (int l = 0; l < Kc; ++l)
   {
-    SolveCluster(l, Ln, cm, moments, options.Ridge,
-      this->Data.data() + static_cast<std::size_t>(l) * this->Stride());
+    float* row = this->Data.data() + static_cast<std::size_t>(l) * this->Stride();
+    SolveCluster(l, Ln, cm, moments, options.Ridge, shrink ? &prior : nullptr, row);
+    if (residual)
+    {
+      FoldBaseColors(Ln, base, row);
+    }
   }
   this->BuildIndex();
   rep.Clusters = Kc;
@@ -411,6 +581,80 @@ bool ColorModel::Fit(
   rep.RegressionSeconds = Since(tR);
   rep.TotalSeconds = Since(tStart);
   return true;
+}
+
+int ColorModel::ValidateClusters(int nIntervals, const std::vector<TrainingImage>& images,
+  const FitOptions& options, const std::vector<int>& candidates, std::vector<double>* heldOutPSNR,
+  FitReport* report)
+{
+  FitReport local;
+  FitReport& rep = report ? *report : local;
+  rep = FitReport();
+  if (images.size() < 2)
+  {
+    rep.Error = "held-out validation of K needs at least two training images";
+    return 0;
+  }
+  if (candidates.empty())
+  {
+    rep.Error = "no candidate K to validate";
+    return 0;
+  }
+  std::vector<double> psnr(candidates.size(), 0.0);
+  int best = 0;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    FitOptions o = options;
+    o.Clusters = candidates[c];
+    double sse = 0.0;
+    long long values = 0;
+    for (std::size_t out = 0; out < images.size(); ++out)
+    {
+      std::vector<TrainingImage> rest;
+      for (std::size_t i = 0; i < images.size(); ++i)
+      {
+        if (i != out)
+        {
+          rest.push_back(images[i]);
+        }
+      }
+      ColorModel m;
+      FitReport r;
+      if (!m.Fit(nIntervals, rest, o, &r))
+      {
+        if (r.Error.find("no visible") != std::string::npos)
+        {
+          continue; // the others are all background: nothing to learn from, nothing to score
+        }
+        rep.Error = "validation fit (K = " + std::to_string(o.Clusters) + ", image " +
+          std::to_string(out) + " held out): " + r.Error;
+        return 0;
+      }
+      const TrainingImage& t = images[out];
+      std::vector<float> rgba(4 * t.Pixels);
+      m.Predict(t.Attenuation, t.Pixels, nullptr, rgba.data(), nullptr);
+      for (std::size_t p = 0; p < t.Pixels; ++p)
+      {
+        for (int ch = 0; ch < 3; ++ch)
+        {
+          const double d = static_cast<double>(rgba[4 * p + ch]) - t.Color[p * t.ColorStride + ch];
+          sse += d * d;
+        }
+      }
+      values += 3 * static_cast<long long>(t.Pixels);
+    }
+    const double mse = values > 0 ? sse / static_cast<double>(values) : 0.0;
+    psnr[c] = mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : 200.0;
+    if (psnr[c] > psnr[best] || (psnr[c] == psnr[best] && candidates[c] < candidates[best]))
+    {
+      best = static_cast<int>(c);
+    }
+  }
+  if (heldOutPSNR)
+  {
+    *heldOutPSNR = psnr;
+  }
+  return candidates[best];
 }
 
 void ColorModel::BuildIndex()

@@ -18,6 +18,20 @@
  * pixels than L, intervals that are always zero) finite: directions with no variance get a
  * zero slope. Accumulation is centred (two passes) in double precision.
  *
+ * Forms (FitOptions::ModelForm). Paper (the core's default): the above, eq. 8-9 fitted from
+ * scratch. Residual (Color Model's default):
+ * the same least squares on the residual r_i = c_i - B a_i, with B (L x RGB) the colours of the
+ * intervals (FitOptions::BaseColors, the colour map at each interval's centre): the model is a
+ * correction to the model-free interval-colour rebuild sum_k a_k B_k, and whatever the training
+ * set cannot determine (directions without variance, the ridge) falls back to that physics
+ * instead of to a zero slope. Shrinkage: each cluster's slope is pulled towards the global
+ * (K = 1) fit G of the same form, as if n0 = Shrinkage * N / K pseudo-pixels of the global
+ * covariance C_g followed it:  (C_k + lambda_k I + w_k (C_g + lambda_g I)) J_k^T =
+ * X_k + w_k (C_g + lambda_g I) G^T,  w_k = n0 / n_k. Small clusters (narrow data that would
+ * extrapolate wildly on unseen maps) shrink most; Shrinkage 0 is the unshrunk fit.
+ * The residual model is stored folded, c_k = mean colour and J_k + B^T, so prediction (CPU and
+ * the GLSL pass) evaluates the same packed form for both.
+ *
  * Storage: (4L+3) floats per cluster, [a_k (L), c_k (RGB), J_k row-major (3 x L)].
  */
 #ifndef ProxyColorModel_h
@@ -47,6 +61,12 @@ public:
     std::size_t Pixels = 0;
   };
 
+  enum class Form
+  {
+    Paper = 0,    ///< eq. 8-9 from scratch (the paper's model)
+    Residual = 1, ///< a correction to the interval-colour rebuild, shrunk towards the global fit
+  };
+
   struct FitOptions
   {
     int Clusters = 24;
@@ -54,6 +74,13 @@ public:
     int MaxIterations = 30;
     std::size_t SampleSize = 65536;
     double Ridge = 1e-4;
+    /// The core's default is the paper's form (Color Model's default is Residual).
+    Form ModelForm = Form::Paper;
+    /// Residual form: 3L floats, RGB of each interval (interval-major); empty means zeros.
+    std::vector<float> BaseColors;
+    /// Pseudo-pixels of the global fit per cluster, as a fraction of the mean cluster size N/K
+    /// (Residual form only; 0: no shrinkage).
+    double Shrinkage = 0.2;
   };
 
   struct FitReport
@@ -85,6 +112,15 @@ public:
   /// out-of-[0,1] colour or attenuation, or no visible pixel.
   bool Fit(int L, const std::vector<TrainingImage>& images, const FitOptions& options,
     FitReport* report);
+
+  /// Held-out validation of K: for each candidate, the model is fitted on all training images
+  /// but one and predicts the one left out (its attenuation as given, no propagation), for each
+  /// image in turn; `heldOutPSNR` gets the PSNR (peak 1, RGB, over all pixels of the held-out
+  /// images together) per candidate. Returns the candidate with the highest PSNR (ties: the
+  /// smaller K), or 0 with report->Error on bad input (fewer than two images, or a fit failed).
+  static int ValidateClusters(int L, const std::vector<TrainingImage>& images,
+    const FitOptions& options, const std::vector<int>& candidates,
+    std::vector<double>* heldOutPSNR, FitReport* report);
 
   /// Predicts premultiplied RGBA (4 floats a pixel) for n pixels whose attenuation under the
   /// generating map is `attenuation` (L floats each): a' = propagation(a), k = nearest centroid

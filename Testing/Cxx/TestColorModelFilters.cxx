@@ -14,6 +14,7 @@
 #include "VtkTestHelpers.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -173,6 +174,71 @@ int main()
     }
     std::cout << "bundle round trip: max prediction difference " << maxDiff << std::endl;
     CHECK(maxDiff == 0.0);
+  }
+
+  // ---- the model form (issue 12): recorded, saved, and not needed to predict ----------------
+  {
+    vtkDataArray* form = model->GetFieldData()->GetArray("ColorModelForm");
+    vtkDataArray* shrink = model->GetFieldData()->GetArray("ColorModelShrinkage");
+    CHECK(form && form->GetComponent(0, 0) == vtkProxyColorModel::RESIDUAL);
+    CHECK(shrink && shrink->GetComponent(0, 0) == cm->GetShrinkage());
+    // A model saved before the form existed (no ColorModelForm / ColorModelShrinkage) predicts
+    // the same: the packed form is the same for both forms.
+    vtkNew<vtkImageData> old;
+    old->ShallowCopy(model);
+    vtkNew<vtkFieldData> fd;
+    fd->DeepCopy(model->GetFieldData());
+    fd->RemoveArray("ColorModelForm");
+    fd->RemoveArray("ColorModelShrinkage");
+    old->SetFieldData(fd);
+    vtkNew<vtkProxyPredictColors> po;
+    po->SetInputData(old);
+    po->SetScalarOpacityFunction(mHalf);
+    po->Update();
+    vtkFloatArray* a = Arr(po->GetOutput(), "Predicted");
+    vtkFloatArray* b = Arr(pc->GetOutput(), "Predicted");
+    double maxDiff = 0.0;
+    for (vtkIdType i = 0; a && b && i < a->GetNumberOfValues(); ++i)
+    {
+      maxDiff = std::max(maxDiff, std::fabs(double(a->GetValue(i)) - b->GetValue(i)));
+    }
+    CHECK(a && b && maxDiff == 0.0);
+    // The paper's form stays available, is recorded, and is another model.
+    vtkNew<vtkProxyColorModel> paper;
+    paper->AddInputData(p0);
+    paper->AddInputData(p1);
+    paper->SetNumberOfClusters(8);
+    paper->SetModelForm(vtkProxyColorModel::PAPER);
+    paper->Update();
+    vtkDataArray* pf = paper->GetOutput()->GetFieldData()->GetArray("ColorModelForm");
+    CHECK(pf && pf->GetComponent(0, 0) == vtkProxyColorModel::PAPER);
+    vtkNew<vtkProxyPredictColors> pp;
+    pp->SetInputConnection(paper->GetOutputPort());
+    pp->SetScalarOpacityFunction(mHalf);
+    pp->Update();
+    const double psnrPaper = Psnr(Arr(pp->GetOutput(), "Predicted"), Arr(pHalf, "Reference"));
+    std::cout << "unseen half-way map: residual " << psnrHalf << " dB, paper " << psnrPaper << " dB"
+              << std::endl;
+    CHECK(psnrPaper >= 20.0 && psnrPaper != psnrHalf);
+    // Validated K: recorded with a held-out PSNR per candidate, K among them.
+    vtkNew<vtkProxyColorModel> val;
+    val->AddInputData(p0);
+    val->AddInputData(p1);
+    val->AddInputData(pHalf);
+    val->SetNumberOfClusters(8);
+    val->ValidateClustersOn();
+    val->Update();
+    vtkDataArray* v = val->GetOutput()->GetFieldData()->GetArray("ColorModelValidation");
+    CHECK(v && v->GetNumberOfComponents() == 2 && v->GetNumberOfTuples() == 4); // K = 1, 2, 4, 8
+    bool found = false;
+    for (vtkIdType i = 0; v && i < v->GetNumberOfTuples(); ++i)
+    {
+      CHECK(std::isfinite(v->GetComponent(i, 1)));
+      found = found || static_cast<int>(v->GetComponent(i, 0)) == val->GetFittedClusters();
+      std::cout << "validation K = " << v->GetComponent(i, 0) << ": held-out " << v->GetComponent(i, 1)
+                << " dB" << std::endl;
+    }
+    CHECK(found);
   }
 
   // ---- errors ------------------------------------------------------------------------------

@@ -26,15 +26,25 @@ COLOR_POINTS = [0.0, 0.23, 0.30, 0.75,
                 0.75, 0.95, 0.45, 0.15,
                 1.00, 0.70, 0.02, 0.15]
 
+# A colour map whose colour changes quickly with the scalar (11 control points, hue changes at
+# every tenth of the range, not aligned with the interval edges): the interval-colour rebuild
+# and the colour model are tested against it (issue 12).
+FAST_COLOR_POINTS = [0.00, 0.10, 0.10, 0.50, 0.10, 0.90, 0.20, 0.20, 0.20, 0.95, 0.85, 0.20,
+                     0.30, 0.20, 0.75, 0.30, 0.40, 0.15, 0.35, 0.95, 0.50, 0.85, 0.30, 0.85,
+                     0.60, 1.00, 0.60, 0.10, 0.70, 0.10, 0.80, 0.80, 0.80, 0.95, 0.20, 0.35,
+                     0.90, 0.60, 0.95, 0.30, 1.00, 0.95, 0.95, 0.95]
+
 
 def opacity_points(volume, t, lo, hi, n=33):
-    """Control points (x, y, 0.5, 0) of the family's map at t over the scalar range [lo, hi]."""
+    """Control points (x, y, 0.5, 0) of the family's map at t over the scalar range [lo, hi].
+    t outside [0, 1] extrapolates the family (t > 1: the inner bump denser, the outer one gone);
+    the opacity stays within [floor, 1]."""
     _, xo, xi, w, peak, floor = VOLUMES[volume]
     pts = []
     for i in range(n):
         x = i / (n - 1.0)
         y = floor + peak * ((1.0 - t) * math.exp(-((x - xo) / w) ** 2) + t * math.exp(-((x - xi) / w) ** 2))
-        pts += [lo + (hi - lo) * x, min(1.0, y), 0.5, 0.0]
+        pts += [lo + (hi - lo) * x, min(1.0, max(floor, y)), 0.5, 0.0]
     return pts
 
 
@@ -89,24 +99,27 @@ def opacity_function(volume, t, rng, key=None):
     return f
 
 
-def color_function(rng, key="cm-lut"):
+def color_function(rng, key="cm-lut", points=None):
+    """A colour transfer function of `points` (x in [0, 1], r, g, b; default COLOR_POINTS) over rng."""
     import paraview.simple as pvs
     if key not in _maps:
         _maps[key] = pvs.GetColorTransferFunction(key)
     lut = _maps[key]
+    cp = COLOR_POINTS if points is None else points
     pts = []
-    for i in range(0, len(COLOR_POINTS), 4):
-        pts += [rng[0] + (rng[1] - rng[0]) * COLOR_POINTS[i]] + COLOR_POINTS[i + 1:i + 4]
+    for i in range(0, len(cp), 4):
+        pts += [rng[0] + (rng[1] - rng[0]) * cp[i]] + list(cp[i + 1:i + 4])
     lut.RGBPoints = pts
     lut.ColorSpace = "RGB"
     return lut
 
 
-def generate(src, volume, t, rng, cam, size, intervals=16, unit=1.0):
+def generate(src, volume, t, rng, cam, size, intervals=16, unit=1.0, lut=None):
+    """Proxies of `volume` with the family's map at t (colour: `lut`, default color_function)."""
     import paraview.simple as pvs
     g = load_plugin()['ProxyImages'](Input=src, ImageSize=[size, size], NumberOfIntervals=intervals,
                         IsoValues=[], ScalarOpacityFunction=opacity_function(volume, t, rng),
-                        ColorTransferFunction=color_function(rng), ScalarOpacityUnitDistance=unit,
+                        ColorTransferFunction=lut or color_function(rng), ScalarOpacityUnitDistance=unit,
                         **cam)
     g.UpdatePipeline()
     return g
@@ -140,3 +153,70 @@ def predict(model, volume, t, rng, propagation=2):
     clamped = fd.GetArray("PredictionClampedFraction").GetValue(0)
     pvs.Delete(p)
     return arrays["Predicted"], core, wall, clamped
+
+
+# ---------------------------------------------------------------------------------------------
+# Error decomposition helpers (issue 12): the physics baseline and the true-attenuation path
+
+def centre_colours(data):
+    """(L, 3): the generating colour map (GenerationColorTable) at each interval's centre, with
+    the linear interpolation of the generator's tables (what Color Model's residual form uses)."""
+    import proxyimages_testing as pit
+    edges = pit.field_array(data, "IntervalEdges")
+    lo, hi = pit.field_array(data, "GenerationTableRange")[:2]
+    table = pit.field_array(data, "GenerationColorTable").reshape(-1, 3)
+    x = (0.5 * (edges[:-1] + edges[1:]) - lo) / (hi - lo) * (len(table) - 1)
+    return np.stack([np.interp(x, np.arange(len(table)), table[:, c]) for c in range(3)], axis=1)
+
+
+def extinction_ratios(edges, lo, hi, old, new, samples=64):
+    """s_k = mean sigma_new / mean sigma_old over each interval (AttenuationPropagation::SetMaps)."""
+    def lerp(t, s):
+        return np.interp((s - lo) / (hi - lo) * (len(t) - 1), np.arange(len(t)), t)
+    ratios = np.zeros(len(edges) - 1)
+    for k in range(len(edges) - 1):
+        s = edges[k] + (edges[k + 1] - edges[k]) * (np.arange(samples) + 0.5) / samples
+        so = -np.log1p(-np.clip(lerp(old, s), 0.0, 1.0 - 1e-7)).sum()
+        sn = -np.log1p(-np.clip(lerp(new, s), 0.0, 1.0 - 1e-7)).sum()
+        ratios[k] = sn / so if so > 0 else 0.0
+    return ratios
+
+
+def propagate_mixed(att, ratios):
+    """The mixed propagation (the default) of attenuation (..., L) with extinction ratios s_k."""
+    a = np.maximum(np.asarray(att, np.float64), 0.0)
+    A = a.sum(-1, keepdims=True)
+    S = (a * ratios).sum(-1, keepdims=True)
+    tau = np.minimum(13.815510557964274, -np.log1p(-np.minimum(A, 1.0)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(S > 0, -np.expm1(-tau * S / np.where(A > 0, A, 1.0)) / np.where(S > 0, S, 1.0), 0.0)
+    return a * ratios * f
+
+
+def propagated_attenuation(proxies_data, proxies_arrays, new_table):
+    """The generating proxies' Attenuation propagated (mixed) to an opacity table of the same range."""
+    import proxyimages_testing as pit
+    edges = pit.field_array(proxies_data, "IntervalEdges")
+    lo, hi = pit.field_array(proxies_data, "GenerationTableRange")[:2]
+    old = pit.field_array(proxies_data, "GenerationOpacityTable")
+    return propagate_mixed(proxies_arrays["Attenuation"], extinction_ratios(edges, lo, hi, old, new_table))
+
+
+def with_model(model_proxy, proxies_proxy, name="with-model"):
+    """A producer of `proxies_proxy`'s data carrying `model_proxy`'s colour model: Predict Colors
+    on it with the proxies' own map predicts from their TRUE attenuation (no propagation)."""
+    from paraview import servermanager
+    import proxyimages_testing as pit
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    m = servermanager.Fetch(model_proxy)
+    p = servermanager.Fetch(proxies_proxy)
+    img = vtkImageData()
+    img.ShallowCopy(p)
+    fd = img.GetFieldData()
+    mfd = m.GetFieldData()
+    for i in range(mfd.GetNumberOfArrays()):
+        a = mfd.GetAbstractArray(i)
+        if a.GetName().startswith("ColorModel"):
+            fd.RemoveArray(a.GetName())
+            fd.AddArray(a)
+    return pit.producer_for(img, name)
