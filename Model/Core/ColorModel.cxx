@@ -249,41 +249,6 @@ void AssignAndAverage(const TrainingSet& set, const KMeans::Result& res, Cluster
   }
 }
 
-/// One cluster holding every pixel (the global fit that shrinkage pulls the clusters towards).
-void GlobalMeans(const TrainingSet& set, ClusterMeans& cm)
-{
-  const int Ln = set.L;
-  const std::size_t n = set.Visible.size();
-  cm.K = 1;
-  cm.Chunks = ParallelChunks(n);
-  cm.Label.assign(n, 0);
-  cm.Count.assign(1, static_cast<long long>(n));
-  cm.MeanA.assign(Ln, 0.0);
-  cm.MeanC.assign(3, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const float* a = set.Att(i);
-    const float* c = set.Col(i);
-    for (int k = 0; k < Ln; ++k)
-    {
-      cm.MeanA[k] += a[k];
-    }
-    for (int r = 0; r < 3; ++r)
-    {
-      cm.MeanC[r] += c[r];
-    }
-  }
-  const double inv = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
-  for (double& v : cm.MeanA)
-  {
-    v *= inv;
-  }
-  for (double& v : cm.MeanC)
-  {
-    v *= inv;
-  }
-}
-
 /// Centred second moments per chunk: upper triangle of C (L x L) and X (L x 3) per cluster.
 struct CentredMoments
 {
@@ -396,7 +361,7 @@ struct ShrinkPrior
 /// ColPivHouseholderQR; packed with its means into `row` ([a_l, c_l, J_l row-major 3 x L]).
 /// With a prior, a cluster of fewer than two pixels takes the global slope.
 void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m, double ridge,
-  const ShrinkPrior* prior, float* row, Eigen::MatrixXd* slope = nullptr)
+  const ShrinkPrior* prior, float* row)
 {
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(Ln, 3);
   const long long count = cm.Count[l];
@@ -436,26 +401,73 @@ void SolveCluster(int l, int Ln, const ClusterMeans& cm, const CentredMoments& m
       row[Ln + 3 + r * Ln + k] = static_cast<float>(J(k, r));
     }
   }
-  if (slope)
-  {
-    *slope = J;
-  }
 }
 
-/// The global (K = 1) fit of the same form as the shrinkage prior: n0 = shrinkage * N / K.
-ShrinkPrior GlobalPrior(const TrainingSet& set, double ridge, double shrinkage, int clusters)
+/// The global (K = 1) fit of the same form as the shrinkage prior, from the clusters' own
+/// moments (no further pass over the pixels): with d_l = a_l - a_g, e_l = c_l - c_g,
+/// C_g = sum_l n_l (C_l + d_l d_l^T) / N and X_g = sum_l n_l (X_l + d_l e_l^T) / N; its slope
+/// solves (C_g + lambda_g I) G = X_g. n0 = shrinkage * N / K.
+ShrinkPrior GlobalPrior(int Ln, const ClusterMeans& cm, const CentredMoments& m, double ridge,
+  double shrinkage)
 {
   ShrinkPrior prior;
-  ClusterMeans g;
-  GlobalMeans(set, g);
-  CentredMoments gm;
-  AccumulateMoments(set, g, gm);
-  Eigen::MatrixXd X;
-  ClusterCovariance(0, set.L, g, gm, prior.C, X);
-  prior.C.diagonal().array() += ridge * prior.C.trace() / set.L + 1e-10;
-  std::vector<float> row(4 * set.L + 3);
-  SolveCluster(0, set.L, g, gm, ridge, nullptr, row.data(), &prior.J);
-  prior.PseudoPixels = shrinkage * static_cast<double>(set.Visible.size()) / std::max(1, clusters);
+  double N = 0.0;
+  Eigen::VectorXd ag = Eigen::VectorXd::Zero(Ln);
+  Eigen::Vector3d cg = Eigen::Vector3d::Zero();
+  for (int l = 0; l < cm.K; ++l)
+  {
+    const double n = static_cast<double>(cm.Count[l]);
+    N += n;
+    for (int k = 0; k < Ln; ++k)
+    {
+      ag(k) += n * cm.MeanA[l * Ln + k];
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      cg(r) += n * cm.MeanC[l * 3 + r];
+    }
+  }
+  prior.C = Eigen::MatrixXd::Zero(Ln, Ln);
+  prior.J = Eigen::MatrixXd::Zero(Ln, 3);
+  if (!(N > 1.0))
+  {
+    return prior;
+  }
+  ag /= N;
+  cg /= N;
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(Ln, 3);
+  for (int l = 0; l < cm.K; ++l)
+  {
+    const double n = static_cast<double>(cm.Count[l]);
+    if (n <= 0.0)
+    {
+      continue;
+    }
+    Eigen::MatrixXd Cl, Xl;
+    ClusterCovariance(l, Ln, cm, m, Cl, Xl);
+    Eigen::VectorXd d(Ln);
+    for (int k = 0; k < Ln; ++k)
+    {
+      d(k) = cm.MeanA[l * Ln + k] - ag(k);
+    }
+    Eigen::Vector3d e;
+    for (int r = 0; r < 3; ++r)
+    {
+      e(r) = cm.MeanC[l * 3 + r] - cg(r);
+    }
+    prior.C += n * (Cl + d * d.transpose());
+    X += n * (Xl + d * e.transpose());
+  }
+  prior.C /= N;
+  X /= N;
+  prior.C.diagonal().array() += ridge * prior.C.trace() / Ln + 1e-10;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(prior.C);
+  prior.J = qr.solve(X);
+  if (!prior.J.allFinite())
+  {
+    prior.J.setZero();
+  }
+  prior.PseudoPixels = shrinkage * N / std::max(1, cm.K);
   return prior;
 }
 
@@ -564,7 +576,7 @@ bool ColorModel::Fit(
   const bool shrink = residual && options.Shrinkage > 0.0;
   if (shrink)
   {
-    prior = GlobalPrior(set, options.Ridge, options.Shrinkage, Kc);
+    prior = GlobalPrior(Ln, cm, moments, options.Ridge, options.Shrinkage);
   }
   for (int l = 0; l < Kc; ++l)
   {

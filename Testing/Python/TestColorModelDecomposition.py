@@ -27,10 +27,11 @@ VOLUME = "Asymmetric Blobs"
 SIZE = 96
 TRAIN = (0.0, 0.5, 1.0)
 MAPS = {"training": 1.0, "inside": 0.75, "outside": 1.25}
-# Measured at 96x96 (this machine, loaded): residual shrunk K = 24 from the propagated attenuation
-# training / inside / outside = FILL; from the true attenuation FILL. Margin 1.5 dB.
-FLOOR_PROP = {"training": 0.0, "inside": 0.0, "outside": 0.0}
-FLOOR_TRUE = {"training": 0.0, "inside": 0.0, "outside": 0.0}
+# Measured at 96x96: residual shrunk K = 24 from the propagated attenuation training / inside /
+# outside = 54.55 / 56.02 / 53.84 dB; from the true attenuation 54.31 / 54.14 / 54.16 dB (the
+# rebuild: 45.5 dB on all three; the paper's form 55.0 / 43.5 / 52.4 propagated). Margin 1.5 dB.
+FLOOR_PROP = {"training": 53.0, "inside": 54.5, "outside": 52.3}
+FLOOR_TRUE = {"training": 52.8, "inside": 52.6, "outside": 52.6}
 
 
 def psnr(pred, ref):
@@ -105,6 +106,10 @@ for name in MAPS:
               % (name, res[name][0], FLOOR_TRUE[name]))
     pit.check(res[name][1] >= FLOOR_PROP[name], "%s: propagated PSNR %.2f >= floor %.1f"
               % (name, res[name][1], FLOOR_PROP[name]))
+
+# The paper's form extrapolates badly inside the span (measured 43.5 against 56.0 dB).
+pit.check(res["inside"][1] > res_paper["inside"][1], "inside: residual shrunk (%.2f) beats the paper's form (%.2f)"
+          % (res["inside"][1], res_paper["inside"][1]))
 
 # Held-out PSNR as K grows (inside and outside maps).
 held = {}

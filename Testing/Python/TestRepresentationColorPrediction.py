@@ -108,6 +108,45 @@ print("view vs PredictColors: max %.0f levels, mean %.4f; vs stored Reference: m
 T.check(err.max() <= 1.0, "the view shows the predicted colours (max %.0f levels)" % err.max())
 T.check(np.abs(img - stored).mean() > 10 * max(err.mean(), 1e-3), "the prediction differs from the stored Reference")
 
+# Issue 12: the twins on the paper's form too (the default above is the Residual form), and on a
+# new map that is all zero (Predict Colors took it for the generating map; both now give 0).
+def twin_check(label):
+    d.UpdatePropertyInformation()
+    n0 = int(d.GetPropertyValue("TargetChecks"))
+    d.InvokeCommand("CheckRenderTargets")
+    frame()
+    d.UpdatePropertyInformation()
+    md = float(d.GetPropertyValue("PredictionMaxDifference"))
+    mm = int(d.GetPropertyValue("PredictionMismatches"))
+    print("%s: GLSL vs C++ max |difference| %.3g, values over 1e-3: %d" % (label, md, mm))
+    T.check(int(d.GetPropertyValue("TargetChecks")) == n0 + 1 and 0.0 <= md <= 1e-3 and mm == 0,
+            "%s: GLSL prediction == C++ to 1e-3 (%.3g, %d)" % (label, md, mm))
+
+
+zero = cmt.opacity_function(volume, 0.0, rng, key="prediction-zero")
+zero.Points = [rng[0], 0.0, 0.5, 0.0, rng[1], 0.0, 0.5, 0.0]
+d.ScalarOpacityFunction = zero
+frame()
+twin_check("all-zero map")
+pz = ns["PredictColors"](Input=model, ScalarOpacityFunction=zero)
+pz.UpdatePipeline()
+T.check(np.all(T.fetch_arrays(pz)[1]["Predicted"] == 0.0), "all-zero map: Predict Colors gives 0 everywhere")
+T.check(float(T.capture_view(view).max()) == 0.0, "all-zero map: the view is empty")
+Delete(pz)
+paper = ns["ColorModel"](Input=gens, NumberOfClusters=24, ModelForm="Paper")
+paper.UpdatePipeline()
+Hide(model, view)
+d = R.show_proxy(paper, view)
+d.ProxyColoring = "Reference"
+d.ScalarOpacityFunction = newmap
+frame()
+twin_check("paper's form")
+Hide(paper, view)
+d = R.show_proxy(model, view)
+d.ProxyColoring = "Reference"
+d.ScalarOpacityFunction = newmap
+frame()
+
 # Editing the map in place reruns; re-rendering does not.
 delta = frame()
 T.check(delta["PredictionPassRuns"] == 0, "unchanged map: no rerun (%s)" % ran(delta))
