@@ -184,7 +184,7 @@ def _row(name, size, **kw):
              clusters=0, training_images=len(TRAIN_T), angle_deg=0.0, synthesis="none", precision="Float",
              compression="None", effects="none", variant="", generation_s=0.0, fit_s=0.0, frame_ms=0.0,
              io_s=0.0, proxy_bytes=0.0, psnr_db=0.0, ssd=0.0, depth_corr=-1.0, psnr_vs_paraview_db=-1.0,
-             accuracy_of="Predicted at an unseen map vs the generator's Reference with it")
+             accuracy_of="Predicted at an unseen map vs the generator's Reference with it (float RGB PSNR)")
     r.update(kw)
     for k in AR.NUMERIC_COLUMNS:
         r[k] = float(r[k])
@@ -252,7 +252,7 @@ def measure_volume(ns, vol, cfg, rows, log):
             rows.append(_row(vol.name, vol.size, variant="per-interval colour proxies; %s map t=%g" % (kind, t),
                              generation_s=gen_s, frame_ms=display_ms, proxy_bytes=entry["bytes"],
                              psnr_db=p_prop, ssd=ssd,
-                             accuracy_of="sum_k a'_k c_k(pixel) at an unseen map vs the generator's Reference"))
+                             accuracy_of="sum_k a'_k c_k(pixel) at an unseen map vs the generator's Reference (float RGB PSNR)"))
     variants.append(entry)
     return decomposition, variants, sweep, display_ms
 
