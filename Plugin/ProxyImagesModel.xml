@@ -9,7 +9,10 @@
         are the model's inputs and their Reference colours its outputs. The attenuation
         distributions are clustered with k-means (k-means++ seeding with a fixed Random Seed,
         so the fit is deterministic); each cluster gets its mean colour and a 3xL Jacobian J
-        fitted by ridge-regularised least squares (c = c_k + J (a - a_k), paper eq. 8-9).
+        fitted by ridge-regularised least squares (c = c_k + J (a - a_k), paper eq. 8-9). By
+        default (Model Form Residual) J is fitted as a correction to the interval-colour
+        rebuild and shrunk towards the global fit, so the model does not lose to that physics
+        on unseen maps nor degrade as K grows; Model Form Paper is the paper's model.
         The output is the first input's proxies with the model attached as field data
         (ColorModel: K tuples of 4L+3 floats; ColorModelShape, ColorModelIntervalEdges), which
         the Proxy Image bundle writer saves with the proxies. Show it with the Proxy Image
