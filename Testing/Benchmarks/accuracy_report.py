@@ -291,6 +291,8 @@ def check_report(out, doc=None, images=None):
             if len(line) != len(cols):
                 problems.append("%s row %d has %d cells" % (name, i, len(line)))
             for c, v in zip(cols, line):
+                if c == "variant" and not v.strip():
+                    continue  # free text naming an extra stage's setting; empty for the base stages
                 if v.strip().lower() in ("nan", "inf", "-inf", ""):
                     problems.append("%s row %d column %s is %r" % (name, i, c, v))
     if not problems:
