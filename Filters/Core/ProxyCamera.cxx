@@ -180,16 +180,30 @@ double ProxyCamera::Distortion(const glm::dvec2& q, const glm::dvec3& x) const
   return glm::length(q - p);
 }
 
-glm::dvec2 ProxyCamera::Undistort(const glm::dvec2& q, double d) const
+glm::dvec2 ProxyCamera::Undistort(const glm::dvec2& q, double d, double z) const
 {
   const glm::dvec2 radial = q - this->Pole();
   const double r = glm::length(radial);
   // At the pole pixel the distortion is zero by construction; never divide by r there.
-  if (r <= 1e-12 * this->S.Height || !(d > 0.0))
+  if (r <= 1e-12 * this->S.Height || !(d > 0.0) || !std::isfinite(d))
   {
     return q;
   }
-  return q - (d / r) * radial;
+  // Deeper than z0 the hit is seen outside its pinhole position (p towards the pole), nearer
+  // than z0 inside it (p away from the pole).
+  const double sign = z < this->S.DistortionNearDepth ? -1.0 : 1.0;
+  return q - (sign * d / r) * radial;
+}
+
+glm::dvec2 ProxyCamera::PinholeAtDepth(const glm::dvec2& q, double z) const
+{
+  if (this->S.Model != CameraModelType::VolumeDistortion)
+  {
+    return q;
+  }
+  const double k = this->S.DistortionStrength;
+  const double scale = (1.0 + k * this->S.DistortionNearDepth / z) / (1.0 + k);
+  return this->Pole() + scale * (q - this->Pole());
 }
 
 double ProxyCamera::CameraDepth(const glm::dvec2& q, double t) const
@@ -244,14 +258,16 @@ void ProxyCamera::FrameBounds(CameraSpec& cam, const std::array<glm::dvec3, 8>& 
       cam.ViewUp = glm::dvec3(0, 1, 0);
     }
   }
-  // Distortion is zero at the nearest depth of the volume, so every hit has d >= 0.
+  // Distortion is zero at the farthest depth of the volume: there the rays meet the pinhole
+  // frame's edge, and nearer they reach beyond it, so the distortion camera sees all that the
+  // pinhole frame sees (at the nearest depth it would miss the frame's rim deeper down).
   const glm::dvec3 fwd = glm::normalize(cam.FocalPoint - cam.Position);
-  double nearest = std::numeric_limits<double>::max();
+  double farthest = -std::numeric_limits<double>::max();
   for (const auto& p : corners)
   {
-    nearest = std::min(nearest, glm::dot(p - cam.Position, fwd));
+    farthest = std::max(farthest, glm::dot(p - cam.Position, fwd));
   }
-  cam.DistortionNearDepth = std::max(nearest, 1e-3 * std::max(diagonal, 1e-12));
+  cam.DistortionNearDepth = std::max(farthest, 1e-3 * std::max(diagonal, 1e-12));
 }
 
 } // namespace proxyimages

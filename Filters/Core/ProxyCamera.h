@@ -111,8 +111,15 @@ public:
   /// Paper eq. 2: distance in pixels between pixel q and the pinhole projection of x.
   double Distortion(const glm::dvec2& q, const glm::dvec3& x) const;
 
-  /// Paper eq. 3: the pinhole pixel position of a hit seen at pixel q with distortion d.
-  glm::dvec2 Undistort(const glm::dvec2& q, double d) const;
+  /// Paper eq. 3: the pinhole pixel position of a hit seen at pixel q with distortion d at
+  /// camera depth z: p = q - s d (q - c) / |q - c|, s = +1 deeper than DistortionNearDepth
+  /// (the hit is seen farther from the pole than a pinhole shows it), -1 nearer.
+  glm::dvec2 Undistort(const glm::dvec2& q, double d, double z) const;
+
+  /// The pinhole pixel position of the point at camera depth z on pixel q's ray (eq. 2 without
+  /// a hit): q for the perspective and orthographic cameras; c + (q - c)(1 + k z0 / z)/(1 + k)
+  /// for the distortion camera (q itself at z = z0). z must be > 0 for the distortion camera.
+  glm::dvec2 PinholeAtDepth(const glm::dvec2& q, double z) const;
 
   /// Camera-space depth (along the view direction) of the point at distance t on pixel q's ray.
   double CameraDepth(const glm::dvec2& q, double t) const;

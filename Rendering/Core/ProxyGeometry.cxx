@@ -184,6 +184,119 @@ void MergedTriangles(const ProxyCamera& cam, int w, int h, const std::vector<flo
     }
   }
 }
+
+// Volume distortion proxies: closes the gaps that the distortion warp and the dropped
+// (silhouette) triangles leave in the pinhole image, so that at its own camera the surface
+// covers what the pinhole camera sees. A vertex on the edge of the mesh (some of the six
+// triangles about it dropped) moves, at its own camera depth, into the dropped sectors (their
+// mean direction u, in proxy pixels mapped to the pinhole image at that depth):
+// - across a depth jump (a dropped triangle whose three pixels hit), half a pixel, so that the
+//   two sides meet half way, and farther by as much as a nearer neighbour across it was seen
+//   farther out than its ray lies at this depth (the gap the warp opened: there the pinhole
+//   camera sees the farther surface going on under the nearer one);
+// - at the outline (a neighbour without a hit), OutlineStep of a pixel: the silhouette lies
+//   between the last hit and the first miss, nearer the hit at grazing incidence.
+// At k = 0 every vertex sits on its pixel centre and either step puts that centre strictly
+// inside the mesh. Pixels of no kept triangle (isolated hits) are not drawn, as before.
+constexpr double JumpStep = 0.5;
+// Chosen by measurement (MNI152 at 256^2, isovalues 100 and 160, k = 2, Layers at the proxies'
+// own camera, one step for all sectors): 0.25: 30.4 dB, 0.35: 30.9 dB, 0.5: 30.2 dB.
+constexpr double OutlineStep = 0.35;
+void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
+  const std::vector<glm::dvec2>& pinhole, const std::vector<double>& depthZ,
+  const std::vector<unsigned int>& idx, std::vector<float>& xyz)
+{
+  const size_t ww = static_cast<size_t>(w);
+  std::vector<unsigned char> kept(ww * h, 0); // per 2x2 block: bit 0 (a, a+1, a+w+1), bit 1
+  for (size_t k = 0; k + 2 < idx.size(); k += 3)
+  {
+    kept[idx[k]] |= idx[k + 1] == idx[k] + 1 ? 1 : 2;
+  }
+  // The six triangles about vertex (i, j): block offset, bit, angular sector (degrees) and
+  // the offsets of their two other vertices.
+  struct Sector
+  {
+    int Di, Dj, Bit;
+    double From, To;
+    int N[2][2];
+  };
+  static const Sector sectors[6] = { { 0, 0, 1, 0, 45, { { 1, 0 }, { 1, 1 } } },
+    { 0, 0, 2, 45, 90, { { 1, 1 }, { 0, 1 } } }, { -1, 0, 1, 90, 180, { { -1, 0 }, { 0, 1 } } },
+    { -1, -1, 2, 180, 225, { { -1, -1 }, { -1, 0 } } },
+    { -1, -1, 1, 225, 270, { { -1, -1 }, { 0, -1 } } },
+    { 0, -1, 2, 270, 360, { { 0, -1 }, { 1, 0 } } } };
+  const double degree = Pi / 180.0;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const size_t a = j * ww + i;
+      if (t[a] < 0.0f || !(depthZ[a] > 0.0))
+      {
+        continue;
+      }
+      glm::dvec2 open(0.0); // the integral of the direction over the dropped sectors
+      int dropped = 0;
+      for (const Sector& sc : sectors)
+      {
+        const int bi = i + sc.Di, bj = j + sc.Dj;
+        const bool in = bi >= 0 && bj >= 0 && bi + 1 < w && bj + 1 < h;
+        if (!in || !(kept[bj * ww + bi] & sc.Bit))
+        {
+          open += glm::dvec2(std::sin(sc.To * degree) - std::sin(sc.From * degree),
+            std::cos(sc.From * degree) - std::cos(sc.To * degree));
+          ++dropped;
+        }
+      }
+      const double len = glm::length(open);
+      if (dropped == 0 || dropped == 6 || !(len > 1e-9))
+      {
+        continue; // inside the mesh, or drawn by no triangle
+      }
+      const glm::dvec2 u = open / len;
+      const glm::dvec2 q(i + 0.5, j + 0.5);
+      const double z = depthZ[a];
+      const glm::dvec2 here = cam.PinholeAtDepth(q, z);
+      // Whether a dropped sector is a depth jump (all three pixels hit), and how much farther
+      // out than its ray at depth z a nearer neighbour across one was seen.
+      bool jump = false;
+      double extra = 0.0;
+      for (const Sector& sc : sectors)
+      {
+        const int bi = i + sc.Di, bj = j + sc.Dj;
+        const bool in = bi >= 0 && bj >= 0 && bi + 1 < w && bj + 1 < h;
+        if (!in || (kept[bj * ww + bi] & sc.Bit))
+        {
+          continue;
+        }
+        const size_t n0 = (j + sc.N[0][1]) * ww + (i + sc.N[0][0]);
+        const size_t n1 = (j + sc.N[1][1]) * ww + (i + sc.N[1][0]);
+        if (t[n0] < 0.0f || t[n1] < 0.0f)
+        {
+          continue; // dropped for a missing hit (the outline), not for a depth jump
+        }
+        jump = true;
+        for (const auto& off : sc.N)
+        {
+          const int ni = i + off[0], nj = j + off[1];
+          const size_t n = nj * ww + ni;
+          if (depthZ[n] < z)
+          {
+            const glm::dvec2 e =
+              pinhole[n] - cam.PinholeAtDepth(glm::dvec2(ni + 0.5, nj + 0.5), z);
+            extra = std::max(extra, glm::dot(e, u));
+          }
+        }
+      }
+      const double step = jump ? JumpStep : OutlineStep;
+      const glm::dvec2 move = cam.PinholeAtDepth(q + step * u, z) - here + extra * u;
+      const glm::dvec3 x = cam.UnprojectPinhole(pinhole[a] + move, z);
+      xyz[3 * a] = static_cast<float>(x.x);
+      xyz[3 * a + 1] = static_cast<float>(x.y);
+      xyz[3 * a + 2] = static_cast<float>(x.z);
+    }
+  }
+}
 } // namespace
 
 LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int layer,
@@ -195,6 +308,9 @@ LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int la
   std::vector<float> dist;
   LayerDepths(s, layer, out.T, dist);
   const double fallback = glm::length(s.Camera.FocalPoint - s.Camera.Position);
+  const bool distortion = s.HasDistortion && cam.Spec().Model == CameraModelType::VolumeDistortion;
+  std::vector<glm::dvec2> pinhole(distortion ? n : 0);
+  std::vector<double> depthZ(distortion ? n : 0);
   out.Xyz.resize(3 * n);
   for (int j = 0; j < h; ++j)
   {
@@ -204,12 +320,23 @@ LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int la
       const bool hit = out.T[k] >= 0.0f;
       const glm::dvec2 q(i + 0.5, j + 0.5);
       const double z = cam.CameraDepth(q, hit ? out.T[k] : fallback);
-      const glm::dvec2 pp = (hit && s.HasDistortion) ? cam.Undistort(q, dist[k]) : q;
+      const glm::dvec2 pp = (hit && s.HasDistortion) ? cam.Undistort(q, dist[k], z) : q;
       const glm::dvec3 x = cam.UnprojectPinhole(pp, z);
       out.Xyz[3 * k] = static_cast<float>(x.x);
       out.Xyz[3 * k + 1] = static_cast<float>(x.y);
       out.Xyz[3 * k + 2] = static_cast<float>(x.z);
+      if (distortion)
+      {
+        pinhole[k] = pp;
+        depthZ[k] = z;
+      }
     }
+  }
+  if (distortion)
+  {
+    std::vector<unsigned int> fine;
+    KeptTriangles(cam, w, h, out.T, threshold, fine);
+    CloseDistortionGaps(cam, w, h, out.T, pinhole, depthZ, fine, out.Xyz);
   }
   if (mergeTolerance > 0.0)
   {

@@ -4,7 +4,9 @@
  *   the camera depth give back the 3D point (1e-5 relative), for every model and several
  *   distortion strengths including 0 and 2;
  * - ProjectPinhole and UnprojectPinhole invert each other;
- * - the distortion is 0 at the camera depth DistortionNearDepth, >= 0 and growing with depth;
+ * - the distortion is 0 at the camera depth DistortionNearDepth and grows away from it on both
+ *   sides (the generator puts z0 at the volume's farthest depth: hits lie nearer, their pinhole
+ *   positions outside their pixels; eq. 3 moves them back out, PinholeAtDepth agrees);
  * - the pole pixel (odd image sizes put a pixel centre on it) is finite, with no division by 0;
  * - degenerate specs are rejected by Validate; a view up parallel to the view direction is
  *   replaced by a finite orthonormal frame.
@@ -52,9 +54,9 @@ double RoundTrip(const ProxyCamera& cam, std::mt19937& rng, double& maxProjErr, 
 {
   const CameraSpec& s = cam.Spec();
   std::uniform_real_distribution<double> px(0.0, s.Width), py(0.0, s.Height);
-  // Depths at or beyond the zero-distortion depth (the generator puts z0 at the volume's
-  // nearest depth, so every hit satisfies z >= z0).
-  std::uniform_real_distribution<double> dt(0.0, 3.0 * s.DistortionNearDepth);
+  // Depths on both sides of the zero-distortion depth (the generator puts z0 at the volume's
+  // farthest depth, so hits have z <= z0; deeper points are checked as well).
+  std::uniform_real_distribution<double> dt(-0.95 * s.DistortionNearDepth, 2.0 * s.DistortionNearDepth);
   double maxRel = 0.0;
   for (int n = 0; n < 2000; ++n)
   {
@@ -77,9 +79,10 @@ double RoundTrip(const ProxyCamera& cam, std::mt19937& rng, double& maxProjErr, 
       // Pinhole and orthographic rays project onto their own pixel.
       CHECK(d <= 1e-7);
     }
-    const glm::dvec2 p = cam.Undistort(q, d);
+    const glm::dvec2 p = cam.Undistort(q, d, z);
     const glm::dvec3 back = cam.UnprojectPinhole(p, z);
     const double scale = std::max(1.0, glm::length(x - s.Position));
+    maxProjErr = std::max(maxProjErr, glm::length(cam.PinholeAtDepth(q, z) - p));
     maxRel = std::max(maxRel, glm::length(back - x) / scale);
 
     // ProjectPinhole then UnprojectPinhole and back.
@@ -99,7 +102,8 @@ double RoundTrip(const ProxyCamera& cam, std::mt19937& rng, double& maxProjErr, 
   return maxRel;
 }
 
-/// Distortion at the zero depth, positivity and monotonic growth along rays.
+/// Distortion at the zero depth, positivity and monotonic growth along rays away from z0 (both
+/// ways).
 void DistortionProfile(const ProxyCamera& cam, std::mt19937& rng, double& maxAtZ0)
 {
   const CameraSpec& s = cam.Spec();
@@ -116,20 +120,25 @@ void DistortionProfile(const ProxyCamera& cam, std::mt19937& rng, double& maxAtZ
     maxAtZ0 = std::max(maxAtZ0, d0);
     double prev = d0;
     const double r = glm::length(q - cam.Pole());
-    for (int m = 1; m <= 20; ++m)
+    for (double towards : { 1.0, -1.0 })
     {
-      const double z = z0 * (1.0 + 0.25 * m);
-      const double d = cam.Distortion(q, ray.Origin + tAtDepth(z) * ray.Direction);
-      CHECK(d >= 0.0);
-      if (s.DistortionStrength > 0.0 && r > 1.0)
+      prev = d0;
+      for (int m = 1; m <= 19; ++m)
       {
-        CHECK(d > prev); // strictly growing away from the pole
+        // Deeper (towards +1) or nearer (-1, down to z0 / 20) than z0.
+        const double z = towards > 0.0 ? z0 * (1.0 + 0.25 * m) : z0 * (1.0 - 0.05 * m);
+        const double d = cam.Distortion(q, ray.Origin + tAtDepth(z) * ray.Direction);
+        CHECK(d >= 0.0);
+        if (s.DistortionStrength > 0.0 && r > 1.0)
+        {
+          CHECK(d > prev); // strictly growing away from z0
+        }
+        CHECK(d >= prev - 1e-9);
+        // Closed form: d = |q - c| k / (1 + k) |1 - z0 / z|, in pixels.
+        const double k = s.DistortionStrength;
+        CHECK_NEAR(d, r * k / (1.0 + k) * std::fabs(1.0 - z0 / z), 1e-7 * std::max(1.0, r / z * z0));
+        prev = d;
       }
-      CHECK(d >= prev - 1e-9);
-      // Closed form: d = |q - c| k / (1 + k) (1 - z0 / z), in pixels.
-      const double k = s.DistortionStrength;
-      CHECK_NEAR(d, r * k / (1.0 + k) * (1.0 - z0 / z), 1e-7 * std::max(1.0, r));
-      prev = d;
     }
   }
 }
@@ -158,18 +167,19 @@ void PolePixel(int w, int h, double k)
       const double d = cam.Distortion(q, x);
       CHECK(std::isfinite(d));
       CHECK(d >= 0.0 && d <= 1e-9);
-      const glm::dvec2 p = cam.Undistort(q, d);
+      const double z = cam.CameraDepth(q, t);
+      const glm::dvec2 p = cam.Undistort(q, d, z);
       CHECK(Finite(p));
       CHECK(p == q);
-      const double z = cam.CameraDepth(q, t);
       CHECK(std::isfinite(z));
       const glm::dvec3 back = cam.UnprojectPinhole(p, z);
       CHECK(Finite(back));
       CHECK_NEAR(glm::length(back - x), 0.0, 1e-9 * std::max(1.0, t));
     }
     // Even a non-zero distortion at the pole does not divide by zero: q comes back.
-    const glm::dvec2 p = cam.Undistort(q, 3.0);
-    CHECK(p == q);
+    CHECK(cam.Undistort(q, 3.0, 1.0) == q);
+    CHECK(cam.Undistort(q, 3.0, 100.0) == q);
+    CHECK(cam.PinholeAtDepth(q, 0.5) == q);
     // Pixels next to the pole stay finite and continuous.
     const glm::dvec2 near = q + glm::dvec2(1e-9, -1e-9);
     const Ray rn = cam.PixelRay(near.x, near.y);
@@ -177,7 +187,10 @@ void PolePixel(int w, int h, double k)
     const glm::dvec3 xn = rn.Origin + 50.0 * rn.Direction;
     const double dn = cam.Distortion(near, xn);
     CHECK(std::isfinite(dn) && dn >= 0.0 && dn < 1e-6);
-    CHECK(Finite(cam.Undistort(near, dn)));
+    CHECK(Finite(cam.Undistort(near, dn, 50.0)));
+    // NaN and infinite distortions (damaged proxies) leave the pixel where it is.
+    CHECK(cam.Undistort(near, std::numeric_limits<double>::quiet_NaN(), 50.0) == near);
+    CHECK(cam.Undistort(near, std::numeric_limits<double>::infinity(), 50.0) == near);
   }
 }
 }

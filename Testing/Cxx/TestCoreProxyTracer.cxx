@@ -281,7 +281,8 @@ void TestFrameBounds()
   CHECK(spec.Position.x == 5.0 && spec.Position.y == 10.0);
   CHECK(std::fabs(spec.ParallelScale - radius) < 1e-12);
   CHECK(spec.ViewUp == glm::dvec3(0.0, 1.0, 0.0));
-  CHECK(std::fabs(spec.DistortionNearDepth - (distance - 15.0)) < 1e-9);
+  // z0 is the farthest corner's depth (the distortion camera covers the pinhole frame).
+  CHECK(std::fabs(spec.DistortionNearDepth - (distance + 15.0)) < 1e-9);
 
   // An invalid view angle frames with 30 degrees.
   CameraSpec wide;
@@ -290,7 +291,7 @@ void TestFrameBounds()
   ProxyCamera::FrameBounds(wide, corners);
   CHECK(std::fabs(wide.Position.z - (15.0 + distance)) < 1e-9);
 
-  // A given camera is kept; the near depth is that of the nearest corner.
+  // A given camera is kept; z0 is the depth of the farthest corner.
   CameraSpec given;
   given.Position = glm::dvec3(5.0, 10.0, -50.0);
   given.FocalPoint = glm::dvec3(5.0, 10.0, 0.0);
@@ -298,16 +299,23 @@ void TestFrameBounds()
   ProxyCamera::FrameBounds(given, corners);
   CHECK(given.Position == glm::dvec3(5.0, 10.0, -50.0));
   CHECK(given.FocalPoint == glm::dvec3(5.0, 10.0, 0.0));
-  CHECK(std::fabs(given.DistortionNearDepth - 50.0) < 1e-12);
+  CHECK(std::fabs(given.DistortionNearDepth - 80.0) < 1e-12);
 
-  // A camera inside the box: the near depth stays positive (1e-3 of the diagonal).
+  // A camera inside the box: the farthest corner, 15 ahead.
   CameraSpec inside = given;
   inside.Position = glm::dvec3(5.0, 10.0, 15.0);
   inside.FocalPoint = glm::dvec3(5.0, 10.0, 20.0);
   ProxyCamera::FrameBounds(inside, corners);
-  CHECK(std::fabs(inside.DistortionNearDepth - 1e-3 * diagonal) < 1e-15);
+  CHECK(std::fabs(inside.DistortionNearDepth - 15.0) < 1e-12);
   std::string why;
   CHECK(ProxyCamera::Validate(inside, &why));
+  // The box wholly behind the camera: z0 stays positive (1e-3 of the diagonal).
+  CameraSpec behind = given;
+  behind.Position = glm::dvec3(5.0, 10.0, 40.0);
+  behind.FocalPoint = glm::dvec3(5.0, 10.0, 50.0);
+  ProxyCamera::FrameBounds(behind, corners);
+  CHECK(std::fabs(behind.DistortionNearDepth - 1e-3 * diagonal) < 1e-15);
+  CHECK(ProxyCamera::Validate(behind, &why));
 }
 }
 

@@ -10,6 +10,8 @@
  *   no triangle and an empty box; NaN and infinite depths are no hits (no non-finite point in a
  *   kept triangle, in the box, the shell or the radiality); the pole pixel of an odd-sized
  *   volume distortion image is finite and on the axis, whatever distortion is stored there;
+ *   volume distortion meshes close their gaps in the pinhole image (the image edge, a depth
+ *   jump at k = 0 and the gap the warp opens at k = 1) and keep interior points exact;
  * - RadialityAngles: planes facing an orthographic camera give 0, tilted planes atan of their
  *   slope, a plane facing a perspective camera the off-axis angle of each ray; isolated pixels
  *   and depth jumps over the threshold give 90; PredictedRotationError is 0 at 0 degrees and a
@@ -315,9 +317,29 @@ void TestVolumeDistortionPoints(int w, int h)
   const ProxyCamera cam(c);
   const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
   double worst = 0.0;
-  for (size_t p = 0; p < n; ++p)
+  for (int j = 0; j < h; ++j)
   {
-    worst = std::max(worst, glm::length(Point(s, p) - expected[p]) / glm::length(expected[p]));
+    for (int i = 0; i < w; ++i)
+    {
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const bool border = i == 0 || j == 0 || i == w - 1 || j == h - 1;
+      if (!border)
+      {
+        worst = std::max(worst, glm::length(Point(s, p) - expected[p]) / glm::length(expected[p]));
+        continue;
+      }
+      // The image's edge is the mesh's: its vertices move outwards (at their own camera depth)
+      // by less than a pixel, so that their pixel centres lie inside the mesh.
+      glm::dvec2 moved, stored;
+      double zm, zs;
+      CHECK(cam.ProjectPinhole(Point(s, p), moved, zm));
+      CHECK(cam.ProjectPinhole(expected[p], stored, zs));
+      CHECK_NEAR(zm, zs, 1e-5 * zs);
+      const glm::dvec2 out(i == 0 ? -1.0 : (i == w - 1 ? 1.0 : 0.0),
+        j == 0 ? -1.0 : (j == h - 1 ? 1.0 : 0.0));
+      const double along = glm::dot(moved - stored, out) / glm::length(out);
+      CHECK(along > 0.1 && along < 1.5);
+    }
   }
   CHECK(worst <= 2e-6);
   CHECK(Triangles(s) == ExpectedTriangles(w, h, t, false, scale, 8.0));
@@ -345,6 +367,118 @@ void TestVolumeDistortionPoints(int w, int h)
 }
 
 /// Hand-listed triangles of a 4x3 image: all of them, and with pixel 5 (1, 1) a hole.
+/// Volume distortion proxies: the gaps that dropped triangles and the warp leave in the pinhole
+/// image are closed (CloseDistortionGaps). A plane at depth 10 beside one at depth 20 (a jump
+/// far over the threshold: the triangles between them are dropped), z0 = 20. At k = 0 the two
+/// sides move half a pixel each and meet on the pixel edge; at k = 1 the nearer plane is seen
+/// 1.5 times as far from the pole as its pixels, so on the side away from the pole the warp
+/// opens a gap of 2.5 pixels between the planes, which the farther plane's edge closes (it
+/// reaches under the nearer one); on the pole side they overlap and stay as they are.
+void TestDistortionGapClosing()
+{
+  const int w = 9, h = 7;
+  for (double k : { 0.0, 1.0 })
+  {
+    CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+    c.DistortionStrength = k;
+    c.DistortionNearDepth = 20.0;
+    const ProxyCamera cam(c);
+    // Columns 0-1 near (outer side, left of the pole at x = 4.5), 2-8 far.
+    std::vector<float> t(static_cast<size_t>(w) * h);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const glm::dvec2 q(i + 0.5, j + 0.5);
+        const double z = i < 2 ? 10.0 : 20.0;
+        const Ray r = cam.PixelRay(q.x, q.y);
+        t[static_cast<size_t>(j) * w + i] = static_cast<float>(
+          (z - glm::dot(r.Origin - c.Position, cam.Forward())) / glm::dot(r.Direction, cam.Forward()));
+      }
+    }
+    ProxySet set = MakeSet(c, { t });
+    set.HasDistortion = true;
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const size_t p = static_cast<size_t>(j) * w + i;
+        const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+        set.Distortion[4 * p] = static_cast<float>(
+          cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + double(t[p]) * r.Direction));
+      }
+    }
+    const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+    // No triangle joins the planes.
+    for (size_t q = 0; q < s.Indices.size(); q += 3)
+    {
+      const int c0 = s.Indices[q] % w, c1 = s.Indices[q + 1] % w, c2 = s.Indices[q + 2] % w;
+      CHECK((c0 < 2) == (c1 < 2) && (c1 < 2) == (c2 < 2));
+    }
+    for (int j = 1; j + 1 < h; ++j)
+    {
+      glm::dvec2 pn, pf, pin, pfar;
+      double z;
+      const size_t near = static_cast<size_t>(j) * w + 1, far = near + 1;
+      CHECK(cam.ProjectPinhole(Point(s, near), pn, z));
+      CHECK_NEAR(z, 10.0, 1e-4);
+      CHECK(cam.ProjectPinhole(Point(s, far), pf, z));
+      CHECK_NEAR(z, 20.0, 1e-4);
+      pin = cam.PinholeAtDepth(glm::dvec2(1.5, j + 0.5), 10.0);
+      pfar = cam.PinholeAtDepth(glm::dvec2(2.5, j + 0.5), 20.0);
+      if (k == 0.0)
+      {
+        CHECK_NEAR(pn.x, 2.0, 1e-4); // half a pixel each: they meet on the pixel edge
+        CHECK_NEAR(pf.x, 2.0, 1e-4);
+      }
+      else
+      {
+        CHECK_NEAR(pfar.x - pin.x, 2.5, 1e-9); // the gap the warp opened
+        CHECK(pf.x <= pn.x + 1e-6);           // closed: the far edge reaches under the near one
+        CHECK(pn.x > pin.x && pn.x < pin.x + 1.0);
+      }
+      // Inside the far plane nothing moves.
+      glm::dvec2 pm;
+      CHECK(cam.ProjectPinhole(Point(s, far + 3), pm, z));
+      CHECK_NEAR(pm.x, cam.PinholeAtDepth(glm::dvec2(5.5, j + 0.5), 20.0).x, 1e-4);
+    }
+  }
+  // The pole side: the near plane holds the pole (columns 0-6 at depth 10), the far one lies
+  // outside it (7-8 at 20): the warp pushes the near plane outwards over the far one, whose
+  // edge moves half a pixel and no farther.
+  {
+    CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+    c.DistortionStrength = 1.0;
+    c.DistortionNearDepth = 20.0;
+    const ProxyCamera cam(c);
+    std::vector<float> t(static_cast<size_t>(w) * h);
+    ProxySet set = MakeSet(c, { t });
+    set.HasDistortion = true;
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const size_t p = static_cast<size_t>(j) * w + i;
+        const double z = i <= 6 ? 10.0 : 20.0;
+        const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+        const double tt = (z - glm::dot(r.Origin - c.Position, cam.Forward())) /
+          glm::dot(r.Direction, cam.Forward());
+        set.Depth[4 * p] = static_cast<float>(tt);
+        set.Distortion[4 * p] = static_cast<float>(
+          cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+      }
+    }
+    const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+    for (int j = 1; j + 1 < h; ++j)
+    {
+      glm::dvec2 pf;
+      double z;
+      CHECK(cam.ProjectPinhole(Point(s, static_cast<size_t>(j) * w + 7), pf, z));
+      CHECK_NEAR(pf.x, 7.0, 1e-4);
+    }
+  }
+}
+
 void TestHandListed()
 {
   const int w = 4, h = 3;
@@ -1146,6 +1280,7 @@ int main()
   TestVolumeDistortionPoints(5, 5);
   TestVolumeDistortionPoints(4, 3);
   TestVolumeDistortionPoints(7, 5);
+  TestDistortionGapClosing();
   TestHandListed();
   TestThresholdStep();
   TestRandomAgainstBruteForce();

@@ -61,9 +61,10 @@ void proxyRay(vec2 px, out vec3 origin, out vec3 dir)
   }
 }
 
-// Paper eq. 3: the pinhole position of a hit seen at pixel q with distortion d (pixels). At the
-// pole pixel the distortion is zero by construction and no division happens.
-vec2 proxyUndistort(vec2 q, float d)
+// Paper eq. 3: the pinhole position of a hit seen at pixel q with distortion d (pixels) at
+// camera depth z: towards the pole deeper than z0 (DistortionNearDepth), away from it nearer.
+// At the pole pixel the distortion is zero by construction and no division happens.
+vec2 proxyUndistort(vec2 q, float d, float z)
 {
   vec2 radial = q - uPPole;
   float r = length(radial);
@@ -71,7 +72,7 @@ vec2 proxyUndistort(vec2 q, float d)
   {
     return q;
   }
-  return q - (d / r) * radial;
+  return q - ((z < uPZ0 ? -d : d) / r) * radial;
 }
 
 float proxyCameraDepth(vec3 origin, vec3 dir, float t)
