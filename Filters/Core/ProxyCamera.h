@@ -17,12 +17,17 @@
  *   Q. Its ray is the straight line whose pinhole projection at camera depth z is
  *       P(z) = F + (Q - F) * z0 / z,   F = Q / (1 + k),
  *   k = DistortionStrength, z0 = DistortionNearDepth. At depth z0 the ray is seen exactly at q;
- *   deeper points are seen closer to the pole than a pinhole would show them, so a sample hidden
- *   behind a silhouette is pushed outwards into view. The ray starts on the camera plane at
- *   Eye + z0 (Q - F) and runs along normalize(forward + F). Distortion (paper eq. 2) is the
- *   image-plane distance |q - p| in pixels between the pixel and the pinhole projection p of the
- *   hit point; undistortion (eq. 3) is p = q - d (q - c) / |q - c|, c the pole. At the pole
- *   pixel Q = F = 0, the ray is the pinhole ray and d = 0: no division happens there.
+ *   deeper points are seen closer to the pole than a pinhole would show them, nearer points
+ *   farther from it. All rays meet at Eye - k z0 forward: the camera sees the volume from
+ *   farther back, so a sample hidden behind a silhouette is pushed outwards into view. The
+ *   generator puts z0 at the volume's farthest depth (FrameBounds): then every hit is nearer
+ *   than z0 and the rays at the frame's edge reach beyond the pinhole frame, so nothing the
+ *   pinhole frame sees is missed. The ray starts on the camera plane at Eye + z0 (Q - F) and
+ *   runs along normalize(forward + F). Distortion (paper eq. 2) is the image-plane distance
+ *   |q - p| in pixels between the pixel and the pinhole projection p of the hit point;
+ *   undistortion (eq. 3) is p = q - s d (q - c) / |q - c|, c the pole, s = +1 for hits deeper
+ *   than z0 and -1 for nearer ones. At the pole pixel Q = F = 0, the ray is the pinhole ray and
+ *   d = 0: no division happens there.
  */
 #ifndef ProxyCamera_h
 #define ProxyCamera_h
@@ -75,9 +80,9 @@ public:
   /// spec.FocalPoint (no camera given), places the camera as vtkRenderer::ResetCamera does:
   /// looking down -Z at the centre of the bounds, at the distance where the bounding sphere fills
   /// the view angle (30 degrees when ViewAngle is not in (0, 180)), ParallelScale the sphere's
-  /// radius, ViewUp +Y when it was parallel to Z. Always sets DistortionNearDepth to the nearest
-  /// camera depth of the corners (at least 1e-3 of the diagonal), so that every hit has a
-  /// non-negative distortion.
+  /// radius, ViewUp +Y when it was parallel to Z. Always sets DistortionNearDepth to the farthest
+  /// camera depth of the corners (at least 1e-3 of the diagonal), so that the distortion
+  /// camera's rays cover the pinhole frame at every depth of the volume.
   static void FrameBounds(CameraSpec& spec, const std::array<glm::dvec3, 8>& corners);
 
   /// Checks that a camera can be built; on failure says why in `why`.
