@@ -190,17 +190,19 @@ void MergedTriangles(const ProxyCamera& cam, int w, int h, const std::vector<flo
 // covers what the pinhole camera sees. A vertex on the edge of the mesh (some of the six
 // triangles about it dropped) moves, at its own camera depth, into the dropped sectors (their
 // mean direction u, in proxy pixels mapped to the pinhole image at that depth):
-// - across a depth jump (a dropped triangle whose three pixels hit), half a pixel, so that the
-//   two sides meet half way, and farther by as much as a nearer neighbour across it was seen
-//   farther out than its ray lies at this depth (the gap the warp opened: there the pinhole
-//   camera sees the farther surface going on under the nearer one);
-// - at the outline (a neighbour without a hit), OutlineStep of a pixel: the silhouette lies
-//   between the last hit and the first miss, nearer the hit at grazing incidence.
+// - at the outline (a dropped triangle with a pixel without a hit), OutlineStep of a pinhole
+//   pixel (at most a proxy pixel): the silhouette lies between the last hit and the first miss,
+//   nearer the hit at grazing incidence;
+// - else across a depth jump (a dropped triangle whose three pixels hit), half a proxy pixel,
+//   so that the two sides meet half way, and farther by as much as a nearer neighbour across it
+//   was seen farther out than its ray lies at this depth (the gap the warp opened: there the
+//   pinhole camera sees the farther surface going on under the nearer one).
 // At k = 0 every vertex sits on its pixel centre and either step puts that centre strictly
 // inside the mesh. Pixels of no kept triangle (isolated hits) are not drawn, as before.
 constexpr double JumpStep = 0.5;
 // Chosen by measurement (MNI152 at 256^2, isovalues 100 and 160, k = 2, Layers at the proxies'
-// own camera, one step for all sectors): 0.25: 30.4 dB, 0.35: 30.9 dB, 0.5: 30.2 dB.
+// own camera, an earlier variant with one step in proxy pixels for all sectors): 0.25: 30.4 dB,
+// 0.35: 30.9 dB, 0.5: 30.2 dB.
 constexpr double OutlineStep = 0.35;
 void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
   const std::vector<glm::dvec2>& pinhole, const std::vector<double>& depthZ,
@@ -259,7 +261,7 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
       const glm::dvec2 here = cam.PinholeAtDepth(q, z);
       // Whether a dropped sector is a depth jump (all three pixels hit), and how much farther
       // out than its ray at depth z a nearer neighbour across one was seen.
-      bool jump = false;
+      bool jump = false, outline = false;
       double extra = 0.0;
       for (const Sector& sc : sectors)
       {
@@ -273,7 +275,8 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
         const size_t n1 = (j + sc.N[1][1]) * ww + (i + sc.N[1][0]);
         if (t[n0] < 0.0f || t[n1] < 0.0f)
         {
-          continue; // dropped for a missing hit (the outline), not for a depth jump
+          outline = true; // dropped for a missing hit, not for a depth jump
+          continue;
         }
         jump = true;
         for (const auto& off : sc.N)
@@ -288,8 +291,9 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
           }
         }
       }
-      const double step = jump ? JumpStep : OutlineStep;
-      const glm::dvec2 move = cam.PinholeAtDepth(q + step * u, z) - here + extra * u;
+      const glm::dvec2 grid = cam.PinholeAtDepth(q + u, z) - here; // a proxy pixel along u
+      const glm::dvec2 move = (jump && !outline) ? JumpStep * grid + extra * u
+                                   : OutlineStep * grid / std::max(1.0, glm::length(grid));
       const glm::dvec3 x = cam.UnprojectPinhole(pinhole[a] + move, z);
       xyz[3 * a] = static_cast<float>(x.x);
       xyz[3 * a + 1] = static_cast<float>(x.y);

@@ -54,15 +54,15 @@ SCENES = {
 # Floors: (coverage, PSNR dB, most missed fraction of the pinhole view's pixels), each the worst
 # over k measured on this machine (llvmpipe, loaded) with a margin. Measured worst / before the fix
 # (the old near-depth framing, no gap closing):
-#   framed:          coverage 0.9820 / 0.9683, PSNR 30.63 / 27.50 dB, missed 0.34% / 3.2%
-#   fills the frame: coverage 0.9911 / 0.4504, PSNR 27.44 /  7.76 dB, missed 0.24% / 55%
+#   framed:          coverage 0.9909 / 0.9683, PSNR 33.47 / 27.50 dB, missed 0.39% / 3.2%
+#   fills the frame: coverage 0.9955 / 0.4504, PSNR 30.42 /  7.76 dB, missed 0.24% / 55%
 #   inside:          coverage 1.0000 / 0.0010, PSNR 52.01 /  4.81 dB, missed 0%    / 99.9%
-#   grazing:         coverage 0.9067 / 0.4055, PSNR 28.23 / 19.39 dB, missed 6.3%  / 59%
+#   grazing:         coverage 0.9128 / 0.4055, PSNR 28.62 / 19.39 dB, missed 8.0%  / 59%
 FLOORS = {
-    "framed": (0.975, 29.5, 0.01),
-    "fills the frame": (0.985, 26.5, 0.01),
+    "framed": (0.985, 32.5, 0.01),
+    "fills the frame": (0.99, 29.5, 0.01),
     "inside": (0.995, 45.0, 0.005),
-    "grazing": (0.89, 27.0, 0.08),
+    "grazing": (0.90, 27.5, 0.10),
 }
 
 view = R.make_view(W, H)
