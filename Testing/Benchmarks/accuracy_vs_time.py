@@ -71,7 +71,7 @@ NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
 # (rows: points.csv rows it adds, with the `variant` column naming its setting; `cfg` is QUICK or
 # FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
 EXTRA_STAGES = ["stage_camera_sets", "stage_segments", "stage_synthesis_speed", "stage_intervals",
-                "stage_colour_model_variants"]
+                "stage_colour_model_variants", "stage_distortion"]
 
 
 def parse_args():
