@@ -103,6 +103,9 @@ constexpr const char* ScalarOpacityUnitDistance = "ScalarOpacityUnitDistance";
 constexpr const char* SampleDistance = "SampleDistance";
 constexpr const char* VolumeBounds = "VolumeBounds";       ///< 6 doubles
 constexpr const char* NonFiniteVoxels = "NonFiniteVoxels"; ///< 1 double (a count)
+/// string, one of AttenuationBinningNames; written with Attenuation (absent in proxies made
+/// before it existed, whose attenuation was binned per sample).
+constexpr const char* AttenuationBinning = "AttenuationBinning";
 constexpr const char* GenerationOpacityTable = "GenerationOpacityTable"; ///< float, 256 values
 constexpr const char* GenerationColorTable = "GenerationColorTable"; ///< float, 256 x 3
 constexpr const char* GenerationTableRange = "GenerationTableRange"; ///< 2 doubles
@@ -131,6 +134,9 @@ constexpr const char* PredictionEvaluationsPerPixel = "PredictionEvaluationsPerP
 constexpr const char* PredictionUnknownIntervals = "PredictionUnknownIntervals";
 constexpr const char* PredictionOpacityTable = "PredictionOpacityTable";
 }
+
+/// The values of fields::AttenuationBinning, in the generator's enum order.
+constexpr const char* AttenuationBinningNames[] = { "Pre-Integrated", "Per Sample" };
 
 /// Entries of the generating-map tables.
 constexpr int GenerationTableSize = 256;

@@ -327,6 +327,10 @@ bool ReadGeneratorFields(vtkImageData* proxies, GeneratorFields& f, std::string&
   {
     f.ScalarArrayName.clear();
   }
+  auto* binning =
+    vtkStringArray::SafeDownCast(fd->GetAbstractArray(fields::AttenuationBinning));
+  f.AttenuationBinning =
+    binning && binning->GetNumberOfValues() > 0 ? binning->GetValue(0) : std::string();
   return true;
 }
 
@@ -345,6 +349,10 @@ void WriteGeneratorFields(vtkFieldData* fd, const GeneratorFields& f)
   WriteVolumeBounds(fd, f.VolumeBounds);
   WriteScalar(fd, fields::NonFiniteVoxels, f.NonFiniteVoxels);
   WriteGenerationMaps(fd, f.Maps);
+  if (!f.AttenuationBinning.empty())
+  {
+    PutString(fd, fields::AttenuationBinning, f.AttenuationBinning);
+  }
 }
 
 const float* Attenuation(vtkImageData* image, int L, std::string& error)

@@ -110,6 +110,8 @@ struct GeneratorFields
   double VolumeBounds[6] = { 0, 0, 0, 0, 0, 0 };
   double NonFiniteVoxels = 0.0;
   GenerationMaps Maps; ///< Maps.Edges is not written (IntervalEdges is)
+  /// AttenuationBinning; empty: not written (no Attenuation, or proxies made before it).
+  std::string AttenuationBinning;
 };
 
 /// Reads every entry the generator writes (ScalarArrayName is optional); false with `error`.
@@ -117,7 +119,7 @@ bool ReadGeneratorFields(vtkImageData* proxies, GeneratorFields& fields, std::st
 
 /// Writes them in the generator's order: the camera, IntervalEdges, IsoValues, ScalarRange,
 /// ScalarArrayName, ScalarOpacityUnitDistance, SampleDistance, VolumeBounds, NonFiniteVoxels,
-/// GenerationOpacityTable, GenerationColorTable, GenerationTableRange.
+/// GenerationOpacityTable, GenerationColorTable, GenerationTableRange, AttenuationBinning.
 void WriteGeneratorFields(vtkFieldData* fd, const GeneratorFields& fields);
 
 //--------------------------------------------------------------------------------------------

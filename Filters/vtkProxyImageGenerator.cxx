@@ -247,6 +247,11 @@ bool vtkProxyImageGenerator::ValidateParameters()
     err << "IntervalSpacing must be 0 (Uniform) or 1 (Equal Count), got " << this->IntervalSpacing
         << ".";
   }
+  else if (this->AttenuationBinning != PRE_INTEGRATED && this->AttenuationBinning != PER_SAMPLE)
+  {
+    err << "AttenuationBinning must be 0 (Pre-Integrated) or 1 (Per Sample), got "
+        << this->AttenuationBinning << ".";
+  }
   else if (!std::isfinite(this->IntervalRange[0]) || !std::isfinite(this->IntervalRange[1]))
   {
     err << "IntervalRange must be finite.";
@@ -946,6 +951,8 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
   settings.ComputeAttenuation = g.WantAttenuation;
   settings.ComputeReference = g.WantReference;
   settings.ComputeDepth = g.Layers > 0;
+  settings.PreIntegratedBinning = this->AttenuationBinning == PRE_INTEGRATED;
+  settings.Planes = &g.WholeGrid;
   ProxyTracer tracer(*g.ProxyCamera, g.WholeGrid, settings);
   tracer.SetOutput(g.Buffers, g.Intervals);
   // Min/max blocks for exact empty-space skipping (none when there are non-finite voxels), and
@@ -1109,6 +1116,10 @@ void vtkProxyImageGenerator::WriteFieldData(Generation& g, vtkImageData* output)
   f.SampleDistance = g.SampleDistance;
   std::copy(g.Bounds, g.Bounds + 6, f.VolumeBounds);
   f.NonFiniteVoxels = static_cast<double>(g.NonFinite);
+  if (g.WantAttenuation)
+  {
+    f.AttenuationBinning = contract::AttenuationBinningNames[this->AttenuationBinning];
+  }
   // The maps used, tabulated, so that predictions and comparisons need no proxy objects.
   const int n = contract::GenerationTableSize;
   const double* tableRange = g.TableRange;
@@ -1187,6 +1198,7 @@ void vtkProxyImageGenerator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntervalRange: " << this->IntervalRange[0] << " " << this->IntervalRange[1]
      << "\n";
   os << indent << "IntervalSpacing: " << this->IntervalSpacing << "\n";
+  os << indent << "AttenuationBinning: " << this->AttenuationBinning << "\n";
   os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";

@@ -51,6 +51,11 @@ public:
     UNIFORM = 0,
     EQUAL_COUNT = 1
   };
+  enum AttenuationBinnings // contract::AttenuationBinningNames' order
+  {
+    PRE_INTEGRATED = 0,
+    PER_SAMPLE = 1
+  };
 
   /// Largest image side accepted.
   static constexpr int MaximumImageSize = 16384;
@@ -116,6 +121,14 @@ public:
   /// UNIFORM (equal-width) or EQUAL_COUNT (quantiles of the volume's histogram) intervals.
   vtkSetMacro(IntervalSpacing, int);
   vtkGetMacro(IntervalSpacing, int);
+  ///@}
+
+  ///@{
+  /// How Attenuation shares each ray segment's opacity among the intervals: PRE_INTEGRATED
+  /// (the default) splits it over the intervals its linear scalar run crosses, PER_SAMPLE
+  /// gives it all to the interval of the segment's mean value (Core/RayIntegrator.h).
+  vtkSetMacro(AttenuationBinning, int);
+  vtkGetMacro(AttenuationBinning, int);
   ///@}
 
   ///@{
@@ -185,6 +198,7 @@ protected:
   int NumberOfIntervals = 16;
   double IntervalRange[2] = { 0.0, 0.0 };
   int IntervalSpacing = UNIFORM;
+  int AttenuationBinning = PRE_INTEGRATED;
   vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   double ScalarOpacityUnitDistance = 1.0;

@@ -138,6 +138,21 @@
           volume's histogram, so each interval holds about as many voxels (adaptive intervals).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetAttenuationBinning" default_values="0"
+        name="AttenuationBinning" label="Attenuation Binning" number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Pre-Integrated" value="0" />
+          <Entry text="Per Sample" value="1" />
+        </EnumerationDomain>
+        <Documentation>
+          How the Attenuation proxy shares the opacity of each ray segment (between two
+          consecutive samples, along which the scalar runs linearly) among the intervals.
+          Pre-Integrated: split over the intervals the segment's scalar run crosses, each part
+          weighted by the opacity spent in it, so the attenuation does not depend on where the
+          samples fall. Per Sample: all of it to the interval of the segment's mean value.
+          Opacity and Reference are the same for both. Recorded in the field data.
+        </Documentation>
+      </IntVectorProperty>
 
       <ProxyProperty command="SetScalarOpacityFunction" name="ScalarOpacityFunction"
         label="Scalar Opacity Function">
@@ -207,6 +222,7 @@
         <Property name="NumberOfIntervals" />
         <Property name="IntervalRange" />
         <Property name="IntervalSpacing" />
+        <Property name="AttenuationBinning" />
       </PropertyGroup>
       <PropertyGroup label="Transfer Functions">
         <Property name="ScalarOpacityFunction" />

@@ -80,6 +80,39 @@ public:
     return this->BinSearch(value);
   }
 
+  /// Pre-integrated binning: splits the linear scalar run from a to b (either order) at the
+  /// interval edges it crosses, and calls part(k, x0, x1) for each part of positive length, in
+  /// order from a to b (x0 nearer a), k its interval. A constant run (a == b) is one part,
+  /// part(Bin(a), a, a). Values outside the edges belong to the first and last interval, as
+  /// in Bin.
+  template <typename Part>
+  void SplitRun(double a, double b, Part&& part) const
+  {
+    const int ka = this->Bin(a);
+    if (a == b)
+    {
+      part(ka, a, a);
+      return;
+    }
+    const int kb = this->Bin(b);
+    const int step = kb >= ka ? 1 : -1;
+    double x0 = a;
+    for (int k = ka; k != kb; k += step)
+    {
+      // Ascending: leave k at its upper edge; descending: at its lower edge.
+      const double x1 = this->Edges_[step > 0 ? k + 1 : k];
+      if (x1 != x0)
+      {
+        part(k, x0, x1);
+      }
+      x0 = x1;
+    }
+    if (b != x0)
+    {
+      part(kb, x0, b);
+    }
+  }
+
 private:
   int BinSearch(double value) const;
   std::vector<double> Edges_;

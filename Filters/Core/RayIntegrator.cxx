@@ -151,38 +151,180 @@ bool RayIntegrator::FieldAt(const VolumeSampler<T>& grid, const Ray& ray, double
 
 namespace
 {
-/// Adds the sample (value v, cut length `length`) to attenuation and reference, and lowers the
-/// transmittance T.
-inline void AccumulateColor(const IntegrationSettings& s, float v, double length, double& T,
-  double* att, PixelProxy& out)
+/// Adds the ray segment of length `length` whose scalar runs linearly from va to vb
+/// (pre-integration, TransferTables.h) to attenuation and reference, and lowers the
+/// transmittance T. The segment's colour is the tau-weighted mean colour over [va, vb] (the
+/// attenuation inside the segment is neglected for the colour only); its opacity is exact for
+/// the tabulated maps. Attenuation is split over the intervals the run crosses
+/// (IntervalBinning::SplitRun), each part attenuated by the parts in front of it, so the parts
+/// add up to the segment's opacity; per-sample binning gives it all to the interval of the
+/// segment's mean value.
+inline void AccumulateSegment(
+  const IntegrationSettings& s, double va, double vb, double length, double& T, double* att,
+  PixelProxy& out)
 {
-  const double ds = s.SampleDistance;
-  const TransferTables& tables = *s.Tables;
-  const double alpha =
-    std::fabs(length - ds) <= 1e-9 * ds ? tables.AlphaFull(v) : tables.Alpha(v, length);
-  if (alpha > 0.0)
+  if (!(length > 0.0) || !(T > 0.0))
   {
-    const double w = T * alpha;
-    if (s.ComputeAttenuation)
+    return;
+  }
+  const TransferTables& tables = *s.Tables;
+  const double scale = length / tables.GetUnitDistance();
+  const double dv = vb - va;
+  // Runs this short are constant to the tables (cancellation would cost more than it gains).
+  const bool constant = !(std::fabs(dv) > 1e-7 * (tables.Hi() - tables.Lo()));
+  const double vm = constant ? 0.5 * (va + vb) : 0.0;
+  double rgb[3];
+  double depth, alpha, ia = 0.0, di = 0.0;
+  if (constant)
+  {
+    depth = scale * tables.Tau(vm);
+    alpha = tables.Opacity(vm) >= 1.0 ? 1.0 : -std::expm1(-depth);
+    if (!(alpha > 0.0))
     {
-      att[s.Binning->Bin(v)] += w;
+      return;
     }
-    if (s.ComputeReference)
+    float c[3];
+    tables.Color(vm, c);
+    rgb[0] = c[0];
+    rgb[1] = c[1];
+    rgb[2] = c[2];
+  }
+  else
+  {
+    ia = tables.TauIntegral(va);
+    di = tables.TauIntegral(vb) - ia;
+    depth = scale * di / dv;
+    alpha = -std::expm1(-depth);
+    if (!(alpha > 0.0))
     {
-      float rgb[3];
-      tables.Color(v, rgb);
-      out.Reference[0] += w * rgb[0];
-      out.Reference[1] += w * rgb[1];
-      out.Reference[2] += w * rgb[2];
-      out.Reference[3] += w;
+      return;
     }
-    T *= (1.0 - alpha);
-    if (T < 1e-300)
+    double ca[3], cb[3];
+    tables.ColorTauIntegral(va, ca);
+    tables.ColorTauIntegral(vb, cb);
+    for (int c = 0; c < 3; ++c)
     {
-      T = 0.0; // saturated: no underflow into denormals
+      rgb[c] = std::min(1.0, std::max(0.0, (cb[c] - ca[c]) / di));
     }
   }
+  const double w = T * alpha;
+  if (s.ComputeAttenuation)
+  {
+    if (constant)
+    {
+      att[s.Binning->Bin(vm)] += w;
+    }
+    else if (!s.PreIntegratedBinning)
+    {
+      att[s.Binning->Bin(0.5 * (va + vb))] += w;
+    }
+    else
+    {
+      double tp = T, i0 = ia;
+      s.Binning->SplitRun(va, vb, [&](int k, double, double x1) {
+        const double i1 = x1 == vb ? ia + di : tables.TauIntegral(x1);
+        const double a = -std::expm1(-scale * (i1 - i0) / dv);
+        att[k] += tp * a;
+        tp *= 1.0 - a;
+        i0 = i1;
+      });
+    }
+  }
+  if (s.ComputeReference)
+  {
+    out.Reference[0] += w * rgb[0];
+    out.Reference[1] += w * rgb[1];
+    out.Reference[2] += w * rgb[2];
+    out.Reference[3] += w;
+  }
+  T = alpha >= 1.0 ? 0.0 : T * std::exp(-depth);
+  if (T < 1e-300)
+  {
+    T = 0.0; // saturated: no underflow into denormals
+  }
 }
+
+/// The segment between two sample points of a ray (at parameters ta < tb), either of which may
+/// be non-finite: two finite ends make a linear run; with one, the half next to it is constant
+/// at its value; with none, it adds nothing.
+inline void AccumulateBetween(const IntegrationSettings& s, double ta, bool fa, double va,
+  double tb, bool fb, double vb, double& T, double* att, PixelProxy& out)
+{
+  if (fa && fb)
+  {
+    AccumulateSegment(s, va, vb, tb - ta, T, att, out);
+  }
+  else if (fa || fb)
+  {
+    const double v = fa ? va : vb;
+    AccumulateSegment(s, v, v, 0.5 * (tb - ta), T, att, out);
+  }
+}
+
+/// The ray's crossings of the interior voxel planes of a grid (index space o + t d), in order.
+class VoxelPlanes
+{
+public:
+  VoxelPlanes(const GridGeometry& grid, const Ray& ray)
+  {
+    this->O = grid.WorldToIndex * (ray.Origin - grid.Origin);
+    this->D = grid.WorldToIndex * ray.Direction;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Last[a] = grid.Dims[a] - 2;
+      this->Step[a] = std::fabs(this->D[a]) < 1e-15 ? 0 : (this->D[a] > 0.0 ? 1 : -1);
+    }
+  }
+  /// Starts with the first crossing after t (at or after t when `inclusive`).
+  void Reset(double t, bool inclusive)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Step[a] == 0)
+      {
+        this->T[a] = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const double x = this->O[a] + t * this->D[a];
+      this->I[a] = static_cast<long long>(this->Step[a] > 0 ? std::floor(x) : std::ceil(x));
+      this->I[a] -= this->Step[a];
+      this->Set(a);
+      while (this->T[a] < t || (!inclusive && this->T[a] == t))
+      {
+        this->I[a] += this->Step[a];
+        this->Set(a);
+      }
+    }
+  }
+  double Next() const { return std::min(this->T[0], std::min(this->T[1], this->T[2])); }
+  /// Moves past the crossing t = Next() (every axis crossed there).
+  void Advance(double t)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      while (this->T[a] <= t)
+      {
+        this->I[a] += this->Step[a];
+        this->Set(a);
+      }
+    }
+  }
+
+private:
+  /// The crossing of plane I[a], as OwnedInterval computes a piece's boundary (so that a plane
+  /// where two pieces meet is the same number); infinite outside the interior planes.
+  void Set(int a)
+  {
+    this->T[a] = this->I[a] < 1 || this->I[a] > this->Last[a]
+      ? (this->Step[a] * (this->I[a] - 1) < 0 ? -std::numeric_limits<double>::infinity()
+                                               : std::numeric_limits<double>::infinity())
+      : (static_cast<double>(this->I[a]) - this->O[a]) / this->D[a];
+  }
+  glm::dvec3 O, D;
+  long long I[3] = { 0, 0, 0 };
+  int Last[3] = { 0, 0, 0 }, Step[3] = { 0, 0, 0 };
+  double T[3] = { 0.0, 0.0, 0.0 };
+};
 
 /// Empty space (MacroCellGrid.h): the sample index the loop goes on from after sample n at tm
 /// (n itself when nothing is jumped); the jumped samples are added to `samples` and `jumped`.
@@ -260,16 +402,57 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       }
     }
   };
-  if (remainingIso > 0 && own0 <= t0)
+  // Colour and attenuation integrate the segments between consecutive sample points (the
+  // entry and exit faces count as points); a segment belongs to the piece that owns its front
+  // point, and its far point may lie in the next piece (a ghost layer gives its value).
+  bool segOpen = false; // cPrev* hold this piece's last point
+  double cPrevT = 0.0, cPrevV = 0.0;
+  bool cPrevFinite = false, terminated = false;
+  if ((remainingIso > 0 || needColor) && own0 <= t0)
   {
     float v0;
-    if (ValueAt(grid, o, d, t0, v0))
+    const bool f0 = ValueAt(grid, o, d, t0, v0);
+    if (f0 && remainingIso > 0)
     {
       havePrev = true;
       prevT = t0;
       prevV = v0;
     }
+    segOpen = needColor;
+    cPrevT = t0;
+    cPrevV = v0;
+    cPrevFinite = f0;
   }
+  // Voxel-plane crossings before `until`: each one closes the open segment and, when owned,
+  // opens the next; the first one this piece does not own ends its colour.
+  VoxelPlanes planes(s.Planes ? *s.Planes : static_cast<const GridGeometry&>(grid), ray);
+  if (needColor)
+  {
+    planes.Reset(std::max(t0, own0), own0 > t0);
+  }
+  auto crossPlanes = [&](double until) {
+    for (double q = planes.Next(); needColor && q < until; q = planes.Next())
+    {
+      planes.Advance(q);
+      const bool qOwned = q >= own0 && q < own1;
+      const bool close = segOpen && T > 0.0;
+      if (!close && !qOwned)
+      {
+        segOpen = false;
+        continue;
+      }
+      float vq;
+      const bool fq = ValueAt(grid, o, d, q, vq);
+      if (close)
+      {
+        AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, q, fq, vq, T, att, out);
+      }
+      segOpen = qOwned;
+      cPrevT = q;
+      cPrevV = vq;
+      cPrevFinite = fq;
+    }
+  };
 
   const long long nBegin = static_cast<long long>(std::floor(std::max(t0, own0) / ds));
   const long long nEnd = static_cast<long long>(std::ceil(t1 / ds));
@@ -287,13 +470,26 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       continue;
     }
     const bool owned = tm < own1;
-    if (!owned && (remainingIso == 0 || !havePrev))
+    crossPlanes(tm);
+    const bool closeSegment = segOpen && T > 0.0;
+    if (!owned && !closeSegment && (remainingIso == 0 || !havePrev))
     {
       leftToNext = true;
       break;
     }
     float v;
     const bool finite = ValueAt(grid, o, d, tm, v);
+    if (closeSegment)
+    {
+      AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, tm, finite, v, T, att, out);
+    }
+    if (needColor && owned)
+    {
+      segOpen = true;
+      cPrevT = tm;
+      cPrevV = v;
+      cPrevFinite = finite;
+    }
     if (reportBoundary && owned && !firstOwnedSeen)
     {
       firstOwnedSeen = true;
@@ -343,12 +539,9 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     prevV = v;
     ++samples;
 
-    if (needColor && T > 0.0)
-    {
-      AccumulateColor(s, v, b - a, T, att, out);
-    }
     if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance))
     {
+      terminated = true;
       break;
     }
     // Empty space (MacroCellGrid.h): jump over samples that would add nothing and cross no
@@ -356,9 +549,25 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     // identical; the jumped samples still count in Samples.
     if (s.EmptySpace && n + 2 < nEnd && tm >= noRunBefore)
     {
+      const long long from = n;
       n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && T > 0.0, out,
         noRunBefore, samples, emptySkipped);
+      if (n != from && needColor)
+      {
+        planes.Reset((n + 0.5) * ds, false); // the planes inside the run add nothing
+      }
     }
+  }
+  if (needColor && !leftToNext && !terminated && T > 0.0)
+  {
+    crossPlanes(t1); // also where this piece owns planes behind the last sample
+  }
+  if (segOpen && !leftToNext && !terminated && T > 0.0 && cPrevT < t1)
+  {
+    // The exit segment, for the piece that owns the last sample.
+    float v1;
+    const bool f1 = ValueAt(grid, o, d, t1, v1);
+    AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, t1, f1, v1, T, att, out);
   }
   if (remainingIso > 0 && havePrev && !leftToNext && prevT < t1)
   {

@@ -5,11 +5,25 @@
  *
  * Sampling. Samples sit on a grid fixed to the ray, not to the volume: cell n of the ray is
  * [n ds, (n+1) ds). The ray's segment [t0, t1] inside the whole volume cuts each cell; the
- * sample of a cut cell is taken at the middle of the cut and has the cut's length. So the total
- * length is exact (a slab's attenuation is exact), and the samples of a ray do not depend on how
- * the volume is split into pieces: a piece owns the samples whose position falls in its own
+ * sample of a cut cell is taken at the middle of the cut. The samples of a ray do not depend on
+ * how the volume is split into pieces: a piece owns the samples whose position falls in its own
  * part [own0, own1) of the ray, and the composition (ProxyCompositing.h) of the pieces' partial
  * proxies equals the serial result.
+ *
+ * Pre-integration. Colour, opacity and attenuation integrate the segments between consecutive
+ * points of the ray: the entry face t0, the samples, the exit face t1 (so the total length is
+ * exact, and a slab's attenuation is exact). Along a segment the scalar runs linearly from the
+ * value at its front point to the value at its far point; its opacity is the exact integral of
+ * the tabulated extinction over that run (TransferTables.h), its colour the extinction-weighted
+ * mean colour of the run, and its attenuation is split over the intervals the run crosses
+ * (PreIntegratedBinning). The field is trilinear, so along a ray it bends only where the ray
+ * crosses a voxel plane: the crossings of the whole volume's interior voxel planes are points
+ * too (fixed to the volume, not to the pieces), so no segment straddles a bend, and along an
+ * axis-aligned ray every segment is exactly linear. A segment belongs to the piece that owns its
+ * front point (the entry
+ * face: the piece whose part holds t0); its far point is the next piece's first sample, which
+ * the ghost layers let this piece sample. A segment with one non-finite end keeps the half
+ * next to its finite end, constant at that end's value.
  *
  * Depth. The first sign change of (value - iso) between consecutive samples is refined with
  * the Illinois variant of regula falsi on the trilinear field, so depth is sub-sample accurate.
@@ -52,10 +66,17 @@ struct IntegrationSettings
   bool ComputeAttenuation = true;
   bool ComputeReference = true;
   bool ComputeDepth = true;
+  /// Attenuation binning: true splits each segment over the intervals its scalar run crosses
+  /// (pre-integrated); false gives each segment to the interval of its mean value (per sample).
+  bool PreIntegratedBinning = true;
   /// Stop once transmittance falls below this and every depth layer is found.
   double TerminationTransmittance = 1e-6;
   /// Optional min/max blocks of the volume for exact empty-space skipping (null: none).
   const MacroCellGrid* EmptySpace = nullptr;
+  /// The whole volume's grid, whose voxel planes also end segments (null: the sampled grid,
+  /// which is the whole volume in a serial run). Distributed pieces must give it, so that a
+  /// plane where two pieces meet is the same number on both.
+  const GridGeometry* Planes = nullptr;
 };
 
 /// Statistics of one traversal, for profiling and tests.

@@ -37,6 +37,100 @@ void TransferTables::Set(double lo, double hi, const std::vector<float>& opacity
     const bool visible = this->Opacity_[i] != 0.0f || this->Alpha_[i] != 0.0f;
     this->NonZero_[i + 1] = this->NonZero_[i] + (visible ? 1 : 0);
   }
+  // Pre-integration tables (see the class comment): tau at the entries, and its integrals.
+  this->Tau_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double a = this->Opacity_[i];
+    this->Tau_[i] = a >= 1.0 ? TauMax : std::min(TauMax, -std::log1p(-a));
+  }
+  this->TauCum_.assign(n, 0.0);
+  this->ColorTauCum_.assign(3 * n, 0.0);
+  const double h = this->Scale > 0.0 ? 1.0 / this->Scale : 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+  {
+    const double t0 = this->Tau_[i], dt = this->Tau_[i + 1] - t0;
+    this->TauCum_[i + 1] = this->TauCum_[i] + h * (t0 + 0.5 * dt);
+    for (int c = 0; c < 3; ++c)
+    {
+      const double c0 = this->Rgb_[3 * i + c], dc = this->Rgb_[3 * (i + 1) + c] - c0;
+      this->ColorTauCum_[3 * (i + 1) + c] =
+        this->ColorTauCum_[3 * i + c] + h * (c0 * t0 + 0.5 * (c0 * dt + t0 * dc) + dc * dt / 3.0);
+    }
+  }
+}
+
+int TransferTables::Cell(double s, double& f) const
+{
+  const double x = (s - this->Lo_) * this->Scale;
+  const int last = static_cast<int>(this->Opacity_.size()) - 1;
+  f = 0.0;
+  if (!(x > 0.0))
+  {
+    return -1;
+  }
+  if (x >= last)
+  {
+    return last;
+  }
+  const int i = static_cast<int>(x);
+  f = x - i;
+  return i;
+}
+
+double TransferTables::Tau(double s) const
+{
+  double f;
+  const int i = this->Cell(s, f);
+  if (i < 0)
+  {
+    return this->Tau_.front();
+  }
+  if (i >= this->Size() - 1)
+  {
+    return this->Tau_.back();
+  }
+  return this->Tau_[i] + f * (this->Tau_[i + 1] - this->Tau_[i]);
+}
+
+double TransferTables::TauIntegral(double s) const
+{
+  double f;
+  const int i = this->Cell(s, f);
+  if (i < 0)
+  {
+    return (s - this->Lo_) * this->Tau_.front();
+  }
+  if (i >= this->Size() - 1)
+  {
+    return this->TauCum_.back() + (s - this->Hi_) * this->Tau_.back();
+  }
+  const double t0 = this->Tau_[i], dt = this->Tau_[i + 1] - t0;
+  return this->TauCum_[i] + (f * (t0 + 0.5 * f * dt)) / this->Scale;
+}
+
+void TransferTables::ColorTauIntegral(double s, double out[3]) const
+{
+  double f;
+  const int i = this->Cell(s, f);
+  const int last = this->Size() - 1;
+  if (i < 0 || i >= last)
+  {
+    const int e = i < 0 ? 0 : last;
+    const double dx = i < 0 ? s - this->Lo_ : s - this->Hi_;
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = this->ColorTauCum_[3 * e + c] + dx * this->Rgb_[3 * e + c] * this->Tau_[e];
+    }
+    return;
+  }
+  const double t0 = this->Tau_[i], dt = this->Tau_[i + 1] - t0;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double c0 = this->Rgb_[3 * i + c], dc = this->Rgb_[3 * (i + 1) + c] - c0;
+    out[c] = this->ColorTauCum_[3 * i + c] +
+      (f * (c0 * t0 + f * (0.5 * (c0 * dt + t0 * dc) + f * dc * dt / 3.0))) / this->Scale;
+  }
 }
 
 bool TransferTables::IsTransparent(double lo, double hi) const

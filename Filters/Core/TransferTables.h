@@ -6,6 +6,15 @@
  * sample of length ds gets alpha = 1 - (1 - a)^(ds / unit). The table for the full sample
  * length is corrected once, as VTK's GPU ray caster does; samples of another length (the first
  * and last piece of a ray) are corrected exactly.
+ *
+ * Pre-integration (RayIntegrator's segments). Along a ray segment of length len whose scalar
+ * runs linearly from v_a to v_b, the optical depth is len / UnitDistance times the mean of the
+ * extinction tau(v) over [v_a, v_b], with tau = -ln(1 - opacity) per unit distance. Tau is
+ * tabulated at the table's entries (capped at TauMax for opaque entries) and interpolated
+ * linearly, so TauIntegral(x) = the integral of tau from Lo to x is exact in closed form
+ * (piecewise quadratic), and so is the colour weight ColorTauIntegral(x) = the integral of
+ * rgb(v) tau(v) (piecewise cubic). Both are cumulative double tables: a segment costs two
+ * look-ups whatever its scalar range, and a transparent range gives exactly zero.
  */
 #ifndef TransferTables_h
 #define TransferTables_h
@@ -41,6 +50,18 @@ public:
   /// false for a transparent range, never true for a visible one). Used to skip empty space.
   bool IsTransparent(double lo, double hi) const;
 
+  /// Extinction per unit distance of an opaque entry (opacity 1): that of the largest float
+  /// opacity below 1, -ln(2^-24).
+  static constexpr double TauMax = 16.635532333438686;
+  /// Extinction per unit distance at s (the tabulated tau, linearly interpolated).
+  double Tau(double s) const;
+  /// Integral of tau from Lo to s (scalar units; linear extension outside [Lo, Hi]).
+  double TauIntegral(double s) const;
+  /// Integral of rgb * tau from Lo to s.
+  void ColorTauIntegral(double s, double out[3]) const;
+  /// The unit distance the opacities are given for.
+  double GetUnitDistance() const { return this->UnitDistance; }
+
 private:
   float Lerp(const float* table, double s) const
   {
@@ -64,6 +85,10 @@ private:
   std::vector<float> Opacity_, Alpha_, Rgb_;
   /// NonZero_[i] = number of entries before i whose opacity or alpha is non-zero.
   std::vector<int> NonZero_;
+  /// Pre-integration: tau at the entries, and the integrals of tau and rgb tau up to them.
+  std::vector<double> Tau_, TauCum_, ColorTauCum_;
+  /// Cell of s and the fraction inside it; -1 below Lo, Size() - 1 above Hi.
+  int Cell(double s, double& f) const;
 };
 
 } // namespace proxyimages

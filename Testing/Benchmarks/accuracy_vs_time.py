@@ -70,7 +70,7 @@ NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
 #   run(scenes, cfg, rows, out, log) -> markdown text of its own report section
 # (rows: points.csv rows it adds, with the `variant` column naming its setting; `cfg` is QUICK or
 # FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
-EXTRA_STAGES = []
+EXTRA_STAGES = ["stage_sampling"]
 
 
 def parse_args():

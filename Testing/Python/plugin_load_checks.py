@@ -10,12 +10,12 @@ PROPERTY_NAMES = [
     "CameraViewAngle", "CameraParallelScale", "DistortionStrength", "ImageSize", "IsoValues",
     "NumberOfIntervals", "IntervalRange", "IntervalSpacing", "ScalarOpacityFunction",
     "ColorTransferFunction", "ScalarOpacityUnitDistance", "SampleDistance", "GenerateDepth",
-    "GenerateAttenuation", "GenerateReference",
+    "GenerateAttenuation", "GenerateReference", "AttenuationBinning",
 ]
 FIELD_NAMES = [
     "CameraModel", "CameraPosition", "CameraFocalPoint", "CameraViewUp", "CameraViewAngle",
     "CameraParallelScale", "DistortionStrength", "IntervalEdges", "IsoValues", "ScalarRange",
-    "ScalarOpacityUnitDistance", "SampleDistance", "VolumeBounds",
+    "ScalarOpacityUnitDistance", "SampleDistance", "VolumeBounds", "AttenuationBinning",
 ]
 
 
@@ -59,6 +59,9 @@ def run(ns):
           "CameraModel offers Perspective, Orthographic, Volume Distortion (got %r)" % cam_models)
     spacing = gen.GetProperty("IntervalSpacing").Available
     check(spacing == ["Uniform", "Equal Count"], "IntervalSpacing offers Uniform, Equal Count (got %r)" % spacing)
+    binning = gen.GetProperty("AttenuationBinning").Available
+    check(binning == ["Pre-Integrated", "Per Sample"],
+          "AttenuationBinning offers Pre-Integrated, Per Sample (got %r)" % binning)
     check(list(gen.ImageSize) == [512, 512], "ImageSize defaults to 512 512")
     check(gen.NumberOfIntervals == 16, "NumberOfIntervals defaults to 16")
     check(gen.Scalars[1] == "RTData", "Scalars defaults to the active scalars RTData (got %r)" % (gen.Scalars,))
