@@ -58,6 +58,14 @@ struct Setup
   TransferTables Tables;
   IntervalBinning Binning;
   IntegrationSettings Settings;
+  std::vector<float> Opacity, Rgb;
+  /// The sample distance, in the settings and in the tables (corrected for it, as the
+  /// generator makes them).
+  void SetSampleDistance(double ds)
+  {
+    Settings.SampleDistance = ds;
+    Tables.Set(Tables.Lo(), Tables.Hi(), Opacity, Rgb, 1.0, ds);
+  }
   Setup(double lo, double hi, const std::vector<float>& opacity, int intervals)
     : Binning(IntervalBinning::Uniform(lo, hi, intervals))
   {
@@ -70,6 +78,8 @@ struct Setup
       rgb[3 * i + 2] = 1.0f - x;
     }
     Tables.Set(lo, hi, opacity, rgb, 1.0, 0.5);
+    Opacity = opacity;
+    Rgb = rgb;
     Settings.Tables = &Tables;
     Settings.Binning = &Binning;
     Settings.ComputeDepth = false;
@@ -131,7 +141,7 @@ void CheckConvergence()
   std::vector<double> steps;
   for (double ds = 1.0; ds >= 1.0 / 64 - 1e-12; ds *= 0.5)
   {
-    setup.Settings.SampleDistance = ds;
+    setup.SetSampleDistance(ds);
     std::vector<PixelProxy> r;
     for (const Ray& ray : rays)
       r.push_back(Trace(vol.Grid, ray, setup.Settings));
@@ -164,8 +174,10 @@ void CheckConvergence()
       prev[q] = e[q];
     }
   }
-  // Converged: the last halving changes next to nothing (measured 1.1e-6, 1.0e-6, 1.1e-6).
-  CHECK(prev[0] < 1e-4 && prev[1] < 1e-4 && prev[2] < 1e-4);
+  // Converged: the last halving (1/32 -> 1/64) changes next to nothing: measured 1.8e-6,
+  // 2.7e-7 and 7.0e-6 (Reference, Opacity, Attenuation). The per-sample integrator this replaced
+  // changed Attenuation by 3.0e-3 there (first order: each sample binned by its own value).
+  CHECK(prev[0] < 5e-5 && prev[1] < 5e-5 && prev[2] < 5e-5);
 }
 
 //--------------------------------------------------------------------------------------------
@@ -234,8 +246,13 @@ void CheckRamp()
       ref[c] += T * a * rgb[c];
     T *= 1.0 - a;
   }
+  double worst = 0.0;
   for (int c = 0; c < 3; ++c)
-    CHECK_NEAR(p.Reference[c], ref[c], 2e-4); // measured 2.6e-5 (colour inside a segment)
+  {
+    worst = std::max(worst, std::fabs(p.Reference[c] - ref[c]));
+    CHECK_NEAR(p.Reference[c], ref[c], 1e-4); // measured 1.0e-5 (colour inside a segment)
+  }
+  std::printf("  ramp: Reference within %.2g of the quadrature\n", worst);
 }
 
 //--------------------------------------------------------------------------------------------
