@@ -159,9 +159,16 @@ namespace
 /// (IntervalBinning::SplitRun), each part attenuated by the parts in front of it, so the parts
 /// add up to the segment's opacity; per-sample binning gives it all to the interval of the
 /// segment's mean value.
+/// The tau integral of the last far point: the next segment starts there (same value).
+struct TauCache
+{
+  double V = std::numeric_limits<double>::quiet_NaN();
+  double I = 0.0;
+};
+
 inline void AccumulateSegment(
   const IntegrationSettings& s, double va, double vb, double length, double& T, double* att,
-  PixelProxy& out)
+  PixelProxy& out, TauCache& cache)
 {
   if (!(length > 0.0) || !(T > 0.0))
   {
@@ -191,8 +198,15 @@ inline void AccumulateSegment(
   }
   else
   {
-    ia = tables.TauIntegral(va);
-    di = tables.TauIntegral(vb) - ia;
+    ia = va == cache.V ? cache.I : tables.TauIntegral(va);
+    const double ib = tables.TauIntegral(vb);
+    cache.V = vb;
+    cache.I = ib;
+    di = ib - ia;
+    if (!(di > 0.0) && !(di < 0.0))
+    {
+      return; // a transparent run
+    }
     depth = scale * di / dv;
     alpha = -std::expm1(-depth);
     if (!(alpha > 0.0))
@@ -237,7 +251,7 @@ inline void AccumulateSegment(
     out.Reference[2] += w * rgb[2];
     out.Reference[3] += w;
   }
-  T = alpha >= 1.0 ? 0.0 : T * std::exp(-depth);
+  T = alpha >= 1.0 ? 0.0 : T * (1.0 - alpha);
   if (T < 1e-300)
   {
     T = 0.0; // saturated: no underflow into denormals
@@ -248,16 +262,16 @@ inline void AccumulateSegment(
 /// be non-finite: two finite ends make a linear run; with one, the half next to it is constant
 /// at its value; with none, it adds nothing.
 inline void AccumulateBetween(const IntegrationSettings& s, double ta, bool fa, double va,
-  double tb, bool fb, double vb, double& T, double* att, PixelProxy& out)
+  double tb, bool fb, double vb, double& T, double* att, PixelProxy& out, TauCache& cache)
 {
   if (fa && fb)
   {
-    AccumulateSegment(s, va, vb, tb - ta, T, att, out);
+    AccumulateSegment(s, va, vb, tb - ta, T, att, out, cache);
   }
   else if (fa || fb)
   {
     const double v = fa ? va : vb;
-    AccumulateSegment(s, v, v, 0.5 * (tb - ta), T, att, out);
+    AccumulateSegment(s, v, v, 0.5 * (tb - ta), T, att, out, cache);
   }
 }
 
@@ -294,6 +308,14 @@ public:
         this->I[a] += this->Step[a];
         this->Set(a);
       }
+    }
+  }
+  /// No crossings (colour not computed).
+  void Disable()
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->T[a] = std::numeric_limits<double>::infinity();
     }
   }
   double Next() const { return std::min(this->T[0], std::min(this->T[1], this->T[2])); }
@@ -407,6 +429,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   // point, and its far point may lie in the next piece (a ghost layer gives its value).
   bool segOpen = false; // cPrev* hold this piece's last point
   double cPrevT = 0.0, cPrevV = 0.0;
+  TauCache cache;
   bool cPrevFinite = false, terminated = false;
   if ((remainingIso > 0 || needColor) && own0 <= t0)
   {
@@ -430,6 +453,10 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   {
     planes.Reset(std::max(t0, own0), own0 > t0);
   }
+  else
+  {
+    planes.Disable();
+  }
   auto crossPlanes = [&](double until) {
     for (double q = planes.Next(); needColor && q < until; q = planes.Next())
     {
@@ -445,7 +472,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       const bool fq = ValueAt(grid, o, d, q, vq);
       if (close)
       {
-        AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, q, fq, vq, T, att, out);
+        AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, q, fq, vq, T, att, out, cache);
       }
       segOpen = qOwned;
       cPrevT = q;
@@ -481,7 +508,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     const bool finite = ValueAt(grid, o, d, tm, v);
     if (closeSegment)
     {
-      AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, tm, finite, v, T, att, out);
+      AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, tm, finite, v, T, att, out, cache);
     }
     if (needColor && owned)
     {
@@ -567,7 +594,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     // The exit segment, for the piece that owns the last sample.
     float v1;
     const bool f1 = ValueAt(grid, o, d, t1, v1);
-    AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, t1, f1, v1, T, att, out);
+    AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, t1, f1, v1, T, att, out, cache);
   }
   if (remainingIso > 0 && havePrev && !leftToNext && prevT < t1)
   {

@@ -47,6 +47,7 @@ void TransferTables::Set(double lo, double hi, const std::vector<float>& opacity
   this->TauCum_.assign(n, 0.0);
   this->ColorTauCum_.assign(3 * n, 0.0);
   const double h = this->Scale > 0.0 ? 1.0 / this->Scale : 0.0;
+  this->Step = h;
   for (std::size_t i = 0; i + 1 < n; ++i)
   {
     const double t0 = this->Tau_[i], dt = this->Tau_[i + 1] - t0;
@@ -106,7 +107,7 @@ double TransferTables::TauIntegral(double s) const
     return this->TauCum_.back() + (s - this->Hi_) * this->Tau_.back();
   }
   const double t0 = this->Tau_[i], dt = this->Tau_[i + 1] - t0;
-  return this->TauCum_[i] + (f * (t0 + 0.5 * f * dt)) / this->Scale;
+  return this->TauCum_[i] + f * (t0 + 0.5 * f * dt) * this->Step;
 }
 
 void TransferTables::ColorTauIntegral(double s, double out[3]) const
@@ -129,7 +130,7 @@ void TransferTables::ColorTauIntegral(double s, double out[3]) const
   {
     const double c0 = this->Rgb_[3 * i + c], dc = this->Rgb_[3 * (i + 1) + c] - c0;
     out[c] = this->ColorTauCum_[3 * i + c] +
-      (f * (c0 * t0 + f * (0.5 * (c0 * dt + t0 * dc) + f * dc * dt / 3.0))) / this->Scale;
+      f * (c0 * t0 + f * (0.5 * (c0 * dt + t0 * dc) + f * dc * dt * (1.0 / 3.0))) * this->Step;
   }
 }
 

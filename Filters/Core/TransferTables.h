@@ -81,6 +81,7 @@ private:
   }
 
   double Lo_ = 0.0, Hi_ = 1.0, Scale = 1.0;
+  double Step = 1.0; ///< 1 / Scale: the scalar width of a table cell
   double UnitDistance = 1.0;
   std::vector<float> Opacity_, Alpha_, Rgb_;
   /// NonZero_[i] = number of entries before i whose opacity or alpha is non-zero.

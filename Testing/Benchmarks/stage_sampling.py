@@ -146,12 +146,12 @@ def shift_test(ns, src, bounds, rng, size, rows, log, unit=1.0):
         op_hit = float(np.mean(a["Opacity"][..., 0][hit])) if hit.any() else 0.0
         reb = _psnr(rebuild(a, fa), a["Reference"][..., :3])
         secs = 0.5 * (sa + sb)
-        log("  MNI152 shift, %s: Attenuation L1 %.4f (%.4f over the head's pixels, their mean opacity %.3f), "
+        log("  MNI152 shift, %s: Attenuation L1 %.3e (%.3e over the head's pixels, their mean opacity %.3f), "
             "Opacity L1 %.2e, rebuild %.2f dB, %.3f s" % (binning, l1, l1_hit, op_hit, ol1, reb, secs))
         rows.append(_row("MNI152", size, "binning=%s shift-L1 unit=%g" % (binning, unit), generation_s=secs,
                          proxy_bytes=_bytes(a), psnr_db=reb, ssd=l1,
                          accuracy_of="rebuild vs Reference; ssd column: Attenuation L1 under the half-step shift"))
-        lines.append("| %s | %.4f | %.4f (%.2f) | %.2e | %.2f | %.3f | %d |"
+        lines.append("| %s | %.2e | %.2e (%.2f) | %.2e | %.2f | %.3f | %d |"
                      % (binning, l1, l1_hit, op_hit, ol1, reb, secs, _bytes(a)))
         out[binning] = l1
     return "\n".join(lines), out
