@@ -61,6 +61,7 @@ void GoodParameters(vtkProxyImageGenerator* gen)
   gen->SetNumberOfIntervals(8);
   gen->SetSampleDistance(0.0);
   gen->SetScalarOpacityUnitDistance(1.0);
+  gen->SetAttenuationBinning(vtkProxyImageGenerator::PRE_INTEGRATED);
   gen->SetNumberOfIsoValues(1);
   gen->SetIsoValue(0, 3.0);
 }
@@ -598,6 +599,9 @@ int TestGeneratorBadInput(int, char*[])
       { "SampleDistance", "-0.5" } },
     { "NaN SampleDistance", nullptr, [=](vtkProxyImageGenerator* g) { g->SetSampleDistance(nan); },
       { "SampleDistance" } },
+    { "AttenuationBinning 2", nullptr,
+      [](vtkProxyImageGenerator* g) { g->SetAttenuationBinning(2); },
+      { "AttenuationBinning", "Pre-Integrated", "Per Sample", "got 2" } },
     { "zero ScalarOpacityUnitDistance", nullptr,
       [](vtkProxyImageGenerator* g) { g->SetScalarOpacityUnitDistance(0.0); },
       { "ScalarOpacityUnitDistance", "positive" } },
