@@ -114,6 +114,9 @@ constexpr const char* ScalarOpacityUnitDistance = "ScalarOpacityUnitDistance";
 constexpr const char* SampleDistance = "SampleDistance";
 constexpr const char* VolumeBounds = "VolumeBounds";       ///< 6 doubles
 constexpr const char* NonFiniteVoxels = "NonFiniteVoxels"; ///< 1 double (a count)
+/// string, one of AttenuationBinningNames; written with Attenuation (absent in proxies made
+/// before it existed, whose attenuation was binned per sample).
+constexpr const char* AttenuationBinning = "AttenuationBinning";
 constexpr const char* GenerationOpacityTable = "GenerationOpacityTable"; ///< float, 256 values
 constexpr const char* GenerationColorTable = "GenerationColorTable"; ///< float, 256 x 3
 constexpr const char* GenerationTableRange = "GenerationTableRange"; ///< 2 doubles
@@ -165,6 +168,8 @@ constexpr const char* DepthSegmentNames[DepthSegmentModeCount] = { "Off", "Inter
   "Equal Opacity" };
 /// Largest MaximumSegments the generator accepts.
 constexpr int MaximumSegmentsLimit = 64;
+/// The values of fields::AttenuationBinning, in the generator's enum order.
+constexpr const char* AttenuationBinningNames[] = { "Pre-Integrated", "Per Sample" };
 
 /// Entries of the generating-map tables.
 constexpr int GenerationTableSize = 256;

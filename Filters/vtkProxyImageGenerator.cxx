@@ -331,6 +331,11 @@ bool vtkProxyImageGenerator::ValidateParameters()
     err << "MaximumSegments must be between 1 and " << contract::MaximumSegmentsLimit << ", got "
         << this->MaximumSegments << ".";
   }
+  else if (this->AttenuationBinning != PRE_INTEGRATED && this->AttenuationBinning != PER_SAMPLE)
+  {
+    err << "AttenuationBinning must be 0 (Pre-Integrated) or 1 (Per Sample), got "
+        << this->AttenuationBinning << ".";
+  }
   else if (!std::isfinite(this->IntervalRange[0]) || !std::isfinite(this->IntervalRange[1]))
   {
     err << "IntervalRange must be finite.";
@@ -1220,6 +1225,8 @@ int vtkProxyImageGenerator::TraceProxies(Generation& g, vtkImageData* output)
   settings.ComputeAttenuation = g.WantAttenuation;
   settings.ComputeReference = g.WantReference;
   settings.ComputeDepth = g.Layers > 0;
+  settings.PreIntegratedBinning = this->AttenuationBinning == PRE_INTEGRATED;
+  settings.Planes = &g.WholeGrid;
   ProxyTracer tracer(*g.ProxyCamera, g.WholeGrid, settings);
   SegmentSettings segments;
   if (g.Segments > 0)
@@ -1410,6 +1417,10 @@ void vtkProxyImageGenerator::WriteFieldData(Generation& g, vtkImageData* output)
   f.SampleDistance = g.SampleDistance;
   std::copy(g.Bounds, g.Bounds + 6, f.VolumeBounds);
   f.NonFiniteVoxels = static_cast<double>(g.NonFinite);
+  if (g.WantAttenuation)
+  {
+    f.AttenuationBinning = contract::AttenuationBinningNames[this->AttenuationBinning];
+  }
   // The maps used, tabulated, so that predictions and comparisons need no proxy objects.
   const int n = contract::GenerationTableSize;
   const double* tableRange = g.TableRange;
@@ -1495,6 +1506,7 @@ void vtkProxyImageGenerator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntervalSpacing: " << this->IntervalSpacing << "\n";
   os << indent << "UniformIntervalShare: " << this->UniformIntervalShare << "\n";
   os << indent << "AttenuationExponent: " << this->AttenuationExponent << "\n";
+  os << indent << "AttenuationBinning: " << this->AttenuationBinning << "\n";
   os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";

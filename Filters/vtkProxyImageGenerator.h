@@ -70,6 +70,11 @@ public:
     EQUAL_COUNT = 1,
     EQUAL_ATTENUATION = 2
   };
+  enum AttenuationBinnings // contract::AttenuationBinningNames' order
+  {
+    PRE_INTEGRATED = 0,
+    PER_SAMPLE = 1
+  };
 
   /// Largest image side accepted.
   static constexpr int MaximumImageSize = 16384;
@@ -184,6 +189,11 @@ public:
   /// squared-error optimum for a colour that changes smoothly with the value).
   vtkSetMacro(AttenuationExponent, double);
   vtkGetMacro(AttenuationExponent, double);
+  /// How Attenuation shares each ray segment's opacity among the intervals: PRE_INTEGRATED
+  /// (the default) splits it over the intervals its linear scalar run crosses, PER_SAMPLE
+  /// gives it all to the interval of the segment's mean value (Core/RayIntegrator.h).
+  vtkSetMacro(AttenuationBinning, int);
+  vtkGetMacro(AttenuationBinning, int);
   ///@}
 
   ///@{
@@ -281,6 +291,7 @@ protected:
   int IntervalSpacing = UNIFORM;
   double UniformIntervalShare = 0.2;
   double AttenuationExponent = 0.25;
+  int AttenuationBinning = PRE_INTEGRATED;
   vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   double ScalarOpacityUnitDistance = 1.0;

@@ -152,48 +152,215 @@ bool RayIntegrator::FieldAt(const VolumeSampler<T>& grid, const Ray& ray, double
 
 namespace
 {
-/// Adds the sample (value v, cut [a, b]) to attenuation and reference (and the depth segments),
-/// and lowers the transmittance T.
-inline void AccumulateColor(const IntegrationSettings& s, float v, double a, double b, double& T,
-  double* att, PixelProxy& out)
+/// Adds the ray segment of length `length` whose scalar runs linearly from va to vb
+/// (pre-integration, TransferTables.h) to attenuation and reference, and lowers the
+/// transmittance T. The segment's colour is the tau-weighted mean colour over [va, vb] (the
+/// attenuation inside the segment is neglected for the colour only); its opacity is exact for
+/// the tabulated maps. Attenuation is split over the intervals the run crosses
+/// (IntervalBinning::SplitRun), each part attenuated by the parts in front of it, so the parts
+/// add up to the segment's opacity; per-sample binning gives it all to the interval of the
+/// segment's mean value.
+/// The tau integral of the last far point: the next segment starts there (same value).
+struct TauCache
 {
-  const double length = b - a;
-  const double ds = s.SampleDistance;
-  const TransferTables& tables = *s.Tables;
-  const double alpha =
-    std::fabs(length - ds) <= 1e-9 * ds ? tables.AlphaFull(v) : tables.Alpha(v, length);
-  if (alpha > 0.0)
+  double V = std::numeric_limits<double>::quiet_NaN();
+  double I = 0.0;
+};
+
+/// The depth segments (DepthSegments.h) get every contributing segment, [ta, ta + length],
+/// also behind saturation while their open run lasts (T = 0 there adds nothing else).
+inline void AccumulateSegment(const IntegrationSettings& s, double va, double vb, double ta,
+  double length, double& T, double* att, PixelProxy& out, TauCache& cache)
+{
+  const bool segments = out.Segments && !out.Segments->Finished();
+  if (!(length > 0.0) || !(T > 0.0 || segments))
   {
-    const double w = T * alpha;
-    if (s.ComputeAttenuation)
+    return;
+  }
+  const TransferTables& tables = *s.Tables;
+  const double scale = length / tables.GetUnitDistance();
+  const double dv = vb - va;
+  // Runs this short are constant to the tables (cancellation would cost more than it gains).
+  const bool constant = !(std::fabs(dv) > 1e-7 * (tables.Hi() - tables.Lo()));
+  const double vm = constant ? 0.5 * (va + vb) : 0.0;
+  double rgb[3];
+  double depth, alpha, ia = 0.0, di = 0.0;
+  if (constant)
+  {
+    depth = scale * tables.Tau(vm);
+    alpha = tables.Opacity(vm) >= 1.0 ? 1.0 : -std::expm1(-depth);
+    if (!(alpha > 0.0))
     {
-      att[s.Binning->Bin(v)] += w;
+      return;
     }
-    if (s.ComputeReference || out.Segments)
+    float c[3];
+    tables.Color(vm, c);
+    rgb[0] = c[0];
+    rgb[1] = c[1];
+    rgb[2] = c[2];
+  }
+  else
+  {
+    ia = va == cache.V ? cache.I : tables.TauIntegral(va);
+    const double ib = tables.TauIntegral(vb);
+    cache.V = vb;
+    cache.I = ib;
+    di = ib - ia;
+    if (!(di > 0.0) && !(di < 0.0))
     {
-      float rgb[3];
-      tables.Color(v, rgb);
-      if (s.ComputeReference)
-      {
-        out.Reference[0] += w * rgb[0];
-        out.Reference[1] += w * rgb[1];
-        out.Reference[2] += w * rgb[2];
-        out.Reference[3] += w;
-      }
-      if (out.Segments)
-      {
-        // Depth segments: one call per contributing sample (DepthSegments.h).
-        const double premultiplied[3] = { alpha * rgb[0], alpha * rgb[1], alpha * rgb[2] };
-        out.Segments->Add(alpha, premultiplied, a, b, s.Binning->Bin(v));
-      }
+      return; // a transparent run
     }
-    T *= (1.0 - alpha);
-    if (T < 1e-300)
+    depth = scale * di / dv;
+    alpha = -std::expm1(-depth);
+    if (!(alpha > 0.0))
     {
-      T = 0.0; // saturated: no underflow into denormals
+      return;
+    }
+    double ca[3], cb[3];
+    tables.ColorTauIntegral(va, ca);
+    tables.ColorTauIntegral(vb, cb);
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = std::min(1.0, std::max(0.0, (cb[c] - ca[c]) / di));
     }
   }
+  if (segments)
+  {
+    const double premultiplied[3] = { alpha * rgb[0], alpha * rgb[1], alpha * rgb[2] };
+    out.Segments->Add(
+      alpha, premultiplied, ta, ta + length, s.Binning->Bin(constant ? vm : 0.5 * (va + vb)));
+  }
+  if (!(T > 0.0))
+  {
+    return;
+  }
+  const double w = T * alpha;
+  if (s.ComputeAttenuation)
+  {
+    if (constant)
+    {
+      att[s.Binning->Bin(vm)] += w;
+    }
+    else if (!s.PreIntegratedBinning)
+    {
+      att[s.Binning->Bin(0.5 * (va + vb))] += w;
+    }
+    else
+    {
+      double tp = T, i0 = ia;
+      s.Binning->SplitRun(va, vb, [&](int k, double, double x1) {
+        const double i1 = x1 == vb ? ia + di : tables.TauIntegral(x1);
+        const double a = -std::expm1(-scale * (i1 - i0) / dv);
+        att[k] += tp * a;
+        tp *= 1.0 - a;
+        i0 = i1;
+      });
+    }
+  }
+  if (s.ComputeReference)
+  {
+    out.Reference[0] += w * rgb[0];
+    out.Reference[1] += w * rgb[1];
+    out.Reference[2] += w * rgb[2];
+    out.Reference[3] += w;
+  }
+  T = alpha >= 1.0 ? 0.0 : T * (1.0 - alpha);
+  if (T < 1e-300)
+  {
+    T = 0.0; // saturated: no underflow into denormals
+  }
 }
+
+/// The segment between two sample points of a ray (at parameters ta < tb), either of which may
+/// be non-finite: two finite ends make a linear run; with one, the half next to it is constant
+/// at its value; with none, it adds nothing.
+inline void AccumulateBetween(const IntegrationSettings& s, double ta, bool fa, double va,
+  double tb, bool fb, double vb, double& T, double* att, PixelProxy& out, TauCache& cache)
+{
+  if (fa && fb)
+  {
+    AccumulateSegment(s, va, vb, ta, tb - ta, T, att, out, cache);
+  }
+  else if (fa || fb)
+  {
+    const double v = fa ? va : vb;
+    const double half = 0.5 * (tb - ta);
+    AccumulateSegment(s, v, v, fa ? ta : ta + half, half, T, att, out, cache);
+  }
+}
+
+/// The ray's crossings of the interior voxel planes of a grid (index space o + t d), in order.
+class VoxelPlanes
+{
+public:
+  VoxelPlanes(const GridGeometry& grid, const Ray& ray)
+  {
+    this->O = grid.WorldToIndex * (ray.Origin - grid.Origin);
+    this->D = grid.WorldToIndex * ray.Direction;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Last[a] = grid.Dims[a] - 2;
+      this->Step[a] = std::fabs(this->D[a]) < 1e-15 ? 0 : (this->D[a] > 0.0 ? 1 : -1);
+    }
+  }
+  /// Starts with the first crossing after t (at or after t when `inclusive`).
+  void Reset(double t, bool inclusive)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Step[a] == 0)
+      {
+        this->T[a] = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const double x = this->O[a] + t * this->D[a];
+      this->I[a] = static_cast<long long>(this->Step[a] > 0 ? std::floor(x) : std::ceil(x));
+      this->I[a] -= this->Step[a];
+      this->Set(a);
+      while (this->T[a] < t || (!inclusive && this->T[a] == t))
+      {
+        this->I[a] += this->Step[a];
+        this->Set(a);
+      }
+    }
+  }
+  /// No crossings (colour not computed).
+  void Disable()
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->T[a] = std::numeric_limits<double>::infinity();
+    }
+  }
+  double Next() const { return std::min(this->T[0], std::min(this->T[1], this->T[2])); }
+  /// Moves past the crossing t = Next() (every axis crossed there).
+  void Advance(double t)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      while (this->T[a] <= t)
+      {
+        this->I[a] += this->Step[a];
+        this->Set(a);
+      }
+    }
+  }
+
+private:
+  /// The crossing of plane I[a], as OwnedInterval computes a piece's boundary (so that a plane
+  /// where two pieces meet is the same number); infinite outside the interior planes.
+  void Set(int a)
+  {
+    this->T[a] = this->I[a] < 1 || this->I[a] > this->Last[a]
+      ? (this->Step[a] * (this->I[a] - 1) < 0 ? -std::numeric_limits<double>::infinity()
+                                               : std::numeric_limits<double>::infinity())
+      : (static_cast<double>(this->I[a]) - this->O[a]) / this->D[a];
+  }
+  glm::dvec3 O, D;
+  long long I[3] = { 0, 0, 0 };
+  int Last[3] = { 0, 0, 0 }, Step[3] = { 0, 0, 0 };
+  double T[3] = { 0.0, 0.0, 0.0 };
+};
 
 /// Empty space (MacroCellGrid.h): the sample index the loop goes on from after sample n at tm
 /// (n itself when nothing is jumped); the jumped samples are added to `samples` and `jumped`.
@@ -236,6 +403,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   // Depth segments record samples behind saturation too, up to the end of the run that was
   // open there (DepthSegments.h), so that the pieces of a distributed ray agree with it.
   auto segmentsOpen = [&out]() { return out.Segments && !out.Segments->Finished(); };
+  auto colorGoesOn = [&]() { return T > 0.0 || segmentsOpen(); };
 
   double T = 1.0;
   double* att = out.Attenuation.data();
@@ -274,16 +442,62 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       }
     }
   };
-  if (remainingIso > 0 && own0 <= t0)
+  // Colour and attenuation integrate the segments between consecutive sample points (the
+  // entry and exit faces count as points); a segment belongs to the piece that owns its front
+  // point, and its far point may lie in the next piece (a ghost layer gives its value).
+  bool segOpen = false; // cPrev* hold this piece's last point
+  double cPrevT = 0.0, cPrevV = 0.0;
+  TauCache cache;
+  bool cPrevFinite = false, terminated = false;
+  if ((remainingIso > 0 || needColor) && own0 <= t0)
   {
     float v0;
-    if (ValueAt(grid, o, d, t0, v0))
+    const bool f0 = ValueAt(grid, o, d, t0, v0);
+    if (f0 && remainingIso > 0)
     {
       havePrev = true;
       prevT = t0;
       prevV = v0;
     }
+    segOpen = needColor;
+    cPrevT = t0;
+    cPrevV = v0;
+    cPrevFinite = f0;
   }
+  // Voxel-plane crossings before `until`: each one closes the open segment and, when owned,
+  // opens the next; the first one this piece does not own ends its colour.
+  VoxelPlanes planes(s.Planes ? *s.Planes : static_cast<const GridGeometry&>(grid), ray);
+  if (needColor)
+  {
+    planes.Reset(std::max(t0, own0), own0 > t0);
+  }
+  else
+  {
+    planes.Disable();
+  }
+  auto crossPlanes = [&](double until) {
+    for (double q = planes.Next(); needColor && q < until; q = planes.Next())
+    {
+      planes.Advance(q);
+      const bool qOwned = q >= own0 && q < own1;
+      const bool close = segOpen && colorGoesOn();
+      if (!close && !qOwned)
+      {
+        segOpen = false;
+        continue;
+      }
+      float vq;
+      const bool fq = ValueAt(grid, o, d, q, vq);
+      if (close)
+      {
+        AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, q, fq, vq, T, att, out, cache);
+      }
+      segOpen = qOwned;
+      cPrevT = q;
+      cPrevV = vq;
+      cPrevFinite = fq;
+    }
+  };
 
   const long long nBegin = static_cast<long long>(std::floor(std::max(t0, own0) / ds));
   const long long nEnd = static_cast<long long>(std::ceil(t1 / ds));
@@ -301,13 +515,26 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       continue;
     }
     const bool owned = tm < own1;
-    if (!owned && (remainingIso == 0 || !havePrev))
+    crossPlanes(tm);
+    const bool closeSegment = segOpen && colorGoesOn();
+    if (!owned && !closeSegment && (remainingIso == 0 || !havePrev))
     {
       leftToNext = true;
       break;
     }
     float v;
     const bool finite = ValueAt(grid, o, d, tm, v);
+    if (closeSegment)
+    {
+      AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, tm, finite, v, T, att, out, cache);
+    }
+    if (needColor && owned)
+    {
+      segOpen = true;
+      cPrevT = tm;
+      cPrevV = v;
+      cPrevFinite = finite;
+    }
     if (reportBoundary && owned && !firstOwnedSeen)
     {
       firstOwnedSeen = true;
@@ -357,12 +584,9 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     prevV = v;
     ++samples;
 
-    if (needColor && (T > 0.0 || segmentsOpen()))
-    {
-      AccumulateColor(s, v, a, b, T, att, out);
-    }
     if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance) && !segmentsOpen())
     {
+      terminated = true;
       break;
     }
     // Empty space (MacroCellGrid.h): jump over samples that would add nothing and cross no
@@ -370,9 +594,25 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     // identical; the jumped samples still count in Samples.
     if (s.EmptySpace && n + 2 < nEnd && tm >= noRunBefore)
     {
-      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && (T > 0.0 || segmentsOpen()), out,
+      const long long from = n;
+      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && colorGoesOn(), out,
         noRunBefore, samples, emptySkipped);
+      if (n != from && needColor)
+      {
+        planes.Reset((n + 0.5) * ds, false); // the planes inside the run add nothing
+      }
     }
+  }
+  if (needColor && !leftToNext && !terminated && colorGoesOn())
+  {
+    crossPlanes(t1); // also where this piece owns planes behind the last sample
+  }
+  if (segOpen && !leftToNext && !terminated && colorGoesOn() && cPrevT < t1)
+  {
+    // The exit segment, for the piece that owns the last sample.
+    float v1;
+    const bool f1 = ValueAt(grid, o, d, t1, v1);
+    AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, t1, f1, v1, T, att, out, cache);
   }
   if (remainingIso > 0 && havePrev && !leftToNext && prevT < t1)
   {

@@ -11,12 +11,12 @@ PROPERTY_NAMES = [
     "NumberOfIntervals", "IntervalRange", "IntervalSpacing", "UniformIntervalShare",
     "AttenuationExponent", "ScalarOpacityFunction",
     "ColorTransferFunction", "ScalarOpacityUnitDistance", "SampleDistance", "GenerateDepth",
-    "GenerateAttenuation", "GenerateReference",
+    "GenerateAttenuation", "GenerateReference", "AttenuationBinning",
 ]
 FIELD_NAMES = [
     "CameraModel", "CameraPosition", "CameraFocalPoint", "CameraViewUp", "CameraViewAngle",
     "CameraParallelScale", "DistortionStrength", "IntervalEdges", "IsoValues", "ScalarRange",
-    "ScalarOpacityUnitDistance", "SampleDistance", "VolumeBounds",
+    "ScalarOpacityUnitDistance", "SampleDistance", "VolumeBounds", "AttenuationBinning",
 ]
 
 
@@ -64,6 +64,9 @@ def run(ns):
     check(abs(gen.UniformIntervalShare - 0.2) < 1e-12 and abs(gen.AttenuationExponent - 0.25) < 1e-12,
           "UniformIntervalShare and AttenuationExponent default to 0.2 and 0.25 (got %r, %r)"
           % (gen.UniformIntervalShare, gen.AttenuationExponent))
+    binning = gen.GetProperty("AttenuationBinning").Available
+    check(binning == ["Pre-Integrated", "Per Sample"],
+          "AttenuationBinning offers Pre-Integrated, Per Sample (got %r)" % binning)
     check(list(gen.ImageSize) == [512, 512], "ImageSize defaults to 512 512")
     check(gen.NumberOfIntervals == 16, "NumberOfIntervals defaults to 16")
     check(gen.Scalars[1] == "RTData", "Scalars defaults to the active scalars RTData (got %r)" % (gen.Scalars,))
