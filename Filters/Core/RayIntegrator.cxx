@@ -403,9 +403,9 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   // Depth segments record samples behind saturation too, up to the end of the run that was
   // open there (DepthSegments.h), so that the pieces of a distributed ray agree with it.
   auto segmentsOpen = [&out]() { return out.Segments && !out.Segments->Finished(); };
-  auto colorGoesOn = [&]() { return T > 0.0 || segmentsOpen(); };
 
   double T = 1.0;
+  auto colorGoesOn = [&]() { return T > 0.0 || segmentsOpen(); };
   double* att = out.Attenuation.data();
   int remainingIso = nIso;
   bool havePrev = false;
