@@ -13,8 +13,9 @@
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData" />
+          <DataType value="vtkMultiBlockDataSet" />
         </DataTypeDomain>
-        <Documentation>The proxy image data set.</Documentation>
+        <Documentation>The proxy image data set, or a camera set of them (a multiblock whose blocks "View i" are proxy image data sets of one volume, the Proxy Images filter's output with CameraSet Ring or Sphere). For a set, the views nearest the camera are drawn: with depth segments (DepthSegments) and Reference colouring, their segments are merged (segment synthesis); otherwise the nearest view draws as a single proxy image.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
@@ -119,6 +120,18 @@
         <IntRangeDomain name="range" min="8" max="1024" />
         <Documentation>Sets the thickness of the front surface for volume synthesis: three steps of a march of this many steps across the volume bounds' diagonal (3 diagonal / VolumeSteps). A ray that passes deeper behind the stored surface is behind a silhouette and goes on.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ShowConfidence" command="SetShowConfidence" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Draws the confidence map over the view, half opaque: green where the matter along the pixel's ray was seen by a stored view along a nearby ray, through yellow to red where the nearest stored ray is 30 degrees or more away or no stored view had the matter in its frame. Per pixel it holds the number of views that saw the matter, the angle to the nearest stored ray, the spread of the matter's depth and the unseen fraction of the ray. Proxies with depth segments only (a single proxy image or a camera set); computed only while shown (its own pass).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SegmentSteps" command="SetSegmentSteps" number_of_elements="1" default_values="256">
+        <IntRangeDomain name="range" min="8" max="4096" />
+        <Documentation>Segment synthesis (depth segments, Reference colouring): steps of the view ray's march across the volume bounds' diagonal. Each step samples the stored views' segments, whose optical depths are averaged across the views that saw the point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxMergedViews" command="SetMaxMergedViews" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="4" />
+        <Documentation>Camera sets with depth segments: at most this many views nearest the camera are merged. Fewer are merged where the nearest views cover the view: a further view joins only while its angular weight 1 / (angle^2 + 0.5^2) is at least a tenth of the weights taken (one view at a stored camera, two halfway between two ring views).</Documentation>
+      </IntVectorProperty>
       <ProxyProperty name="ScalarOpacityFunction" command="SetScalarOpacityFunction">
         <ProxyGroupDomain name="groups">
           <Group name="piecewise_functions" />
@@ -163,6 +176,22 @@
       <IntVectorProperty name="VolumeSynthesisPassRuns" command="GetVolumeSynthesisPassRuns" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
         <Documentation>Times the volume synthesis pass ran.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SegmentSynthesisPassRuns" command="GetSegmentSynthesisPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the segment synthesis pass ran (depth segments merged for a turned view).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ConfidencePassRuns" command="GetConfidencePassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the confidence map was computed (only while ShowConfidence is on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastNumberOfChosenViews" command="GetLastNumberOfChosenViews" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>How many views the last frame drew from (1 for a single proxy image).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastNearestView" command="GetLastNearestView" information_only="1" default_values="-1">
+        <SimpleIntInformationHelper />
+        <Documentation>The block index of the view nearest the last frame's camera (0 for a single proxy image).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SynthesisPassRuns" command="GetSynthesisPassRuns" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
@@ -238,9 +267,9 @@
         <BooleanDomain name="bool" />
         <Documentation>Profiling: time each pass between two glFinish calls (serialises the frame; leave off except to profile). The times are in PassTimes.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="8" default_values="0 0 0 0 0 0 0 0">
+      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="10" default_values="0 0 0 0 0 0 0 0 0 0">
         <SimpleDoubleInformationHelper />
-        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis, colour prediction: the stable pass indices; 0 where a pass did not run).</Documentation>
+        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis, colour prediction, segment synthesis, confidence: the stable pass indices; 0 where a pass did not run).</Documentation>
       </DoubleVectorProperty>
     </RepresentationProxy>
 
@@ -283,6 +312,9 @@
             <Property name="VolumeSteps" />
             <Property name="ColorPrediction" />
             <Property name="RotationErrorThreshold" />
+            <Property name="ShowConfidence" />
+            <Property name="SegmentSteps" />
+            <Property name="MaxMergedViews" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                 property="Representation" value="Proxy Image" />
@@ -301,6 +333,10 @@
             <Property name="CompositePassRuns" panel_visibility="never" />
             <Property name="VolumeSynthesisPassRuns" panel_visibility="never" />
             <Property name="PredictionPassRuns" panel_visibility="never" />
+            <Property name="SegmentSynthesisPassRuns" panel_visibility="never" />
+            <Property name="ConfidencePassRuns" panel_visibility="never" />
+            <Property name="LastNumberOfChosenViews" panel_visibility="never" />
+            <Property name="LastNearestView" panel_visibility="never" />
             <Property name="PassesRun" panel_visibility="never" />
             <Property name="ShadersCompiled" panel_visibility="never" />
             <Property name="LastFramePasses" panel_visibility="never" />

@@ -40,6 +40,7 @@ add_library(ProxyImagesRendering STATIC
   Core/FrameContext.cxx
   Core/PassGraph.cxx
   Core/ProxyRenderer.cxx
+  Core/ViewSelection.cxx
   ${pass_sources})
 target_include_directories(ProxyImagesRendering
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Core"

@@ -3,7 +3,11 @@
 #include "ProxyContract.h"
 #include "ProxyFieldData.h"
 
+#include "vtkCompositeDataIterator.h"
 #include "vtkDataArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
@@ -35,6 +39,65 @@ void FillRGBA(vtkDataArray* a, int comps, float pad, vtkIdType n, std::vector<fl
       out[4 * i + c] = static_cast<float>(a->GetComponent(i, c));
     }
   }
+}
+
+// The depth segment arrays (TEAM.md's shared decision; the names will move to
+// Contract/ProxyContract.h with the generator's DepthSegments).
+constexpr const char* SegmentColorName = "SegmentColor";
+constexpr const char* SegmentDepthName = "SegmentDepth";
+constexpr const char* SegmentCountName = "SegmentCount";
+
+// Copies `a` (n tuples of `comps` components) as floats; false when its shape differs.
+bool CopyFloats(vtkDataArray* a, vtkIdType n, int comps, std::vector<float>& out)
+{
+  if (!a || a->GetNumberOfTuples() != n || a->GetNumberOfComponents() != comps)
+  {
+    return false;
+  }
+  out.resize(static_cast<size_t>(n) * comps);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < comps; ++c)
+    {
+      const float v = static_cast<float>(a->GetComponent(i, c));
+      out[static_cast<size_t>(i) * comps + c] = std::isfinite(v) ? v : 0.0f;
+    }
+  }
+  return true;
+}
+
+// Segments, when all three arrays are there with consistent shapes (else none, with a warning).
+void ImportSegments(vtkImageData* proxies, ProxySet& set, std::string& warning)
+{
+  vtkPointData* pd = proxies->GetPointData();
+  vtkDataArray* color = pd->GetArray(SegmentColorName);
+  vtkDataArray* depth = pd->GetArray(SegmentDepthName);
+  vtkDataArray* count = pd->GetArray(SegmentCountName);
+  set.HasSegments = false;
+  if (!color && !depth && !count)
+  {
+    return;
+  }
+  const vtkIdType n = proxies->GetNumberOfPoints();
+  const int slots = color ? color->GetNumberOfComponents() / 4 : 0;
+  if (slots < 1 || !CopyFloats(color, n, 4 * slots, set.SegmentColor) ||
+    !CopyFloats(depth, n, 2 * slots, set.SegmentDepth) || !CopyFloats(count, n, 1, set.SegmentCount))
+  {
+    warning = "Depth segments are not used: SegmentColor (4 S), SegmentDepth (2 S) and "
+              "SegmentCount (1) must all be there for every pixel.";
+    set.SegmentColor.clear();
+    set.SegmentDepth.clear();
+    set.SegmentCount.clear();
+    return;
+  }
+  set.HasSegments = true;
+  set.NumSegments = slots;
+  std::string ignored;
+  double ds = 0.0;
+  set.SampleDistance =
+    fielddata::ReadScalar(proxies->GetFieldData(), fields::SampleDistance, ds, ignored) && ds > 0.0
+    ? ds
+    : 0.0;
 }
 
 // The colour model, when the proxies carry one fitted on their own intervals.
@@ -145,6 +208,63 @@ bool ImportProxySet(vtkImageData* proxies, ProxySet& set, std::string& error, st
     set.GenerationRange[1] = 1.0;
   }
   ImportModel(proxies, set, warning);
+  ImportSegments(proxies, set, warning);
+  return true;
+}
+
+bool ImportProxyViewSet(
+  vtkDataObject* input, double version, ProxyViewSet& set, std::string& error, std::string& warning)
+{
+  set = ProxyViewSet();
+  std::vector<vtkImageData*> leaves;
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    leaves.push_back(image);
+  }
+  else if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(blocks->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      vtkImageData* leaf = vtkImageData::SafeDownCast(it->GetCurrentDataObject());
+      if (!leaf)
+      {
+        error = "a camera set's blocks must be proxy image data sets (vtkImageData)";
+        return false;
+      }
+      leaves.push_back(leaf);
+    }
+    if (auto* name = vtkStringArray::SafeDownCast(
+          blocks->GetFieldData() ? blocks->GetFieldData()->GetAbstractArray("CameraSet") : nullptr))
+    {
+      set.CameraSet = name->GetNumberOfValues() > 0 ? name->GetValue(0) : std::string();
+    }
+  }
+  if (leaves.empty())
+  {
+    error = "input is neither a proxy image data set nor a camera set of them";
+    return false;
+  }
+  int withSegments = 0;
+  set.Views.resize(leaves.size());
+  for (size_t i = 0; i < leaves.size(); ++i)
+  {
+    set.Views[i].Version = version * 4096.0 + static_cast<double>(i + 1);
+    std::string e;
+    if (!ImportProxySet(leaves[i], set.Views[i], e, warning))
+    {
+      error = "view " + std::to_string(i) + ": " + e;
+      return false;
+    }
+    withSegments += set.Views[i].HasSegments ? 1 : 0;
+  }
+  if (withSegments != 0 && withSegments != static_cast<int>(leaves.size()))
+  {
+    error = "the views of a camera set must all have depth segments or all lack them (" +
+      std::to_string(withSegments) + " of " + std::to_string(leaves.size()) + " have them)";
+    return false;
+  }
   return true;
 }
 } // namespace render

@@ -7,6 +7,7 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -38,6 +39,8 @@ static_assert(vtkProxyImageMapper::SynthesisPass == proxyimages::render::PassSyn
     vtkProxyImageMapper::CompositePass == proxyimages::render::PassComposite &&
     vtkProxyImageMapper::VolumeSynthesisPass == proxyimages::render::PassVolumeSynthesis &&
     vtkProxyImageMapper::PredictionPass == proxyimages::render::PassPrediction &&
+    vtkProxyImageMapper::SegmentSynthesisPass == proxyimages::render::PassSegmentSynthesis &&
+    vtkProxyImageMapper::ConfidencePass == proxyimages::render::PassConfidence &&
     vtkProxyImageMapper::NumberOfPasses == proxyimages::render::NumberOfPasses,
   "vtkProxyImageMapper::Pass must match proxyimages::render::PassId");
 
@@ -54,7 +57,13 @@ class vtkProxyImageMapper::vtkInternals
 public:
   render::ProxyRenderer Renderer;
   render::ProxySet Set;
-  vtkImageData* Uploaded = nullptr;
+  // A camera set (vtkMultiBlockDataSet input) instead of Set; Current is the proxy image the
+  // per-proxy state (radiality, layer colours, opacity map) is read from: Set, or the set's
+  // view nearest to the last frame's camera.
+  render::ProxyViewSet Views;
+  bool IsSet = false;
+  const render::ProxySet* Current = &Set;
+  vtkDataObject* Uploaded = nullptr;
   vtkMTimeType UploadedMTime = 0;
   bool Valid = false;
   // What the radiality histogram and the warning angle were made for: proxy version,
@@ -70,14 +79,14 @@ public:
   std::string LastError;
 
   /// Reads the input into Set when it changed; false when it is not proxies.
-  bool Upload(vtkProxyImageMapper* self, vtkImageData* input);
+  bool Upload(vtkProxyImageMapper* self, vtkDataObject* input);
   /// The view as the pass library takes it: camera, clipping range, viewport, lights, target.
   static bool MakeView(vtkRenderer* ren, render::FrameView& view);
   /// The display's opacity map sampled like the generator's table (only when it changed).
   void SampleOpacity(render::FrameSettings& s);
 };
 
-bool vtkProxyImageMapper::vtkInternals::Upload(vtkProxyImageMapper* self, vtkImageData* input)
+bool vtkProxyImageMapper::vtkInternals::Upload(vtkProxyImageMapper* self, vtkDataObject* input)
 {
   if (input == this->Uploaded && input->GetMTime() == this->UploadedMTime)
   {
@@ -87,7 +96,20 @@ bool vtkProxyImageMapper::vtkInternals::Upload(vtkProxyImageMapper* self, vtkIma
   this->UploadedMTime = input->GetMTime();
   this->Set.Version += 1.0;
   std::string error, warning;
-  this->Valid = render::ImportProxySet(input, this->Set, error, warning);
+  this->IsSet = vtkMultiBlockDataSet::SafeDownCast(input) != nullptr;
+  this->Current = &this->Set;
+  if (this->IsSet)
+  {
+    this->Valid = render::ImportProxyViewSet(input, this->Set.Version, this->Views, error, warning);
+    this->Current = this->Valid ? &this->Views.Views.front() : &this->Set;
+  }
+  else
+  {
+    this->Views = render::ProxyViewSet();
+    this->Valid = vtkImageData::SafeDownCast(input) &&
+      render::ImportProxySet(vtkImageData::SafeDownCast(input), this->Set, error, warning);
+    error = error.empty() ? "input is not a proxy image data set" : error;
+  }
   if (!this->Valid)
   {
     vtkErrorWithObjectMacro(self, << error);
@@ -128,17 +150,17 @@ bool vtkProxyImageMapper::vtkInternals::MakeView(vtkRenderer* ren, render::Frame
 void vtkProxyImageMapper::vtkInternals::SampleOpacity(render::FrameSettings& s)
 {
   vtkPiecewiseFunction* f = this->OpacityFunction;
-  if (!this->Set.HasModel || !f || f->GetSize() <= 0 || this->Set.GenerationOpacity.empty())
+  if (!this->Current->HasModel || !f || f->GetSize() <= 0 || this->Current->GenerationOpacity.empty())
   {
     return;
   }
-  const double key[2] = { this->Set.Version, static_cast<double>(f->GetMTime()) };
+  const double key[2] = { this->Current->Version, static_cast<double>(f->GetMTime()) };
   if (key[0] != this->OpacityKey[0] || key[1] != this->OpacityKey[1])
   {
     this->OpacityKey[0] = key[0];
     this->OpacityKey[1] = key[1];
-    this->OpacityTable.resize(this->Set.GenerationOpacity.size());
-    f->GetTable(this->Set.OpacityRange[0], this->Set.OpacityRange[1],
+    this->OpacityTable.resize(this->Current->GenerationOpacity.size());
+    f->GetTable(this->Current->OpacityRange[0], this->Current->OpacityRange[1],
       static_cast<int>(this->OpacityTable.size()), this->OpacityTable.data());
   }
   s.OpacityTable = this->OpacityTable;
@@ -161,7 +183,8 @@ vtkProxyImageMapper::~vtkProxyImageMapper()
 
 int vtkProxyImageMapper::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // A proxy image data set or a camera set of them (checked by the import).
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
   return 1;
 }
 
@@ -169,7 +192,7 @@ bool vtkProxyImageMapper::DisplayMapsApply()
 {
   const auto& in = *this->Internals;
   return this->ScalarVisibility && this->LookupTable && this->ArrayName && *this->ArrayName &&
-    !in.Set.ScalarArrayName.empty() && in.Set.ScalarArrayName == this->ArrayName;
+    !in.Current->ScalarArrayName.empty() && in.Current->ScalarArrayName == this->ArrayName;
 }
 
 void vtkProxyImageMapper::ResolveLayerAppearance(float colors[][3], float* opacities)
@@ -186,7 +209,7 @@ void vtkProxyImageMapper::ResolveLayerAppearance(float colors[][3], float* opaci
   for (int l = 0; l < render::MaxLayers; ++l)
   {
     double c[3] = { 1.0, 1.0, 1.0 };
-    const bool hasIso = l < static_cast<int>(in.Set.IsoValues.size());
+    const bool hasIso = l < static_cast<int>(in.Current->IsoValues.size());
     const auto& lc = in.LayerColors;
     if (static_cast<int>(lc.size()) >= 3 * (l + 1) && lc[3 * l] >= 0.0)
     {
@@ -194,24 +217,24 @@ void vtkProxyImageMapper::ResolveLayerAppearance(float colors[][3], float* opaci
     }
     else if (displayMaps && hasIso)
     {
-      this->LookupTable->GetColor(in.Set.IsoValues[l], c);
+      this->LookupTable->GetColor(in.Current->IsoValues[l], c);
     }
-    else if (in.Set.GenerationColors.size() >= 3 * 256 && hasIso)
+    else if (in.Current->GenerationColors.size() >= 3 * 256 && hasIso)
     {
-      const double span = in.Set.GenerationRange[1] - in.Set.GenerationRange[0];
-      const double x = span > 0.0 ? (in.Set.IsoValues[l] - in.Set.GenerationRange[0]) / span : 0.0;
+      const double span = in.Current->GenerationRange[1] - in.Current->GenerationRange[0];
+      const double x = span > 0.0 ? (in.Current->IsoValues[l] - in.Current->GenerationRange[0]) / span : 0.0;
       const int idx = std::min(255, std::max(0, static_cast<int>(std::lround(x * 255.0))));
-      std::copy(in.Set.GenerationColors.begin() + 3 * idx, in.Set.GenerationColors.begin() + 3 * idx + 3, c);
+      std::copy(in.Current->GenerationColors.begin() + 3 * idx, in.Current->GenerationColors.begin() + 3 * idx + 3, c);
     }
     const auto& lo = in.LayerOpacities;
-    double a = in.Set.NumLayers > 1 ? 0.5 : 1.0;
+    double a = in.Current->NumLayers > 1 ? 0.5 : 1.0;
     if (static_cast<int>(lo.size()) > l && lo[l] >= 0.0)
     {
       a = std::min(1.0, lo[l]);
     }
     else if (displayOpacity && hasIso)
     {
-      a = std::min(1.0, std::max(0.0, displayOpacity->GetValue(in.Set.IsoValues[l])));
+      a = std::min(1.0, std::max(0.0, displayOpacity->GetValue(in.Current->IsoValues[l])));
     }
     for (int k = 0; k < 3; ++k)
     {
@@ -297,7 +320,13 @@ void vtkProxyImageMapper::ResetCounters()
 
 double* vtkProxyImageMapper::GetBounds()
 {
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  vtkDataObject* object = this->GetInputDataObject(0, 0);
+  vtkImageData* input = vtkImageData::SafeDownCast(object);
+  if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(object))
+  {
+    // A camera set: its first view's bounds (all views share the volume's).
+    input = blocks->GetNumberOfBlocks() > 0 ? vtkImageData::SafeDownCast(blocks->GetBlock(0)) : nullptr;
+  }
   double b[6];
   std::string error;
   if (input && proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), b, error))
@@ -324,15 +353,15 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
 void vtkProxyImageMapper::UpdateRotationWarning(const ProxyCamera& viewCam, int viewWidth)
 {
   auto& in = *this->Internals;
-  const ProxyCamera proxyCam(in.Set.Camera);
+  const ProxyCamera proxyCam(in.Current->Camera);
   // The histogram per proxy set and silhouette threshold (the threshold decides which depth
   // steps are silhouettes), the warning angle per histogram and error threshold.
-  if (in.RadialityKey[0] != in.Set.Version || in.RadialityKey[1] != this->SilhouetteThreshold)
+  if (in.RadialityKey[0] != in.Current->Version || in.RadialityKey[1] != this->SilhouetteThreshold)
   {
-    in.RadialityKey[0] = in.Set.Version;
+    in.RadialityKey[0] = in.Current->Version;
     in.RadialityKey[1] = this->SilhouetteThreshold;
     in.RadialityKey[2] = -1.0;
-    this->RadialityAngles = render::RadialityAngles(in.Set, proxyCam, this->SilhouetteThreshold);
+    this->RadialityAngles = render::RadialityAngles(*in.Current, proxyCam, this->SilhouetteThreshold);
     std::fill(this->RadialityHistogram, this->RadialityHistogram + 18, 0.0);
     for (double a : this->RadialityAngles)
     {
@@ -407,6 +436,9 @@ void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
   s.ColorPrediction = this->ColorPrediction;
   s.CheckTargets = this->CheckTargets;
   s.TimePasses = this->TimePasses;
+  s.ShowConfidence = this->ShowConfidence;
+  s.SegmentSteps = this->SegmentSteps;
+  s.MaxMergedViews = this->MaxMergedViews;
   this->ResolveLayerAppearance(s.LayerColors, s.LayerOpacities);
   this->Internals->SampleOpacity(s);
 }
@@ -416,7 +448,7 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   auto& in = *this->Internals;
   this->LastFramePasses = 0;
   this->LastFrameSynthesized = 0;
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
   if (!input || !vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) ||
     !in.Upload(this, input))
   {
@@ -432,7 +464,15 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   this->MakeSettings(settings);
   render::FrameStats stats;
   const int compiledBefore = in.Renderer.ShadersCompiled();
-  if (!in.Renderer.Render(in.Set, view, settings, stats) && in.Renderer.Error() != in.LastError)
+  const bool drawn = in.IsSet ? in.Renderer.Render(in.Views, view, settings, stats)
+                              : in.Renderer.Render(in.Set, view, settings, stats);
+  if (in.IsSet && !stats.ChosenViews.empty())
+  {
+    in.Current = &in.Views.Views[stats.ChosenViews.front()];
+  }
+  this->LastNumberOfChosenViews = static_cast<int>(stats.ChosenViews.size());
+  this->LastNearestView = stats.ChosenViews.empty() ? -1 : stats.ChosenViews.front();
+  if (!drawn && in.Renderer.Error() != in.LastError)
   {
     vtkErrorMacro(<< "Proxy Image: " << in.Renderer.Error());
   }
@@ -475,6 +515,9 @@ void vtkProxyImageMapper::PrintSelf(ostream& os, vtkIndent indent)
      << ", radius " << this->AORadius << ", strength " << this->AOStrength << ")\n";
   os << indent << "Enhancement: " << this->Enhancement << " (lambda " << this->EnhancementStrength
      << ", gamma " << this->EnhancementContrast << ")\n";
+  os << indent << "ShowConfidence: " << this->ShowConfidence << "\n";
+  os << indent << "SegmentSteps: " << this->SegmentSteps << "\n";
+  os << indent << "MaxMergedViews: " << this->MaxMergedViews << "\n";
   os << indent << "PassesRun: " << this->GetPassesRun() << "\n";
   os << indent << "ShadersCompiled: " << this->ShadersCompiled << "\n";
 }

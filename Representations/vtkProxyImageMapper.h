@@ -75,6 +75,8 @@ public:
     CompositePass,
     VolumeSynthesisPass,
     PredictionPass,
+    SegmentSynthesisPass,
+    ConfidencePass,
     NumberOfPasses
   };
 
@@ -249,6 +251,15 @@ public:
   /// Profiling: with TimePasses on, each pass that runs is timed between two glFinish calls
   /// and GetPassTimes() gives the last frame's milliseconds per pass (0 for a pass that did not
   /// run). Off by default: the glFinish calls serialise the frame.
+  /// Camera sets and depth segments (issue 11): the confidence map over the view, the segment
+  /// synthesis's march steps, at most how many nearest views are merged (1..4).
+  vtkSetMacro(ShowConfidence, bool);
+  vtkGetMacro(ShowConfidence, bool);
+  vtkSetClampMacro(SegmentSteps, int, 8, 4096);
+  vtkSetClampMacro(MaxMergedViews, int, 1, 4);
+  int GetLastNumberOfChosenViews() const { return this->LastNumberOfChosenViews; }
+  int GetLastNearestView() const { return this->LastNearestView; }
+
   vtkSetMacro(TimePasses, bool);
   vtkGetMacro(TimePasses, bool);
   const double* GetPassTimes() const { return this->PassTimes; }
@@ -305,6 +316,11 @@ protected:
 
   int ShadersCompiled = 0;
   bool TimePasses = false;
+  bool ShowConfidence = false;
+  int SegmentSteps = 256;
+  int MaxMergedViews = 4;
+  int LastNumberOfChosenViews = 0;
+  int LastNearestView = -1;
   double PassTimes[NumberOfPasses] = {};
   int LastFramePasses = 0;
   int LastFrameSynthesized = 0;

@@ -10,7 +10,9 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -96,7 +98,9 @@ vtkProxyImageRepresentation::~vtkProxyImageRepresentation()
 
 int vtkProxyImageRepresentation::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
@@ -109,7 +113,12 @@ int vtkProxyImageRepresentation::RequestData(
   // (vtkPVDataDeliveryManager::Deliver) skips a representation whose piece is null, so the client
   // would not take part in the transfer the server starts (issue 7, client-server).
   this->Cache = vtkSmartPointer<vtkImageData>::New();
-  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1 &&
+    vtkMultiBlockDataSet::GetData(inputVector[0], 0))
+  {
+    this->CacheCameraSet(vtkMultiBlockDataSet::GetData(inputVector[0], 0));
+  }
+  else if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
     vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
     // A distributed Proxy Images run leaves the image on rank 0; the other ranks' empty pieces
@@ -139,8 +148,9 @@ int vtkProxyImageRepresentation::RequestData(
     }
     if (input && input->GetNumberOfPoints() > 0)
     {
-      this->Cache = vtkSmartPointer<vtkImageData>::New();
-      this->Cache->ShallowCopy(input);
+      auto cache = vtkSmartPointer<vtkImageData>::New();
+      cache->ShallowCopy(input);
+      this->Cache = cache;
       std::string error;
       if (!proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), this->DataBounds, error))
       {
@@ -156,7 +166,7 @@ int vtkProxyImageRepresentation::RequestData(
           vtkNew<vtkFieldData> fd;
           fd->ShallowCopy(input->GetFieldData());
           proxyimages::fielddata::WriteVolumeBounds(fd, this->DataBounds);
-          this->Cache->SetFieldData(fd);
+          cache->SetFieldData(fd);
         }
         else
         {
@@ -166,6 +176,40 @@ int vtkProxyImageRepresentation::RequestData(
     }
   }
   return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+void vtkProxyImageRepresentation::CacheCameraSet(vtkMultiBlockDataSet* input)
+{
+  // The views are checked by the mapper's import (every leaf proxies; segments in all or none);
+  // here only the bounds: the union of the views' VolumeBounds (all from one volume).
+  auto cache = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  cache->ShallowCopy(input);
+  this->Cache = cache;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(input->NewIterator());
+  bool any = false;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkImageData* view = vtkImageData::SafeDownCast(it->GetCurrentDataObject());
+    double b[6];
+    std::string error;
+    if (!view || !proxyimages::fielddata::ReadVolumeBounds(view->GetFieldData(), b, error))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      this->DataBounds[2 * k] = any ? std::min(this->DataBounds[2 * k], b[2 * k]) : b[2 * k];
+      this->DataBounds[2 * k + 1] =
+        any ? std::max(this->DataBounds[2 * k + 1], b[2 * k + 1]) : b[2 * k + 1];
+    }
+    any = true;
+  }
+  if (!any && input->GetNumberOfBlocks() > 0)
+  {
+    vtkErrorMacro("the camera set's views have no VolumeBounds field data: nothing is drawn.");
+    this->Cache = vtkSmartPointer<vtkImageData>::New();
+  }
 }
 
 int vtkProxyImageRepresentation::ProcessViewRequest(
@@ -288,6 +332,13 @@ int vtkProxyImageRepresentation::GetRotationWarningShown() { return this->Mapper
 int vtkProxyImageRepresentation::GetNonFiniteTargetValues() { return this->Mapper->GetNonFiniteTargetValues(); }
 int vtkProxyImageRepresentation::GetTargetChecks() { return this->Mapper->GetTargetChecks(); }
 void vtkProxyImageRepresentation::SetTimePasses(int v) { this->Mapper->SetTimePasses(v != 0); }
+void vtkProxyImageRepresentation::SetShowConfidence(int v) { this->Mapper->SetShowConfidence(v != 0); }
+void vtkProxyImageRepresentation::SetSegmentSteps(int v) { this->Mapper->SetSegmentSteps(v); }
+void vtkProxyImageRepresentation::SetMaxMergedViews(int v) { this->Mapper->SetMaxMergedViews(v); }
+int vtkProxyImageRepresentation::GetSegmentSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SegmentSynthesisPass); }
+int vtkProxyImageRepresentation::GetConfidencePassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::ConfidencePass); }
+int vtkProxyImageRepresentation::GetLastNumberOfChosenViews() { return this->Mapper->GetLastNumberOfChosenViews(); }
+int vtkProxyImageRepresentation::GetLastNearestView() { return this->Mapper->GetLastNearestView(); }
 double* vtkProxyImageRepresentation::GetPassTimes()
 {
   std::copy(this->Mapper->GetPassTimes(),

@@ -18,7 +18,9 @@
 #include "vtkSmartPointer.h"                     // for vtkSmartPointer
 
 class vtkActor;
+class vtkDataObject;
 class vtkImageData;
+class vtkMultiBlockDataSet;
 class vtkPiecewiseFunction;
 class vtkScalarsToColors;
 class vtkProxyImageMapper;
@@ -69,6 +71,16 @@ public:
   /// shared with the volume representation) and the switch.
   void SetScalarOpacityFunction(vtkPiecewiseFunction* f);
   void SetColorPrediction(int v);
+  /// Camera sets and depth segments (issue 11): the confidence map drawn over the view, the
+  /// segment synthesis's steps, and at most how many nearest views are merged.
+  void SetShowConfidence(int v);
+  void SetSegmentSteps(int v);
+  void SetMaxMergedViews(int v);
+  int GetSegmentSynthesisPassRuns();
+  int GetConfidencePassRuns();
+  /// The views the last frame drew from: how many, and the nearest one's block index.
+  int GetLastNumberOfChosenViews();
+  int GetLastNearestView();
   /// The display's colour map and colour array (shared with the surface display: ParaView sets
   /// them when the display is coloured by an array). When the array is the proxies' array in
   /// the volume's scalar units (field data ScalarArrayName), the map gives the default layer
@@ -98,7 +110,7 @@ public:
   void ResetPassCounters();
   /// Profiling (TimePasses): milliseconds of each pass in the last frame, in pass order.
   void SetTimePasses(int v);
-  double* GetPassTimes() VTK_SIZEHINT(8);
+  double* GetPassTimes() VTK_SIZEHINT(10);
   /// Radiality histogram (18 bins of 5 degrees) and the rotation it predicts trouble past.
   double* GetRadialityHistogram() VTK_SIZEHINT(18);
   double GetWarningAngle();
@@ -118,14 +130,16 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// A camera set: cached as it is, its bounds the union of its views' VolumeBounds.
+  void CacheCameraSet(vtkMultiBlockDataSet* input);
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-  vtkSmartPointer<vtkImageData> Cache;
+  vtkSmartPointer<vtkDataObject> Cache; // the proxy image data set, or a camera set of them
   vtkProxyImageMapper* Mapper;
   vtkActor* Actor;
   double DataBounds[6];
-  double PassTimes[8] = {}; // vtkProxyImageMapper::NumberOfPasses
+  double PassTimes[10] = {}; // vtkProxyImageMapper::NumberOfPasses
   double Radiality[18] = {};
   vtkTextActor* WarningText;
 

@@ -47,6 +47,16 @@ struct ShellBuffers
   glm::dvec3 Lo{ 0.0 }, Hi{ -1.0 };
 };
 
+/// One stored view's depth segments on the GPU (segment synthesis), per ProxySet::Version:
+/// Colors W x H x S (slot k's RGBA at depth k), Depths W x H x ceil(S/2) (near, far of slots
+/// 2m and 2m+1), Info W x H (count, first near, last far, transmittance after the last).
+struct SegmentTextures
+{
+  double Version = -1.0;
+  long long LastUse = -1;
+  gl::Texture Colors, Depths, Info;
+};
+
 /// GL objects that outlive a frame.
 struct FrameResources
 {
@@ -65,6 +75,11 @@ struct FrameResources
   gl::Texture PredAttenuation, PredModel, Predicted;
   MeshBuffers Meshes[MaxLayers + 1];
   ShellBuffers Shell;
+  // Segment synthesis: the views' segments (a cache of the last views used, by version) and
+  // its view-sized targets (dropped with the view targets).
+  std::vector<SegmentTextures> SegmentViews;
+  long long FrameNumber = 0;
+  gl::Texture MergedColor, Confidence;
 
   void ReleaseViewTargets();
   void ReleaseProxyTargets();
@@ -116,12 +131,21 @@ struct FrameContext
   bool WantVolume = false;
   bool Lit = false;       ///< relighting applies (Relighting, and RelightReference with Reference)
   bool Predict = false; ///< the display's opacity map differs and there is a model
+  /// Segment synthesis: the views whose segments draw the Reference colouring (nearest first;
+  /// the proxies themselves for one view with segments; empty: none), their angles (degrees).
+  std::vector<const ProxySet*> SegmentViews;
+  std::vector<double> SegmentAngles;
+  bool MergeSegments = false; ///< the segment synthesis draws this frame's Reference colouring
+  bool ShowConfidence = false; ///< the confidence map is drawn over the view
+  /// The world box the segment synthesis marches (the chosen views' volume bounds).
+  double MarchBounds[6] = { 0, 0, 0, 0, 0, 0 };
   const PredictionState* Prediction = nullptr;
 
   // Left by earlier passes.
   bool Predicted = false;
   int SynthRect[4] = { 0, 0, 0, 0 };  ///< view box of the synthesis meshes
   int VolumeRect[4] = { 0, 0, 0, 0 }; ///< ... and of the volume synthesis shell
+  int SegmentRect[4] = { 0, 0, 0, 0 }; ///< view box of the segment synthesis (the bounds)
   std::vector<float> LightDirections, LightIntensities; ///< at most 8; none: a headlight
   /// The host's scissor box when its scissor test was on as the frame began (ParaView's tile).
   bool HostScissor = false;

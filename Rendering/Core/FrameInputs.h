@@ -90,6 +90,17 @@ struct FrameSettings
   std::vector<float> OpacityTable;
   double OpacityTableKey = -1.0;
 
+  /// Segment synthesis (proxies with depth segments, Reference colouring): steps of the view
+  /// ray's march over the volume bounds' diagonal; and for a camera set, at most this many
+  /// nearest views, a further one joining while its share of the angular weights is at least
+  /// MergeMinShare (ViewSelection.h).
+  int SegmentSteps = 256;
+  int MaxMergedViews = 4;
+  double MergeMinShare = 0.1;
+  /// Draws the confidence map (views that saw the pixel, angle to the nearest stored ray,
+  /// depth spread, unseen fraction) over the view: proxies with depth segments only.
+  bool ShowConfidence = false;
+
   /// Tests: read back every float target that ran this frame and count non-finite values; and
   /// compare the prediction with the C++ path (FrameStats).
   bool CheckTargets = false;

@@ -3,11 +3,15 @@
 #include "FrameContext.h"
 #include "GLStateGuard.h"
 #include "PassGraph.h"
+#include "ViewSelection.h"
 #include "Passes/CompositePass.h"
+#include "Passes/ConfidencePass.h"
+#include "Passes/SegmentSynthesisPass.h"
 #include "Passes/LayerSynthesisPass.h"
 #include "Passes/LightingPass.h"
 #include "Passes/PredictionPass.h"
 #include "Passes/ProxySpacePasses.h"
+#include "Passes/SegmentViews.h"
 #include "Passes/VolumeSynthesisPass.h"
 
 #include <algorithm>
@@ -65,6 +69,8 @@ public:
     this->Graph.Add(std::make_unique<PredictionPass>());
     this->Graph.Add(std::make_unique<LayerSynthesisPass>());
     this->Graph.Add(std::make_unique<VolumeSynthesisPass>());
+    this->Graph.Add(std::make_unique<SegmentSynthesisPass>());
+    this->Graph.Add(std::make_unique<ConfidencePass>());
     this->Graph.Add(std::make_unique<NormalsPass>());
     this->Graph.Add(std::make_unique<AmbientOcclusionPass>());
     this->Graph.Add(std::make_unique<LightingPass>());
@@ -74,6 +80,8 @@ public:
 
   void Upload(const ProxySet& p);
   void Decide(FrameContext& ctx) const;
+  bool RenderFrame(const ProxySet& proxies, const std::vector<const ProxySet*>& segmentViews,
+    const FrameView& view, const FrameSettings& settings, FrameStats& stats);
   bool UpdatePrediction(FrameContext& ctx);
   void CheckTargets(FrameContext& ctx) const;
 
@@ -115,7 +123,31 @@ void ProxyRenderer::Internals::Decide(FrameContext& ctx) const
   ctx.Synthesize = !ctx.Identity && ctx.Layers;
   ctx.Lit = s.Relighting && (!ctx.Reference || s.RelightReference);
   ctx.WantIndex = ctx.Layers && (ctx.Lit || s.AmbientOcclusion || s.Enhancement);
-  ctx.WantVolume = ctx.Synthesize && ctx.Reference && s.VolumeSynthesis && p.HasBounds;
+  // Segment synthesis: Reference colouring of a turned view from segments (it replaces the
+  // volume synthesis, which would draw the same colour from the front surface).
+  ctx.MergeSegments = !ctx.Identity && !ctx.SegmentViews.empty() &&
+    (s.Colors == Coloring::Reference || p.NumLayers == 0) && p.HasBounds &&
+    s.Output == OutputMode::Color;
+  ctx.ShowConfidence = s.ShowConfidence && !ctx.SegmentViews.empty() && p.HasBounds &&
+    s.Output == OutputMode::Color;
+  if (ctx.MergeSegments || ctx.ShowConfidence)
+  {
+    // The march box: the union of the chosen views' volume bounds.
+    std::copy(p.VolumeBounds, p.VolumeBounds + 6, ctx.MarchBounds);
+    for (const ProxySet* v : ctx.SegmentViews)
+    {
+      for (int k = 0; k < 3 && v->HasBounds; ++k)
+      {
+        ctx.MarchBounds[2 * k] = std::min(ctx.MarchBounds[2 * k], v->VolumeBounds[2 * k]);
+        ctx.MarchBounds[2 * k + 1] = std::max(ctx.MarchBounds[2 * k + 1], v->VolumeBounds[2 * k + 1]);
+      }
+    }
+  }
+  ctx.Reference = ctx.Reference || ctx.MergeSegments;
+  // The layers' synthesis is then needed only for the effects that shade the front surface.
+  ctx.Synthesize = ctx.Synthesize && (!ctx.MergeSegments || ctx.WantIndex || ctx.Lit);
+  ctx.WantVolume = ctx.Synthesize && ctx.Reference && s.VolumeSynthesis && p.HasBounds &&
+    !ctx.MergeSegments;
   // The view's lights (at most 8); none: a headlight.
   for (const Light& l : ctx.View.Lights)
   {
@@ -196,6 +228,8 @@ void ProxyRenderer::Internals::CheckTargets(FrameContext& ctx) const
   bad += ctx.Lit && ctx.HaveGeometry() ? CountNonFinite(r.Diffuse) + CountNonFinite(r.Specular) : 0;
   bad += s.Enhancement && ctx.HaveGeometry() ? CountNonFinite(r.Enhance) : 0;
   bad += ctx.WantVolume ? CountNonFinite(r.VolumeColor) : 0;
+  bad += ctx.MergeSegments ? CountNonFinite(r.MergedColor) : 0;
+  bad += ctx.ShowConfidence ? CountNonFinite(r.Confidence) : 0;
   bad += ctx.Predicted ? CountNonFinite(r.Predicted) : 0;
   stats.NonFiniteTargetValues = bad;
   if (!ctx.Predicted)
@@ -241,7 +275,72 @@ std::string ProxyRenderer::TakeWarning()
 bool ProxyRenderer::Render(
   const ProxySet& proxies, const FrameView& view, const FrameSettings& settings, FrameStats& stats)
 {
+  std::vector<const ProxySet*> segmentViews;
+  if (proxies.HasSegments && proxies.Camera.Model != CameraModelType::VolumeDistortion)
+  {
+    segmentViews.push_back(&proxies);
+  }
+  const bool ok = this->Impl->RenderFrame(proxies, segmentViews, view, settings, stats);
+  stats.ChosenViews = { 0 };
+  return ok;
+}
+
+bool ProxyRenderer::Render(
+  const ProxyViewSet& set, const FrameView& view, const FrameSettings& settings, FrameStats& stats)
+{
   Internals& in = *this->Impl;
+  stats = FrameStats();
+  in.Error.clear();
+  std::vector<CameraSpec> cameras;
+  int withSegments = 0;
+  for (const ProxySet& p : set.Views)
+  {
+    cameras.push_back(p.Camera);
+    withSegments += p.HasSegments ? 1 : 0;
+  }
+  if (set.Views.empty())
+  {
+    in.Error = "the camera set has no view";
+    return false;
+  }
+  if (withSegments != 0 && withSegments != static_cast<int>(set.Views.size()))
+  {
+    in.Error = "the views of a camera set must all have depth segments or all lack them (" +
+      std::to_string(withSegments) + " of " + std::to_string(set.Views.size()) + " have them)";
+    return false;
+  }
+  const ProxySet& first = set.Views.front();
+  const glm::dvec3 pivot = first.HasBounds
+    ? glm::dvec3(0.5 * (first.VolumeBounds[0] + first.VolumeBounds[1]),
+        0.5 * (first.VolumeBounds[2] + first.VolumeBounds[3]),
+        0.5 * (first.VolumeBounds[4] + first.VolumeBounds[5]))
+    : first.Camera.FocalPoint;
+  ViewSelectionRule rule;
+  rule.MaxViews = withSegments ? std::min(settings.MaxMergedViews, MaxSegmentViews) : 1;
+  rule.MinShare = settings.MergeMinShare;
+  ViewChoice choice = ChooseViews(cameras, view.Camera, pivot, rule);
+  if (choice.Views.empty())
+  {
+    choice.Views = { 0 }; // only distortion views: the first draws as a single proxy image
+  }
+  std::vector<const ProxySet*> segmentViews;
+  for (int i : choice.Views)
+  {
+    if (set.Views[i].HasSegments)
+    {
+      segmentViews.push_back(&set.Views[i]);
+    }
+  }
+  const bool ok = in.RenderFrame(set.Views[choice.Views[0]], segmentViews, view, settings, stats);
+  stats.ChosenViews = choice.Views;
+  return ok;
+}
+
+bool ProxyRenderer::Internals::RenderFrame(const ProxySet& proxies,
+  const std::vector<const ProxySet*>& segmentViews, const FrameView& view,
+  const FrameSettings& settings, FrameStats& stats)
+{
+  Internals& in = *this;
   stats = FrameStats();
   in.Error.clear();
   if (!gl::HaveGL33())
@@ -257,6 +356,8 @@ bool ProxyRenderer::Render(
     return false;
   }
   FrameContext ctx(proxies, view, settings, stats, in.Resources, in.Shaders, in.Graph);
+  ctx.SegmentViews = segmentViews;
+  ++in.Resources.FrameNumber;
   ctx.VW = vw;
   ctx.VH = vh;
   ctx.HostScissor = view.HasScissor;
@@ -268,13 +369,14 @@ bool ProxyRenderer::Render(
     in.Resources.ReleaseViewTargets();
     in.Resources.ViewW = vw;
     in.Resources.ViewH = vh;
-    for (int p : { PassSynthesis, PassLighting, PassVolumeSynthesis, PassComposite })
+    for (int p : { PassSynthesis, PassLighting, PassVolumeSynthesis, PassComposite,
+           PassSegmentSynthesis, PassConfidence })
     {
       in.Graph.Get(p)->Valid = false;
     }
   }
   in.Decide(ctx);
-  if (!ctx.Identity && !ctx.Layers && !in.WarnedNoSynthesis)
+  if (!ctx.Identity && !ctx.Layers && !ctx.MergeSegments && !in.WarnedNoSynthesis)
   {
     in.WarnedNoSynthesis = true;
     in.Warning = "the view differs from the generating camera, but the proxies have no depth "
@@ -290,6 +392,7 @@ bool ProxyRenderer::Render(
   }
   stats.Synthesized = (stats.PassesRun >> PassSynthesis) & 1;
   stats.PredictionActive = ctx.Predicted;
+  stats.MergedSegments = (stats.PassesRun >> PassSegmentSynthesis) & 1;
   if (settings.CheckTargets)
   {
     in.CheckTargets(ctx);
@@ -337,7 +440,8 @@ void ProxyRenderer::OverrideShader(const std::string& file, const std::string& t
 const char* ProxyRenderer::PassName(int pass)
 {
   static const char* names[NumberOfPasses] = { "layer synthesis", "normals", "ambient occlusion",
-    "lighting", "enhancement", "composite", "volume synthesis", "colour prediction" };
+    "lighting", "enhancement", "composite", "volume synthesis", "colour prediction",
+    "segment synthesis", "confidence" };
   return pass >= 0 && pass < NumberOfPasses ? names[pass] : "";
 }
 } // namespace render

@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace proxyimages
 {
@@ -22,7 +23,8 @@ namespace render
 {
 /// The passes. The value is the pass's stable index (counters, times, LastFramePasses bits);
 /// new passes are added at the end. The run order is prediction, layer synthesis, volume
-/// synthesis, normals, ambient occlusion, lighting, enhancement, composite.
+/// synthesis, segment synthesis, confidence, normals, ambient occlusion, lighting, enhancement,
+/// composite.
 enum PassId : int
 {
   PassSynthesis = 0,
@@ -33,6 +35,8 @@ enum PassId : int
   PassComposite,
   PassVolumeSynthesis,
   PassPrediction,
+  PassSegmentSynthesis,
+  PassConfidence,
   NumberOfPasses
 };
 
@@ -43,6 +47,10 @@ struct FrameStats
   bool Synthesized = false;  ///< the view was synthesized (else the proxies shown as they are)
   bool Identity = false;     ///< the view is the generating camera
   bool PredictionActive = false;
+  /// The views of a camera set this frame drew from (indices, nearest first; one entry for a
+  /// single proxy image) and whether their segments were merged (segment synthesis).
+  std::vector<int> ChosenViews;
+  bool MergedSegments = false;
   double PassTimes[NumberOfPasses] = {}; ///< ms, with FrameSettings::TimePasses
   /// With FrameSettings::CheckTargets: non-finite values in the targets that ran (-1: no
   /// check); the prediction against ColorModel::Predict (max difference, values over 1e-3;
@@ -63,6 +71,13 @@ public:
   /// Draws one frame. Returns false (and sets Error()) when nothing could be drawn: no GL
   /// 3.3 context, a shader that failed to compile, a view under 2x2 pixels.
   bool Render(const ProxySet& proxies, const FrameView& view, const FrameSettings& settings,
+    FrameStats& stats);
+  /// Draws one frame of a camera set: the nearest views (ViewSelection.h) are chosen for the
+  /// view camera; with depth segments and Reference colouring their segments are merged by the
+  /// segment synthesis, otherwise (and for everything else: layers, effects) the nearest view
+  /// draws as a single proxy image would. False with Error() as above, and for a set whose
+  /// views do not all have segments or all lack them, or that has no view.
+  bool Render(const ProxyViewSet& set, const FrameView& view, const FrameSettings& settings,
     FrameStats& stats);
   const std::string& Error() const;
   /// A one-time warning to show the user (empty when none), e.g. a rotated view of proxies

@@ -50,6 +50,23 @@ struct ProxySet
   std::vector<double> Edges;              ///< IntervalEdges (L + 1)
   int PropagationMethod = 2;              ///< ColorModelPropagation
   std::vector<float> Attenuation;         ///< n x L
+
+  /// Depth segments (DepthSegments != Off): up to NumSegments per pixel, front to back.
+  /// SegmentColor 4 per slot (premultiplied RGBA of the segment composited alone), SegmentDepth
+  /// 2 per slot (near, far ray distance as Depth measures it, -1 unused), SegmentCount 1 per
+  /// pixel. Read only by the segment synthesis pass (Passes/SegmentSynthesisPass).
+  bool HasSegments = false;
+  int NumSegments = 0; ///< MaximumSegments (slots per pixel)
+  std::vector<float> SegmentColor, SegmentDepth, SegmentCount;
+  double SampleDistance = 0.0; ///< the generator's sample length (0: unknown)
+};
+
+/// A camera set (CameraSet != Single): the views' proxies, each complete, in block order.
+/// Views[i].Version must be unique among the views and bumped when view i changes.
+struct ProxyViewSet
+{
+  std::vector<ProxySet> Views;
+  std::string CameraSet; ///< Ring, Sphere, ... (empty: unknown)
 };
 
 /// The colour and opacity of each layer when nothing else says: the generating colour map at the

@@ -151,6 +151,58 @@ def rotation_reach(rows, psnr, frame_ms, dataset=None):
     return reach
 
 
+TURNED_STAGE = "turned views"  # Testing/Benchmarks/stage_turned_views.py
+
+
+def recommend_set(rows, psnr, dataset=None):
+    """Camera sets (stage 'turned views', one `variant` per set and setting) whose PSNR meets
+    `psnr` at every measured angle: {dataset: [(variant, worst PSNR, bytes, median frame ms,
+    views), ...] cheapest first (proxy bytes of the whole set, then frame time)}."""
+    sets = {}
+    for r in rows:
+        if r["stage"] != TURNED_STAGE or (dataset and r["dataset"] != dataset):
+            continue
+        sets.setdefault((r["dataset"], r["variant"]), []).append(r)
+    out = {}
+    for (ds, variant), rs in sets.items():
+        worst = min(r["psnr_db"] for r in rs)
+        if worst < psnr:
+            continue
+        frames = sorted(r["frame_ms"] for r in rs)
+        out.setdefault(ds, []).append((variant, worst, max(r["proxy_bytes"] for r in rs),
+                                       frames[len(frames) // 2], len(rs)))
+    for ds in out:
+        out[ds].sort(key=lambda t: (t[2], t[3]))
+    return out
+
+
+def print_set_recommendation(rows, psnr, dataset=None, stream=sys.stdout):
+    """'Cheapest set meeting `psnr` dB anywhere on the ring' (every measured angle)."""
+    if not any(r["stage"] == TURNED_STAGE for r in rows):
+        return {}
+    found = recommend_set(rows, psnr, dataset)
+    print("\nCheapest camera set with PSNR >= %g dB at every measured angle (stage '%s'; "
+          "cheapest = fewest bytes of the whole set, then frame time):" % (psnr, TURNED_STAGE),
+          file=stream)
+    datasets = sorted({r["dataset"] for r in rows if r["stage"] == TURNED_STAGE and
+                       (not dataset or r["dataset"] == dataset)})
+    for ds in datasets:
+        cands = found.get(ds, [])
+        if not cands:
+            rs = [r for r in rows if r["stage"] == TURNED_STAGE and r["dataset"] == ds]
+            worst = {}
+            for r in rs:
+                worst[r["variant"]] = min(worst.get(r["variant"], 1e9), r["psnr_db"])
+            best = max(worst.items(), key=lambda kv: kv[1])
+            print("  %s: no measured set meets it; best worst-angle PSNR %.1f dB (%s)"
+                  % (ds, best[1], best[0]), file=stream)
+            continue
+        v, worst, nbytes, fm, n = cands[0]
+        print("  %s: -> %s: worst %.1f dB over %d angles, %.2f MiB, %.1f ms/frame (median)"
+              % (ds, v, worst, n, nbytes / 2.0 ** 20, fm), file=stream)
+    return found
+
+
 def describe(r):
     parts = ["%s %dpx" % (r["stage"], r["image_size"]), "L=%d %s" % (r["intervals"], r["spacing"])]
     if r["stage"] == "colour model":
@@ -263,6 +315,17 @@ def self_test():
     text = s.getvalue()
     assert "-> storage 256px, L=16" in text and "nothing measured meets both budgets" in text, text
     assert "volumetric synthesis: meets both up to 15 deg" in text, text
+    # Camera sets: the cheapest set whose every angle meets the budget.
+    trows = [row("A", TURNED_STAGE, 64, 16, 0.0, f, b, p, angle_deg=a, variant=v)
+             for v, b, f, ps in [("ring 6", 6e6, 10.0, [31.0, 29.0]), ("ring 12", 12e6, 12.0, [35.0, 33.0]),
+                                 ("sphere 26", 26e6, 20.0, [40.0, 39.0])]
+             for a, p in zip([15.0, 30.0], ps)]
+    sets = recommend_set(trows, 30.0)
+    assert [t[0] for t in sets["A"]] == ["ring 12", "sphere 26"], sets
+    assert recommend_set(trows, 45.0) == {}
+    s2 = io.StringIO()
+    print_set_recommendation(trows, 30.0, stream=s2)
+    assert "-> ring 12: worst 33.0 dB over 2 angles" in s2.getvalue(), s2.getvalue()
     print("recommender self-test: ok")
     print(text)
 
@@ -647,6 +710,8 @@ def main(argv=None):
     p.add_argument("--dataset", default=None)
     p.add_argument("--table", default=None, help="points.csv to recommend from")
     p.add_argument("--top", type=int, default=3)
+    p.add_argument("--set-psnr", type=float, default=30.0,
+                   help="camera sets: the PSNR every measured angle must meet (default 30)")
     p.add_argument("--check", metavar="OUTDIR")
     p.add_argument("--self-test", action="store_true")
     p.add_argument("--report", metavar="OUTDIR")
@@ -665,8 +730,10 @@ def main(argv=None):
         if not os.path.exists(table):
             raise SystemExit("no measured table at %s: run scripts/bench.sh (or --quick) first" % table)
         print("table: %s" % table)
-        found = print_recommendation(read_csv(table), a.psnr, a.frame_ms, a.dataset, a.top)
-        return 0 if found else 1
+        table_rows = read_csv(table)
+        found = print_recommendation(table_rows, a.psnr, a.frame_ms, a.dataset, a.top)
+        sets = print_set_recommendation(table_rows, a.set_psnr, a.dataset)
+        return 0 if found or sets else 1
     return 0
 
 

@@ -70,7 +70,7 @@ NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
 #   run(scenes, cfg, rows, out, log) -> markdown text of its own report section
 # (rows: points.csv rows it adds, with the `variant` column naming its setting; `cfg` is QUICK or
 # FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
-EXTRA_STAGES = []
+EXTRA_STAGES = ["stage_turned_views"]
 
 
 def parse_args():
@@ -593,6 +593,7 @@ def main():
     log("\nwrote %s, plots in %s, tables in %s (%.0f s)" % (a.doc, a.images, a.out, meta["wall_s"]))
     log("")
     AR.print_recommendation(AR.read_csv(os.path.join(a.out, "points.csv")), 35.0, 30.0)
+    AR.print_set_recommendation(AR.read_csv(os.path.join(a.out, "points.csv")), 30.0)
     if failed:
         raise SystemExit("accuracy_vs_time: %d stage(s) failed: %s" % (len(failed), "; ".join(failed)))
     if a.check:

@@ -11,13 +11,15 @@ namespace render
 {
 bool CompositePass::Wanted(const FrameContext& ctx) const
 {
-  return ctx.Identity || (ctx.Synthesize && ctx.Graph.Valid(PassSynthesis));
+  return ctx.Identity || (ctx.Synthesize && ctx.Graph.Valid(PassSynthesis)) ||
+    (ctx.MergeSegments && ctx.Graph.Valid(PassSegmentSynthesis));
 }
 
 CompositePass::Features CompositePass::FeaturesOf(const FrameContext& ctx)
 {
   const FrameSettings& s = ctx.Settings;
-  const bool geometry = ctx.HaveGeometry();
+  // Stale synthesis targets are no geometry (a merged frame may skip the layers' synthesis).
+  const bool geometry = ctx.HaveGeometry() && (ctx.Identity || ctx.Synthesize);
   const bool index = ctx.HaveIndex();
   Features f;
   f.Lighting = ctx.Lit && geometry && index && ctx.Graph.Valid(PassLighting);
@@ -25,6 +27,8 @@ CompositePass::Features CompositePass::FeaturesOf(const FrameContext& ctx)
   f.Enhance = s.Enhancement && geometry && index && ctx.Graph.Valid(PassEnhancement);
   f.Volume = ctx.WantVolume && ctx.Graph.Valid(PassVolumeSynthesis);
   f.Layers = geometry ? ctx.Proxies.NumLayers : 0;
+  f.Merged = ctx.MergeSegments && ctx.Graph.Valid(PassSegmentSynthesis);
+  f.Confidence = ctx.ShowConfidence && ctx.Graph.Valid(PassConfidence);
   return f;
 }
 
@@ -34,12 +38,22 @@ void CompositePass::SetState(FrameContext& ctx, const Features& f)
   glBindFramebuffer(GL_FRAMEBUFFER, v.TargetFramebuffer);
   glViewport(v.ViewportX, v.ViewportY, ctx.VW, ctx.VH);
   glDisable(GL_SCISSOR_TEST);
-  if (ctx.Synthesize && ctx.Settings.Output == OutputMode::Color)
+  if ((ctx.Synthesize || f.Merged) && !f.Confidence && ctx.Settings.Output == OutputMode::Color)
   {
     // Nothing outside the synthesis box (with volume synthesis: the box of its shell): the
     // composite adds nothing there, so it is scissored to the box (within the host's scissor
     // box when there is one).
-    const int* r = f.Volume ? ctx.VolumeRect : ctx.SynthRect;
+    int r[4];
+    std::copy(f.Volume ? ctx.VolumeRect : ctx.SynthRect, (f.Volume ? ctx.VolumeRect : ctx.SynthRect) + 4, r);
+    if (f.Merged)
+    {
+      const int* m = ctx.SegmentRect;
+      const bool none = !ctx.Synthesize || r[2] <= r[0] || r[3] <= r[1];
+      r[0] = none ? m[0] : std::min(r[0], m[0]);
+      r[1] = none ? m[1] : std::min(r[1], m[1]);
+      r[2] = none ? m[2] : std::max(r[2], m[2]);
+      r[3] = none ? m[3] : std::max(r[3], m[3]);
+    }
     int x0 = v.ViewportX + r[0], y0 = v.ViewportY + r[1];
     int x1 = v.ViewportX + r[2], y1 = v.ViewportY + r[3];
     if (ctx.HostScissor)
@@ -88,8 +102,9 @@ void CompositePass::SetUniforms(FrameContext& ctx, gl::Program& prog, const Feat
     }
   };
   const bool reference = ctx.Reference;
-  bind("uDepth", &ctx.Geometry());
-  bind("uSource", ctx.Identity || !reference ? nullptr : &r.SynthSource);
+  // Without geometry (segments only) uDepth is any view-sized texture (no layer is read).
+  bind("uDepth", f.Layers > 0 || ctx.Identity ? &ctx.Geometry() : &r.MergedColor);
+  bind("uSource", ctx.Identity || !reference || f.Merged ? nullptr : &r.SynthSource);
   bind("uIndex", ctx.Identity || !ctx.HaveIndex() ? nullptr : &r.SynthIndex);
   bind("uReference", &ctx.ReferenceTexture());
   bind("uDiffuse", f.Lighting ? &r.Diffuse : nullptr);
@@ -97,7 +112,11 @@ void CompositePass::SetUniforms(FrameContext& ctx, gl::Program& prog, const Feat
   bind("uAO", f.AO ? &r.AO : nullptr);
   bind("uEnhance", f.Enhance ? &r.Enhance : nullptr);
   bind("uVolume", f.Volume ? &r.VolumeColor : nullptr);
+  bind("uMerged", f.Merged ? &r.MergedColor : nullptr);
+  bind("uConfidence", f.Confidence ? &r.Confidence : nullptr);
   prog.Set("uVolumeOn", f.Volume ? 1 : 0);
+  prog.Set("uMergedOn", f.Merged ? 1 : 0);
+  prog.Set("uConfidenceOn", f.Confidence ? 1 : 0);
   const float psize[2] = { float(ctx.Proxies.Width), float(ctx.Proxies.Height) };
   prog.Set2("uProxySize", psize);
   prog.Set("uIdentity", ctx.Identity ? 1 : 0);
@@ -124,7 +143,8 @@ bool CompositePass::Run(FrameContext& ctx)
     { "uNumLayers", f.Layers }, { "uColoring", ctx.Reference ? 1 : 0 },
     { "uOutput", static_cast<int>(ctx.Settings.Output) }, { "uLighting", f.Lighting ? 1 : 0 },
     { "uAOOn", f.AO ? 1 : 0 }, { "uEnhanceOn", f.Enhance ? 1 : 0 },
-    { "uVolumeOn", f.Volume ? 1 : 0 } };
+    { "uVolumeOn", f.Volume ? 1 : 0 }, { "uMergedOn", f.Merged ? 1 : 0 },
+    { "uConfidenceOn", f.Confidence ? 1 : 0 } };
   gl::Program* prog = ctx.Shaders.Get("ProxyQuad_vs.glsl", "ProxyComposite_fs.glsl", constants);
   if (!prog)
   {

@@ -2,7 +2,7 @@
  * The composite (every frame): the layers (LayerColors, LayerOpacities) or the Reference
  * carried to the view by synthesis, shaded by the effects that ran, blended (premultiplied,
  * ONE / ONE_MINUS_SRC_ALPHA) into the client's framebuffer at its viewport; scissored to the
- * synthesis (or volume) box. OutputMode::EncodedDepth writes the front depth instead (tests).
+ * synthesis (or volume, or segment synthesis) box; the confidence map over the view when shown. OutputMode::EncodedDepth writes the front depth instead (tests).
  * Specialised per feature set: only the effects that are on are compiled in.
  */
 #ifndef ProxyImages_CompositePass_h
@@ -41,6 +41,7 @@ private:
   {
     bool Lighting, AO, Enhance, Volume;
     int Layers;
+    bool Merged, Confidence; ///< segment synthesis colour; the confidence map drawn over it
   };
   static Features FeaturesOf(const FrameContext& ctx);
   static void SetState(FrameContext& ctx, const Features& f);

@@ -8,6 +8,9 @@
 //   depth layer or, with volume synthesis, where nearer, by the edge and back of the front
 //   surface thickened along the proxy rays (uVolume); at the generating camera it is shown as
 //   it is. Relighting and ambient occlusion of the front surface modulate it.
+// uMergedOn 1 (segment synthesis): the Reference colour is the merged segments' (uMerged).
+// uConfidenceOn 1: the confidence map (uConfidence) is drawn over the result, half opaque: green
+//   where the matter was seen by a stored view along a near ray, to red at 30 deg or unseen.
 // uOutput 1 writes the front depth instead, encoded in 24 bits over uDepthRange
 //   (0 = no hit; else 1 + round((t - lo) / (hi - lo) * (2^24 - 2))), blending off: a readable
 //   channel for tests of the synthesized geometry.
@@ -25,12 +28,16 @@ uniform sampler2D uAO;        // proxy space (AO per layer at each proxy pixel)
 uniform sampler2D uEnhance;   // proxy space (E of the front surface at each proxy pixel)
 uniform sampler2D uVolume;    // volume synthesis: the shell's Reference colour (alpha < 0: none)
 uniform sampler2D uIndex;     // synthesized: proxy pixel index (j * width + i) of layers 0..3
+uniform sampler2D uMerged;    // segment synthesis: premultiplied RGBA
+uniform sampler2D uConfidence; // confidence map (views, angle, depth spread, unseen fraction)
 uniform vec2 uProxySize;
 uniform vec2 uDepthRange;
 // The feature switches: compile-time constants in a specialised variant (the mapper defines
 // them, one variant per feature set; llvmpipe would otherwise run every branch), else uniforms.
 #ifndef PROXY_SPECIALISED
 uniform int uVolumeOn;
+uniform int uMergedOn;
+uniform int uConfidenceOn;
 uniform int uIdentity;   // 1: the view is the generating camera, pixels map one to one
 uniform int uNumLayers;
 uniform int uColoring;
@@ -133,6 +140,10 @@ void main()
     {
       ref = texelFetch(uReference, p, 0);
     }
+    else if (uMergedOn != 0)
+    {
+      ref = texelFetch(uMerged, p, 0);
+    }
     else
     {
       vec4 src = texelFetch(uSource, p, 0);
@@ -179,6 +190,16 @@ void main()
     if (e.w > 0.0)
     {
       result.rgb = clamp(result.rgb + uEnhanceStrength * e.x * result.a, vec3(0.0), vec3(result.a));
+    }
+  }
+  if (uConfidenceOn != 0)
+  {
+    vec4 c = texelFetch(uConfidence, p, 0);
+    if (c.w >= 0.0)
+    {
+      // q: 1 seen along a stored ray, falling with the angle (0 at 30 deg) and the unseen part.
+      float q = clamp(1.0 - c.y / 30.0, 0.0, 1.0) * (1.0 - c.w) * min(c.x, 1.0);
+      result = 0.5 * result + 0.5 * vec4(1.0 - q, q, 0.0, 1.0);
     }
   }
   gl_FragData[0] = result;

@@ -1,0 +1,166 @@
+#include "SegmentViews.h"
+
+#include "FrameContext.h"
+#include "ProxyGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace proxyimages
+{
+namespace render
+{
+namespace
+{
+// Re-lays one view's per-pixel segment arrays into the three textures' layouts.
+void UploadSegments(const ProxySet& p, SegmentTextures& t)
+{
+  const int w = p.Width, h = p.Height, s = std::max(1, p.NumSegments);
+  const size_t n = static_cast<size_t>(w) * h;
+  const int pairs = (s + 1) / 2;
+  std::vector<float> colors(4 * n * s, 0.0f), depths(4 * n * pairs, -1.0f), info(4 * n, 0.0f);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const int count = std::min(s, std::max(0, static_cast<int>(p.SegmentCount[i] + 0.5f)));
+    float transmit = 1.0f, first = -1.0f, last = -1.0f;
+    for (int k = 0; k < count; ++k)
+    {
+      const float* c = &p.SegmentColor[(i * s + k) * 4];
+      const float* d = &p.SegmentDepth[(i * s + k) * 2];
+      std::copy(c, c + 4, &colors[(k * n + i) * 4]);
+      std::copy(d, d + 2, &depths[((k / 2) * n + i) * 4 + 2 * (k & 1)]);
+      first = k == 0 ? d[0] : first;
+      last = d[1];
+      transmit *= 1.0f - std::min(1.0f, std::max(0.0f, c[3]));
+    }
+    info[4 * i] = static_cast<float>(count);
+    info[4 * i + 1] = first;
+    info[4 * i + 2] = last;
+    info[4 * i + 3] = transmit;
+  }
+  t.Colors.Allocate3D(w, h, s, colors.data());
+  t.Depths.Allocate3D(w, h, pairs, depths.data());
+  t.Info.Allocate2D(w, h, info.data(), false);
+  t.Version = p.Version;
+}
+
+SegmentTextures& Ensure(FrameResources& r, const ProxySet& p)
+{
+  auto& cache = r.SegmentViews;
+  for (SegmentTextures& t : cache)
+  {
+    if (t.Version == p.Version && t.Colors)
+    {
+      t.LastUse = r.FrameNumber;
+      return t;
+    }
+  }
+  // A new entry, or the least recently used one not used this frame (at most 8 are kept).
+  SegmentTextures* slot = nullptr;
+  if (cache.size() < 8)
+  {
+    cache.emplace_back();
+    slot = &cache.back();
+  }
+  else
+  {
+    slot = &*std::min_element(cache.begin(), cache.end(),
+      [](const SegmentTextures& a, const SegmentTextures& b) { return a.LastUse < b.LastUse; });
+  }
+  UploadSegments(p, *slot);
+  slot->LastUse = r.FrameNumber;
+  return *slot;
+}
+
+void SetView(gl::Program& prog, int v, const ProxySet& p)
+{
+  const ProxyCamera cam(p.Camera);
+  auto name = [v](const char* base) { return std::string(base) + "[" + std::to_string(v) + "]"; };
+  auto set3 = [&](const char* base, const glm::dvec3& x) {
+    const float f[3] = { float(x.x), float(x.y), float(x.z) };
+    prog.Set3(name(base).c_str(), f);
+  };
+  prog.Set(name("uSModel").c_str(), static_cast<int>(p.Camera.Model));
+  set3("uSPos", p.Camera.Position);
+  set3("uSRight", cam.Right());
+  set3("uSUp", cam.Up());
+  set3("uSFwd", cam.Forward());
+  prog.Set(name("uSScale").c_str(), static_cast<float>(cam.PixelsPerPlaneUnit()));
+  const float pole[2] = { float(cam.Pole().x), float(cam.Pole().y) };
+  prog.Set2(name("uSPole").c_str(), pole);
+  const float size[2] = { float(p.Width), float(p.Height) };
+  prog.Set2(name("uSSize").c_str(), size);
+  prog.Set(name("uSSlots").c_str(), p.NumSegments);
+  prog.Set(name("uSPad").c_str(), static_cast<float>(0.5 * std::max(0.0, p.SampleDistance)));
+}
+} // namespace
+
+std::vector<double> SegmentViewsKey(const FrameContext& ctx)
+{
+  const CameraSpec& v = ctx.View.Camera;
+  std::vector<double> key = { double(v.Model), v.Position.x, v.Position.y, v.Position.z,
+    v.FocalPoint.x, v.FocalPoint.y, v.FocalPoint.z, v.ViewUp.x, v.ViewUp.y, v.ViewUp.z,
+    v.ViewAngle, v.ParallelScale, double(ctx.VW), double(ctx.VH), ctx.View.Near, ctx.View.Far,
+    double(ctx.Settings.SegmentSteps) };
+  for (const ProxySet* p : ctx.SegmentViews)
+  {
+    key.push_back(p->Version);
+  }
+  return key;
+}
+
+void BindSegmentViews(FrameContext& ctx, gl::Program& prog)
+{
+  FrameResources& r = ctx.Resources;
+  prog.Use();
+  const int views = std::min<int>(MaxSegmentViews, static_cast<int>(ctx.SegmentViews.size()));
+  for (int v = 0; v < MaxSegmentViews; ++v)
+  {
+    // Unused slots repeat view 0 (every sampler must name a texture of its type).
+    const ProxySet& p = *ctx.SegmentViews[v < views ? v : 0];
+    const SegmentTextures& t = Ensure(r, p);
+    t.Colors.Bind(3 * v);
+    t.Depths.Bind(3 * v + 1);
+    t.Info.Bind(3 * v + 2);
+    const std::string k = std::to_string(v);
+    prog.Set(("uColor" + k).c_str(), 3 * v);
+    prog.Set(("uDepths" + k).c_str(), 3 * v + 1);
+    prog.Set(("uInfo" + k).c_str(), 3 * v + 2);
+    SetView(prog, v, p);
+  }
+  prog.Set("uNumViews", views);
+  const double* b = ctx.MarchBounds;
+  const float bmin[3] = { float(b[0]), float(b[2]), float(b[4]) };
+  const float bmax[3] = { float(b[1]), float(b[3]), float(b[5]) };
+  prog.Set3("uBoundsMin", bmin);
+  prog.Set3("uBoundsMax", bmax);
+  const float vsize[2] = { float(ctx.VW), float(ctx.VH) };
+  prog.Set2("uViewSize", vsize);
+  prog.Set("uNear", static_cast<float>(ctx.View.Near));
+  prog.Set("uFar", static_cast<float>(ctx.View.Far));
+  prog.Set("uSteps", std::max(1, ctx.Settings.SegmentSteps));
+  prog.Set("uFloorAngle", static_cast<float>(0.5 * 3.14159265358979323846 / 180.0));
+  FrameContext::SetCamera(prog, 'V', ctx.ViewCam);
+}
+
+void SegmentViewBox(const FrameContext& ctx, int rect[4])
+{
+  const double* b = ctx.MarchBounds;
+  int r[4] = { 1 << 30, 1 << 30, -(1 << 30), -(1 << 30) };
+  const bool any =
+    GrowViewBox(ctx.ViewCam, glm::dvec3(b[0], b[2], b[4]), glm::dvec3(b[1], b[3], b[5]), r);
+  for (int k = 0; k < 4; ++k)
+  {
+    rect[k] = any ? r[k] : 0;
+  }
+  if (any)
+  {
+    rect[0] = std::max(0, rect[0]);
+    rect[1] = std::max(0, rect[1]);
+    rect[2] = std::min(ctx.VW, rect[2]);
+    rect[3] = std::min(ctx.VH, rect[3]);
+  }
+}
+} // namespace render
+} // namespace proxyimages

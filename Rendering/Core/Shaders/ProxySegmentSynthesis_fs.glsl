@@ -1,0 +1,247 @@
+//PROXY::System::Dec
+//=========================================================================
+// Segment synthesis: the view's volume rendering rebuilt from the depth segments of up to four
+// stored views (one proxy image, or the nearest views of a camera set), merged per sample.
+//
+// Each view's segments define, along its own rays, a piecewise-constant medium: segment k of a
+// pixel spans [near - pad, far + pad] with optical depth tau = -ln(1 - a_k) spread evenly over
+// it, and emission rgb_k / a_k (the segment's premultiplied colour composited alone). The view
+// ray is marched through the volume bounds in uSteps steps over the bounds' diagonal; at each
+// sample x every view that has x in its frame gives its extinction and emission at x (the
+// nearest source pixel, x's distance along its ray), with the weight
+//   w_v = (T_v(x) + 1e-4) / (angle_v^2 + a0^2)
+// where T_v(x) is the view's transmittance from its eye to x (what it saw of x) and angle_v the
+// angle between the view ray and the source ray through x. The views' extinctions are averaged
+// with these weights (their optical depths averaged, so matter seen by two views is not counted
+// twice; for two equal weights this is the 1 - (1 - a)^(1/2) split of each view's runs), the
+// emission is extinction-weighted, and the samples are composited front to back.
+//
+// PROXY_CONFIDENCE 0 writes the premultiplied RGBA (gl_FragData[0]);
+// PROXY_CONFIDENCE 1 writes the confidence map instead (gl_FragData[0]):
+//   x: the views that saw the ray's matter (opacity-weighted mean count),
+//   y: the angle (degrees) to the nearest stored ray through that matter (opacity-weighted),
+//   z: the spread (standard deviation) of the matter's depth along the view ray,
+//   w: the fraction of the ray's samples inside the bounds that no view had in its frame
+//      (-1: the ray misses the bounds).
+//=========================================================================
+//PROXY::Output::Dec
+//PROXY::Common::Dec
+
+in vec2 texCoord;
+
+#ifndef PROXY_CONFIDENCE
+#define PROXY_CONFIDENCE 0
+#endif
+
+uniform vec2 uViewSize;
+uniform vec3 uBoundsMin;
+uniform vec3 uBoundsMax;
+uniform float uNear;
+uniform float uFar;
+uniform int uSteps;
+uniform float uFloorAngle; // a0, radians
+uniform int uNumViews;     // 1..4
+
+// The stored views: camera, size, slots, padding of each segment's extent.
+uniform int uSModel[4];
+uniform vec3 uSPos[4];
+uniform vec3 uSRight[4];
+uniform vec3 uSUp[4];
+uniform vec3 uSFwd[4];
+uniform float uSScale[4];
+uniform vec2 uSPole[4];
+uniform vec2 uSSize[4];
+uniform int uSSlots[4];
+uniform float uSPad[4];
+
+// Per view: slot k's colour at depth k (RGBA), slot pairs' (near, far, near, far) at depth k/2,
+// and (count, first near, last far, transmittance after the last segment) per pixel.
+uniform sampler3D uColor0;
+uniform sampler3D uColor1;
+uniform sampler3D uColor2;
+uniform sampler3D uColor3;
+uniform sampler3D uDepths0;
+uniform sampler3D uDepths1;
+uniform sampler3D uDepths2;
+uniform sampler3D uDepths3;
+uniform sampler2D uInfo0;
+uniform sampler2D uInfo1;
+uniform sampler2D uInfo2;
+uniform sampler2D uInfo3;
+
+struct ViewSample
+{
+  float Sigma;  // extinction per unit length
+  vec3 Emit;    // emission colour
+  float Weight; // w_v (0: the view did not have x in its frame)
+  float Angle;  // radians
+};
+
+// View v's medium at x, for the view ray direction `dir`.
+ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v, vec3 x, vec3 dir)
+{
+  ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0);
+  vec3 rel = x - uSPos[v];
+  float z = dot(rel, uSFwd[v]);
+  vec2 lateral = vec2(dot(rel, uSRight[v]), dot(rel, uSUp[v]));
+  vec2 px;
+  float d;
+  vec3 sdir;
+  if (uSModel[v] == PROXY_CAMERA_ORTHOGRAPHIC)
+  {
+    px = lateral * uSScale[v] + uSPole[v];
+    d = z;
+    sdir = uSFwd[v];
+  }
+  else
+  {
+    if (z <= 0.0)
+    {
+      return s;
+    }
+    px = lateral / z * uSScale[v] + uSPole[v];
+    d = length(rel);
+    sdir = rel / max(d, 1e-30);
+  }
+  if (px.x < 0.0 || px.y < 0.0 || px.x >= uSSize[v].x || px.y >= uSSize[v].y)
+  {
+    return s;
+  }
+  ivec2 ip = ivec2(px);
+  vec4 pix = texelFetch(info, ip, 0);
+  float pad = uSPad[v];
+  float vis = 1.0;
+  if (pix.x > 0.5 && d >= pix.y - pad)
+  {
+    if (d > pix.z + pad)
+    {
+      vis = pix.w;
+    }
+    else
+    {
+      int count = int(pix.x + 0.5);
+      for (int k = 0; k < 64; ++k)
+      {
+        if (k >= count)
+        {
+          break;
+        }
+        vec4 nf = texelFetch(depths, ivec3(ip, k / 2), 0);
+        vec2 e = (k & 1) == 0 ? nf.xy : nf.zw;
+        float lo = e.x - pad, hi = e.y + pad;
+        if (d < lo)
+        {
+          break; // in the gap before slot k
+        }
+        vec4 c = texelFetch(colors, ivec3(ip, k), 0);
+        float a = clamp(c.a, 0.0, 1.0 - 1e-6);
+        if (d <= hi)
+        {
+          float len = max(hi - lo, 1e-6 * max(1.0, abs(hi)));
+          float tau = -log(1.0 - a);
+          s.Sigma = tau / len;
+          s.Emit = a > 1e-8 ? c.rgb / a : vec3(0.0);
+          vis *= exp(-s.Sigma * (d - lo));
+          break;
+        }
+        vis *= 1.0 - a;
+      }
+    }
+  }
+  float cosang = clamp(dot(sdir, dir), -1.0, 1.0);
+  s.Angle = acos(cosang);
+  s.Weight = (vis + 1e-4) / (s.Angle * s.Angle + uFloorAngle * uFloorAngle);
+  return s;
+}
+
+// The view ray's [t0, t1] inside the bounds (and the clipping range); false when it misses.
+bool clipRay(vec3 o, vec3 dir, out float t0, out float t1)
+{
+  vec3 inv = 1.0 / dir;
+  vec3 ta = (uBoundsMin - o) * inv, tb = (uBoundsMax - o) * inv;
+  vec3 lo = min(ta, tb), hi = max(ta, tb);
+  t0 = max(max(lo.x, lo.y), max(lo.z, 0.0));
+  t1 = min(min(hi.x, hi.y), hi.z);
+  if (uVModel != PROXY_CAMERA_ORTHOGRAPHIC)
+  {
+    // The clipping range is along the view direction.
+    float c = max(dot(dir, uVFwd), 1e-6);
+    t0 = max(t0, uNear / c);
+    t1 = min(t1, uFar / c);
+  }
+  return t1 > t0;
+}
+
+void main()
+{
+  vec2 px = texCoord * uViewSize;
+  vec3 o, dir;
+  viewRay(px, o, dir);
+  float t0, t1;
+  if (!clipRay(o, dir, t0, t1))
+  {
+    gl_FragData[0] = PROXY_CONFIDENCE == 1 ? vec4(0.0, 0.0, 0.0, -1.0) : vec4(0.0);
+    return;
+  }
+  float h = length(uBoundsMax - uBoundsMin) / float(uSteps);
+  int n = int(ceil((t1 - t0) / h));
+  float transmit = 1.0;
+  vec3 rgb = vec3(0.0);
+  // Confidence moments (opacity-weighted).
+  float wSum = 0.0, wViews = 0.0, wAngle = 0.0, wT = 0.0, wT2 = 0.0;
+  int unseen = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    float ta = t0 + float(i) * h;
+    float len = min(h, t1 - ta);
+    float t = ta + 0.5 * len;
+    vec3 x = o + t * dir;
+    ViewSample s[4];
+    s[0] = sampleView(uColor0, uDepths0, uInfo0, 0, x, dir);
+    s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0);
+    s[2] = uNumViews > 2 ? sampleView(uColor2, uDepths2, uInfo2, 2, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0);
+    s[3] = uNumViews > 3 ? sampleView(uColor3, uDepths3, uInfo3, 3, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0);
+    float w = 0.0, ws = 0.0, seen = 0.0, nearest = 10.0;
+    vec3 we = vec3(0.0);
+    for (int v = 0; v < 4; ++v)
+    {
+      w += s[v].Weight;
+      ws += s[v].Weight * s[v].Sigma;
+      we += s[v].Weight * s[v].Sigma * s[v].Emit;
+      if (s[v].Weight > 0.0)
+      {
+        seen += 1.0;
+        nearest = min(nearest, s[v].Angle);
+      }
+    }
+    if (w <= 0.0)
+    {
+      ++unseen;
+      continue;
+    }
+    float sigma = ws / w;
+    float alpha = 1.0 - exp(-sigma * len);
+    vec3 emit = ws > 0.0 ? we / ws : vec3(0.0);
+    float contrib = transmit * alpha;
+    rgb += contrib * emit;
+    wSum += contrib;
+    wViews += contrib * seen;
+    wAngle += contrib * nearest;
+    wT += contrib * t;
+    wT2 += contrib * t * t;
+    transmit *= 1.0 - alpha;
+    if (transmit < 1e-5 && PROXY_CONFIDENCE == 0)
+    {
+      break;
+    }
+  }
+#if PROXY_CONFIDENCE == 1
+  float views = wSum > 0.0 ? wViews / wSum : 0.0;
+  float angle = wSum > 0.0 ? degrees(wAngle / wSum) : 0.0;
+  float meanT = wSum > 0.0 ? wT / wSum : 0.0;
+  float spread = wSum > 0.0 ? sqrt(max(wT2 / wSum - meanT * meanT, 0.0)) : 0.0;
+  gl_FragData[0] = vec4(views, angle, spread, n > 0 ? float(unseen) / float(n) : 0.0);
+#else
+  gl_FragData[0] = vec4(rgb, 1.0 - transmit);
+#endif
+}
