@@ -350,7 +350,8 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
   this->Modified();
 }
 
-void vtkProxyImageMapper::UpdateRotationWarning(const ProxyCamera& viewCam, int viewWidth)
+void vtkProxyImageMapper::UpdateRotationWarning(
+  const ProxyCamera& viewCam, int viewWidth, bool merged)
 {
   auto& in = *this->Internals;
   const ProxyCamera proxyCam(in.Current->Camera);
@@ -384,7 +385,7 @@ void vtkProxyImageMapper::UpdateRotationWarning(const ProxyCamera& viewCam, int 
   }
   this->ViewRotation = vtkMath::DegreesFromRadians(
     std::acos(std::max(-1.0, std::min(1.0, glm::dot(viewCam.Forward(), proxyCam.Forward())))));
-  const int warn = this->ViewRotation > this->WarningAngle ? 1 : 0;
+  const int warn = !merged && this->ViewRotation > this->WarningAngle ? 1 : 0;
   if (warn && !this->RotationWarningShown)
   {
     vtkWarningMacro(<< "the view is rotated " << static_cast<int>(this->ViewRotation)
@@ -459,7 +460,6 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   {
     return;
   }
-  this->UpdateRotationWarning(ProxyCamera(view.Camera), view.Camera.Width);
   render::FrameSettings settings;
   this->MakeSettings(settings);
   render::FrameStats stats;
@@ -470,6 +470,10 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   {
     in.Current = &in.Views.Views[stats.ChosenViews.front()];
   }
+  // The rotation warning for the proxies drawn (a set's nearest view): after the frame, which
+  // chose that view (the text actor draws after this mapper). Merged segments are not the layer
+  // synthesis whose error the radiality predicts: no warning then.
+  this->UpdateRotationWarning(ProxyCamera(view.Camera), view.Camera.Width, stats.MergedSegments);
   this->LastNumberOfChosenViews = static_cast<int>(stats.ChosenViews.size());
   this->LastNearestView = stats.ChosenViews.empty() ? -1 : stats.ChosenViews.front();
   if (!drawn && in.Renderer.Error() != in.LastError)

@@ -276,7 +276,8 @@ protected:
   /// The pass library's settings from the display's properties (and its maps).
   void MakeSettings(proxyimages::render::FrameSettings& settings);
   /// The radiality histogram, warning angle and the warning text for this view.
-  void UpdateRotationWarning(const proxyimages::ProxyCamera& viewCamera, int viewWidth);
+  void UpdateRotationWarning(
+    const proxyimages::ProxyCamera& viewCamera, int viewWidth, bool merged);
 
   int Coloring = ColorByLayers;
   bool Relighting = true;

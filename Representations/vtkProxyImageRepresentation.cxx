@@ -259,6 +259,8 @@ void vtkProxyImageRepresentation::SetVisibility(bool val)
 {
   this->Superclass::SetVisibility(val);
   this->Actor->SetVisibility(val ? 1 : 0);
+  // A hidden display shows no rotation warning either.
+  this->WarningText->SetVisibility(val ? 1 : 0);
 }
 
 // clang-format off

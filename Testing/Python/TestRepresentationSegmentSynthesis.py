@@ -160,6 +160,7 @@ T.check(np.abs(twin - img).max() <= 1.0,
         "two identical views draw what one does (max difference %.0f levels)" % np.abs(twin - img).max())
 finite_frame(same2, "identical views")
 # 90 and 180 deg from the only view: finite; what it saw is still placed (the shell is round).
+single = show(F.proxy_image(SCENE, cam_at(0.0)), "single again")
 for a in (90.0, 180.0):
     hard = render_at(single, cam_at(a))
     results["single, %d deg" % a] = T.psnr(hard, truth_at(cam_at(a)))
@@ -199,13 +200,20 @@ T.check(mixed.max() == 0.0, "the refused set draws nothing")
 for k, v in results.items():
     print("PSNR %-36s %6.2f dB" % (k, v))
 
-# Floors: measured (llvmpipe, 80x64, SegmentSteps 256) minus 1.5 dB; the measured values are in
-# the comments. (Filled in from the first run.)
+# Floors: measured (llvmpipe under Xvfb, 80x64, SegmentSteps 256, 2026-12-17) minus about 2 dB;
+# the measured values in the comments.
 FLOORS = {
-    "single, at its camera": 40.0,
-    "two views 30 deg apart, halfway": 30.0,
-    "ring of 12, 15.0 deg": 30.0,
-    "ring of 12, 7.5 deg": 30.0,
+    "single, at its camera": 60.0,            # inf: the stored Reference, no synthesis
+    "single, 15 deg": 38.0,                   # 40.00
+    "two views 30 deg apart, halfway": 40.0,  # 42.15
+    "two views, at the second": 60.0,         # inf: that view alone
+    "ring of 12, 15.0 deg": 40.0,             # 42.15
+    "ring of 12, 7.5 deg": 40.0,              # 42.23
+    "ring of 12, 105.0 deg": 41.0,            # 43.11
+    "ring of 6, 30 deg": 39.0,                # 41.03
+    "single, 90 deg": 39.5,                   # 41.93
+    "single, 180 deg": 31.0,                  # 33.43
+    "inside the shell, moved 0.5": 25.0,      # 27.50
 }
 for k, floor in FLOORS.items():
     T.check(results[k] >= floor, "%s: %.2f dB >= %.1f dB" % (k, results[k], floor))

@@ -115,11 +115,23 @@ void BindSegmentViews(FrameContext& ctx, gl::Program& prog)
   FrameResources& r = ctx.Resources;
   prog.Use();
   const int views = std::min<int>(MaxSegmentViews, static_cast<int>(ctx.SegmentViews.size()));
+  // Every upload first: making a texture binds it on the active unit, which would replace an
+  // earlier view's binding there.
+  std::vector<const SegmentTextures*> textures;
+  for (int v = 0; v < views; ++v)
+  {
+    textures.push_back(&Ensure(r, *ctx.SegmentViews[v]));
+  }
+  for (int v = 0; v < views; ++v)
+  {
+    // Ensure() may have moved entries (the cache grows): look each one up again.
+    textures[v] = &Ensure(r, *ctx.SegmentViews[v]);
+  }
   for (int v = 0; v < MaxSegmentViews; ++v)
   {
     // Unused slots repeat view 0 (every sampler must name a texture of its type).
     const ProxySet& p = *ctx.SegmentViews[v < views ? v : 0];
-    const SegmentTextures& t = Ensure(r, p);
+    const SegmentTextures& t = *textures[v < views ? v : 0];
     t.Colors.Bind(3 * v);
     t.Depths.Bind(3 * v + 1);
     t.Info.Bind(3 * v + 2);

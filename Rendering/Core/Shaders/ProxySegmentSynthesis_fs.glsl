@@ -7,10 +7,12 @@
 // pixel spans [near - pad, far + pad] with optical depth tau = -ln(1 - a_k) spread evenly over
 // it, and emission rgb_k / a_k (the segment's premultiplied colour composited alone). The view
 // ray is marched through the volume bounds in uSteps steps over the bounds' diagonal; at each
-// sample x every view that has x in its frame gives its extinction and emission at x (the
-// nearest source pixel, x's distance along its ray), with the weight
-//   w_v = (T_v(x) + 1e-4) / (angle_v^2 + a0^2)
-// where T_v(x) is the view's transmittance from its eye to x (what it saw of x) and angle_v the
+// sample x every view that has x in its frame gives its extinction and emission at x (bilinear
+// over the four source pixels about x's projection, each at x's distance along its ray), with
+// the weight
+//   w_v = (T_v(x) + 1e-4) (1 - 0.95 D_v(x)) / (angle_v^2 + a0^2)
+// where T_v(x) is the view's transmittance from its eye to x (what it saw of x), D_v(x) how much
+// those four pixels disagree about matter at x (a silhouette of that view), and angle_v the
 // angle between the view ray and the source ray through x. The views' extinctions are averaged
 // with these weights (their optical depths averaged, so matter seen by two views is not counted
 // twice; for two equal weights this is the 1 - (1 - a)^(1/2) split of each view's runs), the
@@ -77,7 +79,58 @@ struct ViewSample
   float Angle;  // radians
 };
 
-// View v's medium at x, for the view ray direction `dir`.
+// The medium of source pixel ip of view v at ray distance d: extinction, emission colour, and
+// the view's transmittance from its eye to d (what it saw of that point).
+void lookupPixel(sampler3D colors, sampler3D depths, sampler2D info, int v, ivec2 ip, float d,
+  out float sigma, out vec3 emit, out float vis)
+{
+  sigma = 0.0;
+  emit = vec3(0.0);
+  vis = 1.0;
+  vec4 pix = texelFetch(info, ip, 0);
+  float pad = uSPad[v];
+  if (pix.x < 0.5 || d < pix.y - pad)
+  {
+    return; // in front of the first segment (or none): seen, empty
+  }
+  if (d > pix.z + pad)
+  {
+    vis = pix.w; // behind the last segment: empty, seen through all of them
+    return;
+  }
+  int count = int(pix.x + 0.5);
+  for (int k = 0; k < 64; ++k)
+  {
+    if (k >= count)
+    {
+      break;
+    }
+    vec4 nf = texelFetch(depths, ivec3(ip, k / 2), 0);
+    vec2 e = (k & 1) == 0 ? nf.xy : nf.zw;
+    float lo = e.x - pad, hi = e.y + pad;
+    if (d < lo)
+    {
+      break; // in the gap before slot k
+    }
+    vec4 c = texelFetch(colors, ivec3(ip, k), 0);
+    float a = clamp(c.a, 0.0, 1.0 - 1e-6);
+    if (d <= hi)
+    {
+      float len = max(hi - lo, 1e-6 * max(1.0, abs(hi)));
+      sigma = -log(1.0 - a) / len;
+      emit = a > 1e-8 ? c.rgb / a : vec3(0.0);
+      vis *= exp(-sigma * (d - lo));
+      return;
+    }
+    vis *= 1.0 - a;
+  }
+}
+
+// View v's medium at x, for the view ray direction `dir`: bilinear over the four source pixels
+// about x's projection (each looked up at x's distance along its ray). Where those pixels
+// disagree (some in matter, some empty: x is within a pixel of a silhouette of this view, whose
+// rays may graze the surface there for a long way), the view's weight falls to a twentieth, so
+// a view that sees the point squarely decides.
 ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v, vec3 x, vec3 dir)
 {
   ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0);
@@ -107,50 +160,37 @@ ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v,
   {
     return s;
   }
-  ivec2 ip = ivec2(px);
-  vec4 pix = texelFetch(info, ip, 0);
-  float pad = uSPad[v];
-  float vis = 1.0;
-  if (pix.x > 0.5 && d >= pix.y - pad)
+  // The four pixel centres about px (clamped to the image) and the bilinear weights.
+  vec2 g = px - 0.5;
+  vec2 f = fract(g);
+  ivec2 base = ivec2(floor(g));
+  ivec2 hiPix = ivec2(uSSize[v]) - 1;
+  float sig[4];
+  vec3 em[4];
+  float vi[4];
+  float lo = 1e30, hi = 0.0;
+  for (int k = 0; k < 4; ++k)
   {
-    if (d > pix.z + pad)
-    {
-      vis = pix.w;
-    }
-    else
-    {
-      int count = int(pix.x + 0.5);
-      for (int k = 0; k < 64; ++k)
-      {
-        if (k >= count)
-        {
-          break;
-        }
-        vec4 nf = texelFetch(depths, ivec3(ip, k / 2), 0);
-        vec2 e = (k & 1) == 0 ? nf.xy : nf.zw;
-        float lo = e.x - pad, hi = e.y + pad;
-        if (d < lo)
-        {
-          break; // in the gap before slot k
-        }
-        vec4 c = texelFetch(colors, ivec3(ip, k), 0);
-        float a = clamp(c.a, 0.0, 1.0 - 1e-6);
-        if (d <= hi)
-        {
-          float len = max(hi - lo, 1e-6 * max(1.0, abs(hi)));
-          float tau = -log(1.0 - a);
-          s.Sigma = tau / len;
-          s.Emit = a > 1e-8 ? c.rgb / a : vec3(0.0);
-          vis *= exp(-s.Sigma * (d - lo));
-          break;
-        }
-        vis *= 1.0 - a;
-      }
-    }
+    ivec2 ip = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), hiPix);
+    lookupPixel(colors, depths, info, v, ip, d, sig[k], em[k], vi[k]);
+    lo = min(lo, sig[k]);
+    hi = max(hi, sig[k]);
   }
+  float w[4] = float[4]((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+  float vis = 0.0;
+  vec3 we = vec3(0.0);
+  for (int k = 0; k < 4; ++k)
+  {
+    s.Sigma += w[k] * sig[k];
+    we += w[k] * sig[k] * em[k];
+    vis += w[k] * vi[k];
+  }
+  s.Emit = s.Sigma > 0.0 ? we / s.Sigma : vec3(0.0);
+  float disagreement = hi > 0.0 ? (hi - lo) / hi : 0.0;
   float cosang = clamp(dot(sdir, dir), -1.0, 1.0);
   s.Angle = acos(cosang);
-  s.Weight = (vis + 1e-4) / (s.Angle * s.Angle + uFloorAngle * uFloorAngle);
+  s.Weight = (vis + 1e-4) * (1.0 - 0.95 * disagreement) /
+    (s.Angle * s.Angle + uFloorAngle * uFloorAngle);
   return s;
 }
 
