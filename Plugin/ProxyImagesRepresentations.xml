@@ -122,7 +122,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ShowConfidence" command="SetShowConfidence" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Draws the confidence map over the view, half opaque: green where the matter along the pixel's ray was seen by a stored view along a nearby ray, through yellow to red where the nearest stored ray is 30 degrees or more away or no stored view had the matter in its frame. Per pixel it holds the number of views that saw the matter, the angle to the nearest stored ray, the spread of the matter's depth and the unseen fraction of the ray. Proxies with depth segments only (a single proxy image or a camera set); computed only while shown (its own pass).</Documentation>
+        <Documentation>Draws the confidence map over the view, half opaque: green where the matter along the pixel's ray was seen by a stored view along a nearby ray, through yellow to red where the nearest stored ray is 45 degrees or more away or no stored view had the matter in its frame. Per pixel it holds the number of views that saw the matter, the angle to the nearest stored ray, the spread of the matter's depth and the unseen fraction of the ray. Proxies with depth segments only (a single proxy image or a camera set); computed only while shown (its own pass).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SegmentSteps" command="SetSegmentSteps" number_of_elements="1" default_values="256">
         <IntRangeDomain name="range" min="8" max="4096" />

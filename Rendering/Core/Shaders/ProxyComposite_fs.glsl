@@ -10,7 +10,7 @@
 //   it is. Relighting and ambient occlusion of the front surface modulate it.
 // uMergedOn 1 (segment synthesis): the Reference colour is the merged segments' (uMerged).
 // uConfidenceOn 1: the confidence map (uConfidence) is drawn over the result, half opaque: green
-//   where the matter was seen by a stored view along a near ray, to red at 30 deg or unseen.
+//   where the matter was seen by a stored view along a near ray, to red at 45 deg or unseen.
 // uOutput 1 writes the front depth instead, encoded in 24 bits over uDepthRange
 //   (0 = no hit; else 1 + round((t - lo) / (hi - lo) * (2^24 - 2))), blending off: a readable
 //   channel for tests of the synthesized geometry.
@@ -197,8 +197,8 @@ void main()
     vec4 c = texelFetch(uConfidence, p, 0);
     if (c.w >= 0.0)
     {
-      // q: 1 seen along a stored ray, falling with the angle (0 at 30 deg) and the unseen part.
-      float q = clamp(1.0 - c.y / 30.0, 0.0, 1.0) * (1.0 - c.w) * min(c.x, 1.0);
+      // q: 1 seen along a stored ray, falling with the angle (0 at 45 deg) and the unseen part.
+      float q = clamp(1.0 - c.y / 45.0, 0.0, 1.0) * (1.0 - c.w) * min(c.x, 1.0);
       result = 0.5 * result + 0.5 * vec4(1.0 - q, q, 0.0, 1.0);
     }
   }

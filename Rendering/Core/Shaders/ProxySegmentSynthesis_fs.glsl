@@ -20,8 +20,9 @@
 //
 // PROXY_CONFIDENCE 0 writes the premultiplied RGBA (gl_FragData[0]);
 // PROXY_CONFIDENCE 1 writes the confidence map instead (gl_FragData[0]):
-//   x: the views that saw the ray's matter (opacity-weighted mean count),
-//   y: the angle (degrees) to the nearest stored ray through that matter (opacity-weighted),
+//   x: the views that saw the ray's matter (opacity-weighted mean count; for a ray that meets no
+//      matter, the mean over its samples that some view saw),
+//   y: the angle (degrees) to the nearest stored ray through that matter (weighted as x),
 //   z: the spread (standard deviation) of the matter's depth along the view ray,
 //   w: the fraction of the ray's samples inside the bounds that no view had in its frame
 //      (-1: the ray misses the bounds).
@@ -229,6 +230,8 @@ void main()
   vec3 rgb = vec3(0.0);
   // Confidence moments (opacity-weighted).
   float wSum = 0.0, wViews = 0.0, wAngle = 0.0, wT = 0.0, wT2 = 0.0;
+  // ... and over the seen samples (rays through empty space have no opacity to weigh by).
+  float sViews = 0.0, sAngle = 0.0;
   int unseen = 0;
   for (int i = 0; i < n; ++i)
   {
@@ -259,6 +262,8 @@ void main()
       ++unseen;
       continue;
     }
+    sViews += seen;
+    sAngle += nearest;
     float sigma = ws / w;
     float alpha = 1.0 - exp(-sigma * len);
     vec3 emit = ws > 0.0 ? we / ws : vec3(0.0);
@@ -276,8 +281,10 @@ void main()
     }
   }
 #if PROXY_CONFIDENCE == 1
-  float views = wSum > 0.0 ? wViews / wSum : 0.0;
-  float angle = wSum > 0.0 ? degrees(wAngle / wSum) : 0.0;
+  int seenSamples = n - unseen;
+  bool matter = wSum > 1e-4;
+  float views = matter ? wViews / wSum : (seenSamples > 0 ? sViews / float(seenSamples) : 0.0);
+  float angle = degrees(matter ? wAngle / wSum : (seenSamples > 0 ? sAngle / float(seenSamples) : 0.0));
   float meanT = wSum > 0.0 ? wT / wSum : 0.0;
   float spread = wSum > 0.0 ? sqrt(max(wT2 / wSum - meanT * meanT, 0.0)) : 0.0;
   gl_FragData[0] = vec4(views, angle, spread, n > 0 ? float(unseen) / float(n) : 0.0);
