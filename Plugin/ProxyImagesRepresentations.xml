@@ -185,6 +185,10 @@
         <SimpleIntInformationHelper />
         <Documentation>Times the confidence map was computed (only while ShowConfidence is on).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SetLayersPassRuns" command="GetSetLayersPassRuns" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>Times the set-layers pass ran (a camera set in Layers colouring: the other chosen views fill the layers the nearest view did not see).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="LastNumberOfChosenViews" command="GetLastNumberOfChosenViews" information_only="1" default_values="0">
         <SimpleIntInformationHelper />
         <Documentation>How many views the last frame drew from (1 for a single proxy image).</Documentation>
@@ -267,9 +271,9 @@
         <BooleanDomain name="bool" />
         <Documentation>Profiling: time each pass between two glFinish calls (serialises the frame; leave off except to profile). The times are in PassTimes.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="10" default_values="0 0 0 0 0 0 0 0 0 0">
+      <DoubleVectorProperty name="PassTimes" command="GetPassTimes" information_only="1" number_of_elements="11" default_values="0 0 0 0 0 0 0 0 0 0 0">
         <SimpleDoubleInformationHelper />
-        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis, colour prediction, segment synthesis, confidence: the stable pass indices; 0 where a pass did not run).</Documentation>
+        <Documentation>Milliseconds of each pass in the last frame with TimePasses on (synthesis, normals, ambient occlusion, lighting, enhancement, composite, volume synthesis, colour prediction, segment synthesis, confidence, set layers: the stable pass indices; 0 where a pass did not run).</Documentation>
       </DoubleVectorProperty>
     </RepresentationProxy>
 
@@ -335,6 +339,7 @@
             <Property name="PredictionPassRuns" panel_visibility="never" />
             <Property name="SegmentSynthesisPassRuns" panel_visibility="never" />
             <Property name="ConfidencePassRuns" panel_visibility="never" />
+            <Property name="SetLayersPassRuns" panel_visibility="never" />
             <Property name="LastNumberOfChosenViews" panel_visibility="never" />
             <Property name="LastNearestView" panel_visibility="never" />
             <Property name="PassesRun" panel_visibility="never" />

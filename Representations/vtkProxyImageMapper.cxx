@@ -41,6 +41,7 @@ static_assert(vtkProxyImageMapper::SynthesisPass == proxyimages::render::PassSyn
     vtkProxyImageMapper::PredictionPass == proxyimages::render::PassPrediction &&
     vtkProxyImageMapper::SegmentSynthesisPass == proxyimages::render::PassSegmentSynthesis &&
     vtkProxyImageMapper::ConfidencePass == proxyimages::render::PassConfidence &&
+    vtkProxyImageMapper::SetLayersPass == proxyimages::render::PassSetLayers &&
     vtkProxyImageMapper::NumberOfPasses == proxyimages::render::NumberOfPasses,
   "vtkProxyImageMapper::Pass must match proxyimages::render::PassId");
 

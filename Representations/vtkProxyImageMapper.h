@@ -77,6 +77,7 @@ public:
     PredictionPass,
     SegmentSynthesisPass,
     ConfidencePass,
+    SetLayersPass,
     NumberOfPasses
   };
 

@@ -339,6 +339,7 @@ void vtkProxyImageRepresentation::SetSegmentSteps(int v) { this->Mapper->SetSegm
 void vtkProxyImageRepresentation::SetMaxMergedViews(int v) { this->Mapper->SetMaxMergedViews(v); }
 int vtkProxyImageRepresentation::GetSegmentSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SegmentSynthesisPass); }
 int vtkProxyImageRepresentation::GetConfidencePassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::ConfidencePass); }
+int vtkProxyImageRepresentation::GetSetLayersPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SetLayersPass); }
 int vtkProxyImageRepresentation::GetLastNumberOfChosenViews() { return this->Mapper->GetLastNumberOfChosenViews(); }
 int vtkProxyImageRepresentation::GetLastNearestView() { return this->Mapper->GetLastNearestView(); }
 double* vtkProxyImageRepresentation::GetPassTimes()

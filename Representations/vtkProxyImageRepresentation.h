@@ -78,6 +78,7 @@ public:
   void SetMaxMergedViews(int v);
   int GetSegmentSynthesisPassRuns();
   int GetConfidencePassRuns();
+  int GetSetLayersPassRuns();
   /// The views the last frame drew from: how many, and the nearest one's block index.
   int GetLastNumberOfChosenViews();
   int GetLastNearestView();
@@ -110,7 +111,7 @@ public:
   void ResetPassCounters();
   /// Profiling (TimePasses): milliseconds of each pass in the last frame, in pass order.
   void SetTimePasses(int v);
-  double* GetPassTimes() VTK_SIZEHINT(10);
+  double* GetPassTimes() VTK_SIZEHINT(11);
   /// Radiality histogram (18 bins of 5 degrees) and the rotation it predicts trouble past.
   double* GetRadialityHistogram() VTK_SIZEHINT(18);
   double GetWarningAngle();
@@ -139,7 +140,7 @@ protected:
   vtkProxyImageMapper* Mapper;
   vtkActor* Actor;
   double DataBounds[6];
-  double PassTimes[10] = {}; // vtkProxyImageMapper::NumberOfPasses
+  double PassTimes[11] = {}; // vtkProxyImageMapper::NumberOfPasses
   double Radiality[18] = {};
   vtkTextActor* WarningText;
 

@@ -57,6 +57,14 @@ struct SegmentTextures
   gl::Texture Colors, Depths, Info;
 };
 
+/// The layer meshes of another view of a camera set (SetLayersPass), per view version.
+struct SetViewMeshes
+{
+  double Version = -1.0, Threshold = 0.0;
+  long long LastUse = -1;
+  MeshBuffers Layers[MaxLayers];
+};
+
 /// GL objects that outlive a frame.
 struct FrameResources
 {
@@ -80,6 +88,9 @@ struct FrameResources
   std::vector<SegmentTextures> SegmentViews;
   long long FrameNumber = 0;
   gl::Texture MergedColor, Confidence;
+  // Layers colouring of a set: the other views' meshes and their layer depths (view-sized).
+  std::vector<SetViewMeshes> SetMeshes;
+  gl::Texture SetLayerDepth;
 
   void ReleaseViewTargets();
   void ReleaseProxyTargets();
@@ -135,6 +146,9 @@ struct FrameContext
   /// the proxies themselves for one view with segments; empty: none), their angles (degrees).
   std::vector<const ProxySet*> SegmentViews;
   std::vector<double> SegmentAngles;
+  /// A camera set's other chosen views (after the nearest), whose layers fill what the nearest
+  /// view did not see (Layers colouring; SetLayersPass).
+  std::vector<const ProxySet*> OtherViews;
   bool MergeSegments = false; ///< the segment synthesis draws this frame's Reference colouring
   bool ShowConfidence = false; ///< the confidence map is drawn over the view
   /// The world box the segment synthesis marches (the chosen views' volume bounds).

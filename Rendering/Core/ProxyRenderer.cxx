@@ -7,6 +7,7 @@
 #include "Passes/CompositePass.h"
 #include "Passes/ConfidencePass.h"
 #include "Passes/SegmentSynthesisPass.h"
+#include "Passes/SetLayersPass.h"
 #include "Passes/LayerSynthesisPass.h"
 #include "Passes/LightingPass.h"
 #include "Passes/PredictionPass.h"
@@ -68,6 +69,7 @@ public:
     // The run order.
     this->Graph.Add(std::make_unique<PredictionPass>());
     this->Graph.Add(std::make_unique<LayerSynthesisPass>());
+    this->Graph.Add(std::make_unique<SetLayersPass>());
     this->Graph.Add(std::make_unique<VolumeSynthesisPass>());
     this->Graph.Add(std::make_unique<SegmentSynthesisPass>());
     this->Graph.Add(std::make_unique<ConfidencePass>());
@@ -81,7 +83,8 @@ public:
   void Upload(const ProxySet& p);
   void Decide(FrameContext& ctx) const;
   bool RenderFrame(const ProxySet& proxies, const std::vector<const ProxySet*>& segmentViews,
-    const FrameView& view, const FrameSettings& settings, FrameStats& stats);
+    const FrameView& view, const FrameSettings& settings, FrameStats& stats,
+    const std::vector<const ProxySet*>& otherViews = {});
   bool UpdatePrediction(FrameContext& ctx);
   void CheckTargets(FrameContext& ctx) const;
 
@@ -230,6 +233,9 @@ void ProxyRenderer::Internals::CheckTargets(FrameContext& ctx) const
   bad += ctx.WantVolume ? CountNonFinite(r.VolumeColor) : 0;
   bad += ctx.MergeSegments ? CountNonFinite(r.MergedColor) : 0;
   bad += ctx.ShowConfidence ? CountNonFinite(r.Confidence) : 0;
+  bad += ctx.Graph.Valid(PassSetLayers) && ctx.Synthesize && !ctx.Reference && !ctx.OtherViews.empty()
+    ? CountNonFinite(r.SetLayerDepth)
+    : 0;
   bad += ctx.Predicted ? CountNonFinite(r.Predicted) : 0;
   stats.NonFiniteTargetValues = bad;
   if (!ctx.Predicted)
@@ -316,29 +322,35 @@ bool ProxyRenderer::Render(
         0.5 * (first.VolumeBounds[4] + first.VolumeBounds[5]))
     : first.Camera.FocalPoint;
   ViewSelectionRule rule;
-  rule.MaxViews = withSegments ? std::min(settings.MaxMergedViews, MaxSegmentViews) : 1;
+  rule.MaxViews = std::min(settings.MaxMergedViews, MaxSegmentViews);
   rule.MinShare = settings.MergeMinShare;
   ViewChoice choice = ChooseViews(cameras, view.Camera, pivot, rule);
   if (choice.Views.empty())
   {
     choice.Views = { 0 }; // only distortion views: the first draws as a single proxy image
   }
-  std::vector<const ProxySet*> segmentViews;
-  for (int i : choice.Views)
+  std::vector<const ProxySet*> segmentViews, otherViews;
+  for (size_t k = 0; k < choice.Views.size(); ++k)
   {
-    if (set.Views[i].HasSegments)
+    const ProxySet& p = set.Views[choice.Views[k]];
+    if (p.HasSegments)
     {
-      segmentViews.push_back(&set.Views[i]);
+      segmentViews.push_back(&p);
+    }
+    if (k > 0 && p.NumLayers > 0)
+    {
+      otherViews.push_back(&p);
     }
   }
-  const bool ok = in.RenderFrame(set.Views[choice.Views[0]], segmentViews, view, settings, stats);
+  const bool ok =
+    in.RenderFrame(set.Views[choice.Views[0]], segmentViews, view, settings, stats, otherViews);
   stats.ChosenViews = choice.Views;
   return ok;
 }
 
 bool ProxyRenderer::Internals::RenderFrame(const ProxySet& proxies,
   const std::vector<const ProxySet*>& segmentViews, const FrameView& view,
-  const FrameSettings& settings, FrameStats& stats)
+  const FrameSettings& settings, FrameStats& stats, const std::vector<const ProxySet*>& otherViews)
 {
   Internals& in = *this;
   stats = FrameStats();
@@ -357,6 +369,7 @@ bool ProxyRenderer::Internals::RenderFrame(const ProxySet& proxies,
   }
   FrameContext ctx(proxies, view, settings, stats, in.Resources, in.Shaders, in.Graph);
   ctx.SegmentViews = segmentViews;
+  ctx.OtherViews = otherViews;
   ++in.Resources.FrameNumber;
   ctx.VW = vw;
   ctx.VH = vh;
@@ -370,7 +383,7 @@ bool ProxyRenderer::Internals::RenderFrame(const ProxySet& proxies,
     in.Resources.ViewW = vw;
     in.Resources.ViewH = vh;
     for (int p : { PassSynthesis, PassLighting, PassVolumeSynthesis, PassComposite,
-           PassSegmentSynthesis, PassConfidence })
+           PassSegmentSynthesis, PassConfidence, PassSetLayers })
     {
       in.Graph.Get(p)->Valid = false;
     }
@@ -441,7 +454,7 @@ const char* ProxyRenderer::PassName(int pass)
 {
   static const char* names[NumberOfPasses] = { "layer synthesis", "normals", "ambient occlusion",
     "lighting", "enhancement", "composite", "volume synthesis", "colour prediction",
-    "segment synthesis", "confidence" };
+    "segment synthesis", "confidence", "set layers" };
   return pass >= 0 && pass < NumberOfPasses ? names[pass] : "";
 }
 } // namespace render

@@ -23,7 +23,7 @@ namespace render
 {
 /// The passes. The value is the pass's stable index (counters, times, LastFramePasses bits);
 /// new passes are added at the end. The run order is prediction, layer synthesis, volume
-/// synthesis, segment synthesis, confidence, normals, ambient occlusion, lighting, enhancement,
+/// synthesis, set layers, segment synthesis, confidence, normals, ambient occlusion, lighting, enhancement,
 /// composite.
 enum PassId : int
 {
@@ -37,6 +37,7 @@ enum PassId : int
   PassPrediction,
   PassSegmentSynthesis,
   PassConfidence,
+  PassSetLayers,
   NumberOfPasses
 };
 

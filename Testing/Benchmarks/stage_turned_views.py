@@ -10,8 +10,9 @@ map predicts the real error (Pearson correlation per angle of 1 - confidence wit
 error). Rows go to points.csv with stage 'turned views', `variant` naming the set and setting,
 `synthesis` 'segments' (segment synthesis) or 'volumetric' (the nearest view, no segments).
 
-Scenes: the closed-form shell and slab of Testing/Python/segment_fixtures.py (segments and truth
-exact), always; MNI152 (the report's scene) when the generator makes DepthSegments (issue 11
+Scenes: the closed-form occluding scene of Testing/Python/segment_fixtures.py (a shell with a
+dense ball inside, an opaque slab, a ball hidden behind it from the base camera; segments and
+truth exact), always; MNI152 (the report's scene) when the generator makes DepthSegments (issue 11
 item 1; before that the stage says it skipped it).
 
     scripts/xvfb-exec.sh pvpython --force-offscreen-rendering Testing/Benchmarks/stage_turned_views.py \\
@@ -83,13 +84,13 @@ def row(dataset, size, **kw):
 class AnalyticScene:
     """The closed-form scene: proxies with exact segments, exact truth."""
 
-    name = "Shell and slab (closed form)"
+    name = "Shells, slab, hidden ball (closed form)"
 
     def __init__(self, size):
         import segment_fixtures as F
 
         self.F = F
-        self.scene = F.default_scene()
+        self.scene = F.occluding_scene()
         self.fp = np.array([-2.0, 0.0, 0.0])
         self.up = np.array([0.0, 1.0, 0.0])
         self.pos = self.fp + np.array([8.0, 10.0, 55.0])

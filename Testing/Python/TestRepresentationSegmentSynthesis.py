@@ -152,6 +152,31 @@ finite_frame(d12, "ring of 12")
 d6 = show(ring(6), "ring6")
 results["ring of 6, 30 deg"] = T.psnr(render_at(d6, cam_at(30.0)), truth_at(cam_at(30.0)))
 
+# --- Layers colouring of a set: the other views fill what the nearest view missed --------------
+def layers_image(data, name, cam, counters_out=None):
+    d = show(data, name)
+    d.ProxyColoring = "Layers"
+    d.LayerOpacities = [1.0]
+    img = render_at(d, cam)
+    if counters_out is not None:
+        d.UpdatePropertyInformation()
+        counters_out.append(int(d.GetPropertyValue("SetLayersPassRuns")))
+    return img
+
+
+turned = cam_at(40.0)
+runs = []
+layers_truth = layers_image(F.proxy_image(SCENE, turned), "layers truth", turned)
+layers_one = layers_image(F.proxy_image(SCENE, cam_at(0.0)), "layers one", turned, runs)
+layers_set = layers_image(F.camera_set([F.proxy_image(SCENE, cam_at(0.0)),
+                                        F.proxy_image(SCENE, cam_at(60.0))]), "layers set", turned, runs)
+results["layers, one view, 40 deg"] = T.psnr(layers_one, layers_truth)
+results["layers, two views 60 deg apart, 40 deg"] = T.psnr(layers_set, layers_truth)
+T.check(runs == [0, 1], "the set-layers pass runs for a set only, once (%s)" % runs)
+T.check(results["layers, two views 60 deg apart, 40 deg"] > results["layers, one view, 40 deg"] + 1.0,
+        "the other view fills what the nearest one missed: %.2f dB against %.2f dB"
+        % (results["layers, two views 60 deg apart, 40 deg"], results["layers, one view, 40 deg"]))
+
 # --- hard cases -------------------------------------------------------------------------------
 # Two identical views: the same image as one.
 same2 = show(F.camera_set([F.proxy_image(SCENE, cam_at(0.0))] * 2), "identical")

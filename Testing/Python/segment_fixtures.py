@@ -241,3 +241,13 @@ def default_scene():
     return [Shell([0.0, 0.0, 0.0], 6.0, 9.0, 0.12, [0.9, 0.5, 0.2]),
             Slab([-14.0, -8.0, -8.0], [-10.5, 8.0, 8.0], [1.0, 0.3, 0.0], -14.0, -10.0, 0.25,
                  [0.2, 0.6, 0.9])]
+
+
+def occluding_scene():
+    """Harder for a single view: a denser shell with a dense ball in its hollow, an opaque slab,
+    and a ball hidden behind the slab from the base camera (it comes into view as it turns)."""
+    return [Shell([0.0, 0.0, 0.0], 6.0, 9.0, 0.35, [0.9, 0.5, 0.2]),
+            Shell([2.0, 1.0, -2.0], 1e-3, 2.5, 1.5, [0.9, 0.9, 0.8]),
+            Slab([-14.0, -8.0, -8.0], [-10.5, 8.0, 8.0], [1.0, 0.3, 0.0], -14.0, -10.0, 0.6,
+                 [0.2, 0.6, 0.9]),
+            Shell([-12.0, 0.0, -12.0], 1e-3, 2.5, 0.8, [0.3, 0.9, 0.3])]

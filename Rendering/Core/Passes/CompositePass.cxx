@@ -29,6 +29,8 @@ CompositePass::Features CompositePass::FeaturesOf(const FrameContext& ctx)
   f.Layers = geometry ? ctx.Proxies.NumLayers : 0;
   f.Merged = ctx.MergeSegments && ctx.Graph.Valid(PassSegmentSynthesis);
   f.Confidence = ctx.ShowConfidence && ctx.Graph.Valid(PassConfidence);
+  f.SetLayers = f.Layers > 0 && !ctx.Identity && !ctx.Reference && !ctx.OtherViews.empty() &&
+    ctx.Graph.Valid(PassSetLayers);
   return f;
 }
 
@@ -114,6 +116,8 @@ void CompositePass::SetUniforms(FrameContext& ctx, gl::Program& prog, const Feat
   bind("uVolume", f.Volume ? &r.VolumeColor : nullptr);
   bind("uMerged", f.Merged ? &r.MergedColor : nullptr);
   bind("uConfidence", f.Confidence ? &r.Confidence : nullptr);
+  bind("uSetLayers", f.SetLayers ? &r.SetLayerDepth : nullptr);
+  prog.Set("uSetLayersOn", f.SetLayers ? 1 : 0);
   prog.Set("uVolumeOn", f.Volume ? 1 : 0);
   prog.Set("uMergedOn", f.Merged ? 1 : 0);
   prog.Set("uConfidenceOn", f.Confidence ? 1 : 0);
@@ -144,7 +148,7 @@ bool CompositePass::Run(FrameContext& ctx)
     { "uOutput", static_cast<int>(ctx.Settings.Output) }, { "uLighting", f.Lighting ? 1 : 0 },
     { "uAOOn", f.AO ? 1 : 0 }, { "uEnhanceOn", f.Enhance ? 1 : 0 },
     { "uVolumeOn", f.Volume ? 1 : 0 }, { "uMergedOn", f.Merged ? 1 : 0 },
-    { "uConfidenceOn", f.Confidence ? 1 : 0 } };
+    { "uConfidenceOn", f.Confidence ? 1 : 0 }, { "uSetLayersOn", f.SetLayers ? 1 : 0 } };
   gl::Program* prog = ctx.Shaders.Get("ProxyQuad_vs.glsl", "ProxyComposite_fs.glsl", constants);
   if (!prog)
   {

@@ -42,6 +42,7 @@ private:
     bool Lighting, AO, Enhance, Volume;
     int Layers;
     bool Merged, Confidence; ///< segment synthesis colour; the confidence map drawn over it
+    bool SetLayers;          ///< a set's other views fill the layers the nearest one missed
   };
   static Features FeaturesOf(const FrameContext& ctx);
   static void SetState(FrameContext& ctx, const Features& f);

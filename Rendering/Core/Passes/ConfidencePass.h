@@ -2,8 +2,9 @@
  * The confidence map (issue 11 item 4), computed only when it is shown (ShowConfidence): per
  * view pixel, over the matter its ray meets, the mean number of stored views that saw it, the
  * mean angle to the nearest stored ray through it (degrees), the spread of its depth along the
- * view ray, and the fraction of the ray inside the bounds that no stored view had in its frame
- * (Confidence, RGBA; w -1 where the ray misses the bounds). The same march and weights as the
+ * view ray, and the part of what the view ray sees that no stored view saw (outside their
+ * frames, or hidden from them behind matter) (Confidence, RGBA; w -1 where the ray misses the
+ * bounds). The same march and weights as the
  * segment synthesis (ProxySegmentSynthesis_fs.glsl with PROXY_CONFIDENCE 1), which uses these
  * quantities as its per-sample weights without writing the map. The composite draws it over
  * the view.

@@ -8,6 +8,8 @@
 //   depth layer or, with volume synthesis, where nearer, by the edge and back of the front
 //   surface thickened along the proxy rays (uVolume); at the generating camera it is shown as
 //   it is. Relighting and ambient occlusion of the front surface modulate it.
+// uSetLayersOn 1 (a camera set, Layers colouring): where the nearest view has no hit for a
+//   layer, the other chosen views' hit (uSetLayers) is used, unshaded.
 // uMergedOn 1 (segment synthesis): the Reference colour is the merged segments' (uMerged).
 // uConfidenceOn 1: the confidence map (uConfidence) is drawn over the result, half opaque: green
 //   where the matter was seen by a stored view along a near ray, to red at 45 deg or unseen.
@@ -30,6 +32,7 @@ uniform sampler2D uVolume;    // volume synthesis: the shell's Reference colour 
 uniform sampler2D uIndex;     // synthesized: proxy pixel index (j * width + i) of layers 0..3
 uniform sampler2D uMerged;    // segment synthesis: premultiplied RGBA
 uniform sampler2D uConfidence; // confidence map (views, angle, depth spread, unseen fraction)
+uniform sampler2D uSetLayers; // a set's other views: layer depths where the nearest view missed
 uniform vec2 uProxySize;
 uniform vec2 uDepthRange;
 // The feature switches: compile-time constants in a specialised variant (the mapper defines
@@ -38,6 +41,7 @@ uniform vec2 uDepthRange;
 uniform int uVolumeOn;
 uniform int uMergedOn;
 uniform int uConfidenceOn;
+uniform int uSetLayersOn;
 uniform int uIdentity;   // 1: the view is the generating camera, pixels map one to one
 uniform int uNumLayers;
 uniform int uColoring;
@@ -92,6 +96,16 @@ void main()
 {
   ivec2 p = ivec2(texCoord * vec2(textureSize(uDepth, 0)));
   vec4 d = texelFetch(uDepth, p, 0);
+  // A set's other views fill the layers the nearest view did not hit here (unshaded: the
+  // proxy-space effects are looked up in the nearest view).
+  bvec4 filled = bvec4(false);
+  if (uSetLayersOn != 0)
+  {
+    vec4 m = texelFetch(uSetLayers, p, 0);
+    filled = bvec4(d.x < 0.0 && m.x >= 0.0, d.y < 0.0 && m.y >= 0.0, d.z < 0.0 && m.z >= 0.0,
+      d.w < 0.0 && m.w >= 0.0);
+    d = mix(d, m, vec4(filled));
+  }
   // Sort the layers hit here by depth (at most 4).
   int order[4];
   int n = 0;
@@ -174,8 +188,8 @@ void main()
         break;
       }
       int l = order[i];
-      float spec;
-      float k = shade(l, p, spec);
+      float spec = 0.0;
+      float k = filled[l] ? 1.0 : shade(l, p, spec);
       vec3 c = uLayerColor[l] * k + vec3(spec);
       float a = uLayerOpacity[l];
       result.rgb += transmit * a * c;

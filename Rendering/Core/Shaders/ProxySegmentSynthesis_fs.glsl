@@ -20,12 +20,13 @@
 //
 // PROXY_CONFIDENCE 0 writes the premultiplied RGBA (gl_FragData[0]);
 // PROXY_CONFIDENCE 1 writes the confidence map instead (gl_FragData[0]):
-//   x: the views that saw the ray's matter (opacity-weighted mean count; for a ray that meets no
-//      matter, the mean over its samples that some view saw),
+//   x: the views that saw the ray's matter (with a transmittance over 0.1 from their eye; the
+//      opacity-weighted mean count; for a ray that meets no matter, the mean over its samples),
 //   y: the angle (degrees) to the nearest stored ray through that matter (weighted as x),
 //   z: the spread (standard deviation) of the matter's depth along the view ray,
-//   w: the fraction of the ray's samples inside the bounds that no view had in its frame
-//      (-1: the ray misses the bounds).
+//   w: the part of what the view ray sees (weighted by its own transmittance) that no stored view
+//      saw: 1 - the best view's transmittance to the point, 1 outside every frame (-1: the ray
+//      misses the bounds).
 //=========================================================================
 //PROXY::Output::Dec
 //PROXY::Common::Dec
@@ -78,6 +79,7 @@ struct ViewSample
   vec3 Emit;    // emission colour
   float Weight; // w_v (0: the view did not have x in its frame)
   float Angle;  // radians
+  float Vis;    // T_v(x): the view's transmittance from its eye to x
 };
 
 // The medium of source pixel ip of view v at ray distance d: extinction, emission colour, and
@@ -134,7 +136,7 @@ void lookupPixel(sampler3D colors, sampler3D depths, sampler2D info, int v, ivec
 // a view that sees the point squarely decides.
 ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v, vec3 x, vec3 dir)
 {
-  ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0);
+  ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
   vec3 rel = x - uSPos[v];
   float z = dot(rel, uSFwd[v]);
   vec2 lateral = vec2(dot(rel, uSRight[v]), dot(rel, uSUp[v]));
@@ -187,6 +189,7 @@ ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v,
     vis += w[k] * vi[k];
   }
   s.Emit = s.Sigma > 0.0 ? we / s.Sigma : vec3(0.0);
+  s.Vis = vis;
   float disagreement = hi > 0.0 ? (hi - lo) / hi : 0.0;
   float cosang = clamp(dot(sdir, dir), -1.0, 1.0);
   s.Angle = acos(cosang);
@@ -232,6 +235,9 @@ void main()
   float wSum = 0.0, wViews = 0.0, wAngle = 0.0, wT = 0.0, wT2 = 0.0;
   // ... and over the seen samples (rays through empty space have no opacity to weigh by).
   float sViews = 0.0, sAngle = 0.0;
+  // What the view sees (its own transmittance) of points no stored view saw well: 1 - the best
+  // view's transmittance to the point (0 outside every frame).
+  float unseenSum = 0.0, visibleSum = 0.0;
   int unseen = 0;
   for (int i = 0; i < n; ++i)
   {
@@ -241,10 +247,10 @@ void main()
     vec3 x = o + t * dir;
     ViewSample s[4];
     s[0] = sampleView(uColor0, uDepths0, uInfo0, 0, x, dir);
-    s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0);
-    s[2] = uNumViews > 2 ? sampleView(uColor2, uDepths2, uInfo2, 2, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0);
-    s[3] = uNumViews > 3 ? sampleView(uColor3, uDepths3, uInfo3, 3, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0);
-    float w = 0.0, ws = 0.0, seen = 0.0, nearest = 10.0;
+    s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
+    s[2] = uNumViews > 2 ? sampleView(uColor2, uDepths2, uInfo2, 2, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
+    s[3] = uNumViews > 3 ? sampleView(uColor3, uDepths3, uInfo3, 3, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
+    float w = 0.0, ws = 0.0, seen = 0.0, nearest = 10.0, best = 0.0;
     vec3 we = vec3(0.0);
     for (int v = 0; v < 4; ++v)
     {
@@ -253,10 +259,13 @@ void main()
       we += s[v].Weight * s[v].Sigma * s[v].Emit;
       if (s[v].Weight > 0.0)
       {
-        seen += 1.0;
+        seen += s[v].Vis > 0.1 ? 1.0 : 0.0;
         nearest = min(nearest, s[v].Angle);
+        best = max(best, s[v].Vis);
       }
     }
+    unseenSum += transmit * (1.0 - best);
+    visibleSum += transmit;
     if (w <= 0.0)
     {
       ++unseen;
@@ -287,7 +296,7 @@ void main()
   float angle = degrees(matter ? wAngle / wSum : (seenSamples > 0 ? sAngle / float(seenSamples) : 0.0));
   float meanT = wSum > 0.0 ? wT / wSum : 0.0;
   float spread = wSum > 0.0 ? sqrt(max(wT2 / wSum - meanT * meanT, 0.0)) : 0.0;
-  gl_FragData[0] = vec4(views, angle, spread, n > 0 ? float(unseen) / float(n) : 0.0);
+  gl_FragData[0] = vec4(views, angle, spread, visibleSum > 0.0 ? unseenSum / visibleSum : 0.0);
 #else
   gl_FragData[0] = vec4(rgb, 1.0 - transmit);
 #endif
