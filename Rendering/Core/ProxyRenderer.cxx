@@ -405,7 +405,7 @@ bool ProxyRenderer::Internals::RenderFrame(const ProxySet& proxies,
   }
   stats.Synthesized = (stats.PassesRun >> PassSynthesis) & 1;
   stats.PredictionActive = ctx.Predicted;
-  stats.MergedSegments = (stats.PassesRun >> PassSegmentSynthesis) & 1;
+  stats.MergedSegments = ctx.MergeSegments && in.Graph.Valid(PassSegmentSynthesis);
   if (settings.CheckTargets)
   {
     in.CheckTargets(ctx);

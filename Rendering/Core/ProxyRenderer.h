@@ -49,7 +49,8 @@ struct FrameStats
   bool Identity = false;     ///< the view is the generating camera
   bool PredictionActive = false;
   /// The views of a camera set this frame drew from (indices, nearest first; one entry for a
-  /// single proxy image) and whether their segments were merged (segment synthesis).
+  /// single proxy image) and whether the frame shows their merged segments (segment synthesis,
+  /// run this frame or kept from an earlier one).
   std::vector<int> ChosenViews;
   bool MergedSegments = false;
   double PassTimes[NumberOfPasses] = {}; ///< ms, with FrameSettings::TimePasses

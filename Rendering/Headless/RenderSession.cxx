@@ -131,7 +131,10 @@ bool RenderSession::Frame(double extraAzimuth, bool timePasses, render::FrameSta
   }
   this->Opt.Settings.TimePasses = timePasses;
   this->Target.Clear(opt.Background);
-  if (!this->Renderer.Render(this->Set, view, opt.Settings, stats))
+  const bool drawn = this->Views && this->Views->Views.size() > 1
+    ? this->Renderer.Render(*this->Views, view, opt.Settings, stats)
+    : this->Renderer.Render(this->Set, view, opt.Settings, stats);
+  if (!drawn)
   {
     this->Error = "rendering failed: " + this->Renderer.Error();
     return false;

@@ -23,8 +23,12 @@ class RenderSession
 public:
   /// `options.Settings` are the display settings (complete: layer appearance, opacity table);
   /// the session sets their TimePasses frame by frame.
-  RenderSession(Options& options, const render::ProxySet& set, int width, int height, bool isFloat)
-    : Opt(options)
+  /// `views`: the camera set when the bundle holds one (then frames draw from its nearest
+  /// views, `set` being its first view), else null.
+  RenderSession(Options& options, const render::ProxySet& set, int width, int height, bool isFloat,
+    const render::ProxyViewSet* views = nullptr)
+    : Views(views)
+    , Opt(options)
     , Set(set)
     , Width(width)
     , Height(height)
@@ -63,6 +67,7 @@ private:
     const BenchTimes& times, const render::FrameStats& first, const std::string& glRenderer) const;
 
   Options& Opt;
+  const render::ProxyViewSet* Views;
   const render::ProxySet& Set;
   const int Width, Height;
   const bool Float;

@@ -189,7 +189,7 @@ int CheckOutput(const std::string& output, bool& isFloat)
 
 // Reads the bundle and imports its proxies (a warning for what the import left out). 0, or
 // the exit code.
-int ReadBundle(const std::string& bundle, render::ProxySet& set, std::string& warning)
+int ReadBundle(const std::string& bundle, render::ProxyViewSet& views, std::string& warning)
 {
   std::string error;
   if (!Readable(bundle, error))
@@ -202,17 +202,18 @@ int ReadBundle(const std::string& bundle, render::ProxySet& set, std::string& wa
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
   reader->SetFileName(bundle.c_str());
   reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  if (!catcher->Error.empty() || !image || image->GetNumberOfPoints() == 0)
+  // A proxy image data set, or (a bundle of a camera set) a multiblock of them.
+  vtkDataObject* output = reader->GetOutputDataObject(0);
+  vtkImageData* image = vtkImageData::SafeDownCast(output);
+  if (!catcher->Error.empty() || !output || (image && image->GetNumberOfPoints() == 0))
   {
     return Fail("cannot read the bundle " + bundle + ": " +
       (catcher->Error.empty() ? std::string("the reader gave no proxies") : catcher->Error));
   }
-  if (!render::ImportProxySet(image, set, error, warning))
+  if (!render::ImportProxyViewSet(output, 0.0, views, error, warning))
   {
     return Fail(bundle + ": " + error);
   }
-  set.Version = 1.0;
   return 0;
 }
 
@@ -304,8 +305,9 @@ int SetUpDisplay(headless::Options& opt, const render::ProxySet& set, const std:
 }
 
 // The context, the target and the frames. 0, or the exit code.
-int Render(headless::Options& opt, const render::ProxySet& set, bool isFloat)
+int Render(headless::Options& opt, const render::ProxyViewSet& views, bool isFloat)
 {
+  const render::ProxySet& set = views.Views.front();
   const int width = opt.Width > 0 ? opt.Width : set.Width;
   const int height = opt.Height > 0 ? opt.Height : set.Height;
   std::string error;
@@ -318,7 +320,7 @@ int Render(headless::Options& opt, const render::ProxySet& set, bool isFloat)
     "OpenGL " + context.Version() + ", " + context.Renderer() + " (" + context.Platform() + ")");
   int status = 0;
   {
-    headless::RenderSession session(opt, set, width, height, isFloat);
+    headless::RenderSession session(opt, set, width, height, isFloat, &views);
     if (!session.Create(error))
     {
       return Fail(error);
@@ -349,12 +351,12 @@ int main(int argc, char** argv)
   {
     return code;
   }
-  render::ProxySet set;
+  render::ProxyViewSet views;
   std::string warning;
-  if ((code = ReadBundle(opt.Bundle, set, warning)) != 0 ||
-    (code = SetUpDisplay(opt, set, warning)) != 0)
+  if ((code = ReadBundle(opt.Bundle, views, warning)) != 0 ||
+    (code = SetUpDisplay(opt, views.Views.front(), warning)) != 0)
   {
     return code;
   }
-  return Render(opt, set, isFloat);
+  return Render(opt, views, isFloat);
 }

@@ -159,6 +159,7 @@ def measure_set(sc, label, kind, slots, segments, cfg, rows, log, keep_images=No
     d = R.show_proxy(src, view)
     d.ProxyColoring = "Reference"
     d.Relighting = 0
+    d.RotationErrorThreshold = 1.0  # no rotation warning text in the captures
     if segments:
         d.SegmentSteps = cfg["steps"]
     variant = "%s, %s" % (label, ("segments S=%d" % slots) if segments else "no segments")
@@ -183,6 +184,8 @@ def measure_set(sc, label, kind, slots, segments, cfg, rows, log, keep_images=No
             place()
             over = T.capture_view(view)
             d.ShowConfidence = 0
+            if keep_images is not None:
+                keep_images[(label, "confidence", angle)] = over
             q = decode_confidence(shown, over)
             inside = np.isfinite(q)
             seen = inside & (q > 0.0)
@@ -313,6 +316,11 @@ def save_doc_images(keep, images_dir):
                       (("2 views 30 deg apart", True, 15.0), "turned15_two_views.png"),
                       (("ring of 12", True, 15.0), "turned15_ring12.png"),
                       (("1 view", False, 15.0), "turned15_one_view_no_segments.png"),
+                      (("1 view", "confidence", 15.0), "turned15_one_view_confidence.png"),
+                      (("1 view", "confidence", 45.0), "turned45_one_view_confidence.png"),
+                      (("1 view", True, 45.0), "turned45_one_view.png"),
+                      (("ring of 12", True, 45.0), "turned45_ring12.png"),
+                      (("truth", True, 45.0), "turned45_truth.png"),
                       (("truth", True, 15.0), "turned15_truth.png")]:
         if key in keep:
             img = keep[key]

@@ -20,8 +20,9 @@
 //
 // PROXY_CONFIDENCE 0 writes the premultiplied RGBA (gl_FragData[0]);
 // PROXY_CONFIDENCE 1 writes the confidence map instead (gl_FragData[0]):
-//   x: the views that saw the ray's matter (with a transmittance over 0.1 from their eye; the
-//      opacity-weighted mean count; for a ray that meets no matter, the mean over its samples),
+//   x: the views that saw the ray's matter squarely (with a transmittance over 0.1 from their eye,
+//      each counted 1 - D_v: a view at its own silhouette there counts less; the opacity-
+//      weighted mean count; for a ray that meets no matter, the mean over its samples),
 //   y: the angle (degrees) to the nearest stored ray through that matter (weighted as x),
 //   z: the spread (standard deviation) of the matter's depth along the view ray,
 //   w: the part of what the view ray sees (weighted by its own transmittance) that no stored view
@@ -80,6 +81,7 @@ struct ViewSample
   float Weight; // w_v (0: the view did not have x in its frame)
   float Angle;  // radians
   float Vis;    // T_v(x): the view's transmittance from its eye to x
+  float Square; // 1 - D_v(x): 1 where the view's four pixels agree about matter at x
 };
 
 // The medium of source pixel ip of view v at ray distance d: extinction, emission colour, and
@@ -136,7 +138,7 @@ void lookupPixel(sampler3D colors, sampler3D depths, sampler2D info, int v, ivec
 // a view that sees the point squarely decides.
 ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v, vec3 x, vec3 dir)
 {
-  ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
+  ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
   vec3 rel = x - uSPos[v];
   float z = dot(rel, uSFwd[v]);
   vec2 lateral = vec2(dot(rel, uSRight[v]), dot(rel, uSUp[v]));
@@ -191,6 +193,7 @@ ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v,
   s.Emit = s.Sigma > 0.0 ? we / s.Sigma : vec3(0.0);
   s.Vis = vis;
   float disagreement = hi > 0.0 ? (hi - lo) / hi : 0.0;
+  s.Square = 1.0 - disagreement;
   float cosang = clamp(dot(sdir, dir), -1.0, 1.0);
   s.Angle = acos(cosang);
   s.Weight = (vis + 1e-4) * (1.0 - 0.95 * disagreement) /
@@ -247,9 +250,9 @@ void main()
     vec3 x = o + t * dir;
     ViewSample s[4];
     s[0] = sampleView(uColor0, uDepths0, uInfo0, 0, x, dir);
-    s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
-    s[2] = uNumViews > 2 ? sampleView(uColor2, uDepths2, uInfo2, 2, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
-    s[3] = uNumViews > 3 ? sampleView(uColor3, uDepths3, uInfo3, 3, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0);
+    s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
+    s[2] = uNumViews > 2 ? sampleView(uColor2, uDepths2, uInfo2, 2, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
+    s[3] = uNumViews > 3 ? sampleView(uColor3, uDepths3, uInfo3, 3, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
     float w = 0.0, ws = 0.0, seen = 0.0, nearest = 10.0, best = 0.0;
     vec3 we = vec3(0.0);
     for (int v = 0; v < 4; ++v)
@@ -259,7 +262,7 @@ void main()
       we += s[v].Weight * s[v].Sigma * s[v].Emit;
       if (s[v].Weight > 0.0)
       {
-        seen += s[v].Vis > 0.1 ? 1.0 : 0.0;
+        seen += s[v].Vis > 0.1 ? s[v].Square : 0.0;
         nearest = min(nearest, s[v].Angle);
         best = max(best, s[v].Vis);
       }
