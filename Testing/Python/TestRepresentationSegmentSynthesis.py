@@ -16,7 +16,10 @@ hard cases (every float render target finite through CheckRenderTargets):
 - a view inside the volume (the camera in the shell's hollow);
 - 90 and 180 deg from the only view;
 - two identical views: the same image as one;
-- a set mixing views with and without segments: refused with a message naming it.
+- a set mixing views with and without segments, and a set with a block that is not proxies:
+  refused with a message naming it, nothing drawn;
+Layers colouring of a set: the other view fills what the nearest one missed (PSNR against the
+layers drawn at the turned camera), and the set-layers pass runs for sets only.
 """
 import os
 
@@ -221,6 +224,21 @@ text = messages.GetOutput()
 T.check("all have depth segments or all lack them" in text,
         "a set mixing views with and without segments is refused by name: %s" % text.strip()[:300])
 T.check(mixed.max() == 0.0, "the refused set draws nothing")
+# A set with a block that is not proxies (an image without camera field data): refused by name.
+from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+stray = vtkImageData()
+stray.SetDimensions(W, H, 1)
+messages = vtkStringOutputWindow()
+vtkOutputWindow.SetInstance(messages)
+try:
+    ds = show(F.camera_set([F.proxy_image(SCENE, cam_at(0.0)), stray]), "stray")
+    strayed = render_at(ds, cam_at(15.0))
+finally:
+    vtkOutputWindow.SetInstance(previous)
+text = messages.GetOutput()
+T.check("view 1" in text and "not a proxy image data set" in text,
+        "a set with a block that is not proxies is refused by name: %s" % text.strip()[:300])
+T.check(strayed.max() == 0.0, "the refused set draws nothing")
 
 for k, v in results.items():
     print("PSNR %-36s %6.2f dB" % (k, v))
