@@ -34,13 +34,14 @@ for p in (HERE, os.path.join(SOURCE, "Testing", "Python"), os.path.join(SOURCE, 
 import accuracy_report as AR  # noqa: E402
 
 STAGE = AR.TURNED_STAGE
+SEEN_STAGE = STAGE + ", seen pixels"  # the same points, PSNR over the pixels the views saw
 NA = -1.0
 SETS = [("1 view", "single"), ("2 views 30 deg apart", "pair"), ("ring of 4", 4), ("ring of 6", 6),
         ("ring of 12", 12), ("26 views (sphere)", "sphere")]
 QUICK = dict(size=48, angles=[0.0, 7.5, 15.0, 30.0, 45.0], frames=2, slots=[8], steps=128,
              sets=["1 view", "2 views 30 deg apart", "ring of 6", "ring of 12"])
-FULL = dict(size=256, angles=[0.0, 5.0, 7.5, 15.0, 22.5, 30.0, 45.0, 60.0, 90.0], frames=3,
-            slots=[4, 8, 16], steps=256, sets=[s for s, _ in SETS])
+FULL = dict(size=256, angles=[0.0, 7.5, 15.0, 22.5, 30.0, 45.0, 90.0], frames=2,
+            slots=[8, 16], steps=256, sets=[s for s, _ in SETS])
 
 
 def set_cameras(kind, degrees_of_ring):
@@ -67,8 +68,8 @@ def pearson(a, b):
     return float(np.corrcoef(a, b)[0, 1])
 
 
-def row(dataset, size, **kw):
-    r = dict(dataset=dataset, stage=STAGE, image_size=size, intervals=0, spacing="-", clusters=0,
+def row(dataset, size, stage=STAGE, **kw):
+    r = dict(dataset=dataset, stage=stage, image_size=size, intervals=0, spacing="-", clusters=0,
              training_images=0, angle_deg=0.0, synthesis="segments", precision="Float",
              compression="None", effects="none", variant="", generation_s=0.0, fit_s=0.0,
              frame_ms=0.0, io_s=0.0, proxy_bytes=0.0, psnr_db=0.0, ssd=0.0, depth_corr=NA,
@@ -209,9 +210,13 @@ def measure_set(sc, label, kind, slots, segments, cfg, rows, log, keep_images=No
         rows.append(row(sc.name, sc.size, angle_deg=angle, synthesis="segments" if segments else "volumetric",
                         variant=variant, generation_s=gen_s, frame_ms=fm, proxy_bytes=nbytes, psnr_db=p,
                         ssd=float(np.sum(((shown - tq) / 255.0) ** 2)), depth_corr=dc,
-                        psnr_vs_paraview_db=seen_psnr,
-                        accuracy_of="turned view vs exact rendering; psnr_vs_paraview_db column: PSNR "
-                                    "over the pixels the views saw (segments)"))
+                        accuracy_of="turned view vs the exact rendering at the turned camera"))
+        if seen_psnr >= 0:
+            rows.append(row(sc.name, sc.size, stage=SEEN_STAGE, angle_deg=angle, synthesis="segments",
+                            variant=variant, generation_s=gen_s, frame_ms=fm, proxy_bytes=nbytes,
+                            psnr_db=seen_psnr, depth_corr=dc,
+                            accuracy_of="as '%s', over the pixels the confidence map marks seen (q > 0)"
+                                        % STAGE))
         log("  %-34s %5.1f deg  PSNR %5.1f dB  seen %5.1f dB  depth corr %.3f  conf corr %5.2f  %6.1f ms  %.2f MiB"
             % (variant, angle, p, seen_psnr, dc, conf_corr, fm, nbytes / 2 ** 20))
         if keep_images is not None:
@@ -228,6 +233,8 @@ def section(rows, corr, notes):
     out += notes + [""]
     for ds in sorted({r["dataset"] for r in rows if r["stage"] == STAGE}):
         rs = [r for r in rows if r["stage"] == STAGE and r["dataset"] == ds]
+        seen = {(r["variant"], r["angle_deg"]): r["psnr_db"] for r in rows
+                if r["stage"] == SEEN_STAGE and r["dataset"] == ds}
         angles = sorted({r["angle_deg"] for r in rs})
         out.append("%s, %d px: PSNR (dB) of the turned view against the exact rendering; in brackets "
                    "over the pixels the views saw; frame ms and MiB of the set." % (ds, rs[0]["image_size"]))
@@ -241,8 +248,8 @@ def section(rows, corr, notes):
                 r = vr.get(a)
                 if r is None:
                     cells.append("-")
-                elif r["psnr_vs_paraview_db"] >= 0:
-                    cells.append("%.1f (%.1f)" % (r["psnr_db"], r["psnr_vs_paraview_db"]))
+                elif (v, a) in seen:
+                    cells.append("%.1f (%.1f)" % (r["psnr_db"], seen[(v, a)]))
                 else:
                     cells.append("%.1f" % r["psnr_db"])
             fms = sorted(r["frame_ms"] for r in vr.values())
@@ -339,6 +346,7 @@ if __name__ == "__main__":
     ap.add_argument("--size", type=int, default=0, help="override the image size")
     ap.add_argument("--all-sets", action="store_true", help="every set (1 to 26 views)")
     ap.add_argument("--angles", default="", help="override, e.g. 0,7.5,15,30,45,90")
+    ap.add_argument("--sets", default="", help="override: set labels, ';'-separated")
     a = ap.parse_args()
     over = {}
     if a.size:
@@ -347,6 +355,8 @@ if __name__ == "__main__":
         over["sets"] = [s for s, _ in SETS]
     if a.angles:
         over["angles"] = [float(x) for x in a.angles.split(",")]
+    if a.sets:
+        over["sets"] = a.sets.split(";")
     if a.plugin:
         os.environ["PROXYIMAGES_PLUGIN"] = os.path.abspath(a.plugin)
     import representation_testing as R
