@@ -128,6 +128,78 @@ class AnalyticScene:
         return rgba, front
 
 
+class GeneratorScene:
+    """A report scene (accuracy_vs_time's Scene: MNI152) through the generator: each view's
+    proxies with DepthSegments, the truth the generator's Reference at the turned camera."""
+
+    def __init__(self, scene, size, depth_segments="Interval Runs"):
+        self.s = scene
+        self.name = scene.name
+        self.size = size
+        self.mode = depth_segments
+        self.fp = np.asarray(scene.fp, np.float64)
+        self.up = np.asarray(scene.up, np.float64)
+        self.pos = np.asarray(scene.pos, np.float64)
+        self.angle = scene.angle
+        dist = float(np.linalg.norm(self.pos - self.fp))
+        self.depth_range = (dist - scene.extent, dist + scene.extent)
+
+    def camera(self, azimuth, elevation=0.0):
+        import segment_fixtures as F
+
+        pos = F.rotate_about(self.pos, self.fp, self.up, azimuth)
+        up = self.up
+        if elevation:
+            axis = np.cross(self.up, pos - self.fp)
+            pos = F.rotate_about(pos, self.fp, axis, elevation)
+            up = F.rotate_about(self.fp + self.up, self.fp, axis, elevation) - self.fp
+        return F.Camera(pos, self.fp, up, self.angle, self.size, self.size)
+
+    def _generate(self, cam, slots, segments):
+        import paraview.simple as S
+        from paraview import servermanager
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+
+        sc = self.s
+        gen = S.ProxyImages(Input=sc.src)
+        gen.Scalars = ["POINTS", sc.array]
+        gen.CameraModel = "Perspective"
+        for k, v in sc.cam.items():
+            setattr(gen, k, v)
+        gen.CameraPosition = list(cam.pos)
+        gen.CameraViewUp = list(cam.u)
+        gen.ImageSize = [self.size, self.size]
+        gen.IsoValues = sc.iso
+        gen.ScalarOpacityFunction = sc.pwf
+        gen.ColorTransferFunction = sc.lut
+        gen.ScalarOpacityUnitDistance = sc.unit
+        if segments:
+            gen.DepthSegments = self.mode
+            gen.MaximumSegments = slots
+        gen.UpdatePipeline()
+        out = vtkImageData()
+        out.DeepCopy(servermanager.Fetch(gen))
+        S.Delete(gen)
+        return out
+
+    def views(self, cams, slots, segments):
+        import segment_fixtures as F
+
+        t0 = time.perf_counter()
+        images = [self._generate(self.camera(a, e), slots, segments) for a, e in cams]
+        data = images[0] if len(images) == 1 else F.camera_set(images)
+        return data, images, time.perf_counter() - t0
+
+    def truth(self, azimuth):
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        img = self._generate(self.camera(azimuth), 0, False)
+        n = self.size
+        ref = vtk_to_numpy(img.GetPointData().GetArray("Reference")).reshape(n, n, 4)
+        depth = vtk_to_numpy(img.GetPointData().GetArray("Depth")).reshape(n, n, -1)[..., 0]
+        return ref.astype(np.float64), np.where(depth >= 0, depth, np.nan)
+
+
 def image_bytes(images):
     total = 0
     for img in images:
@@ -308,6 +380,16 @@ def run(scenes, cfg, rows, out, log, images_dir=None, overrides=None):
     if "MNI152" in scenes and not gen_has_segments:
         notes.append("MNI152 not measured here: this build's generator has no DepthSegments (issue 11 "
                      "item 1 lands separately); the closed-form scene stands in.")
+    elif "MNI152" in scenes:
+        # The report's scene through the generator (each view generated at its camera).
+        gs = GeneratorScene(scenes["MNI152"], c["size"])
+        for label, kind in SETS:
+            if label not in c["sets"]:
+                continue
+            for segments in (True, False):
+                for slots in (c["slots"] if segments else [c["slots"][0]]):
+                    cr = measure_set(gs, label, kind, slots, segments, c, new_rows, log)
+                    corr += [(gs.name, "%s, S=%d" % (label, slots), a, cc, n) for a, cc, n in cr]
     rows += new_rows
     if keep is not None:
         save_doc_images(keep, images_dir)
