@@ -14,6 +14,7 @@ pass counters:
 hard cases (every float render target finite through CheckRenderTargets):
 - views that all see nothing (an empty scene): nothing drawn;
 - a view inside the volume (the camera in the shell's hollow);
+- orthographic proxies and view;
 - 90 and 180 deg from the only view;
 - two identical views: the same image as one;
 - a set mixing views with and without segments, and a set with a block that is not proxies:
@@ -210,6 +211,20 @@ inner = T.capture_view(view)
 inside_turned = F.Camera([0.5, 0.0, 1.0], [0.5, 0.0, -10.0], UP, 60.0, W, H)
 results["inside the shell, moved 0.5"] = T.psnr(inner, T.quantize(F.truth(SCENE, inside_turned)[..., :3]))
 finite_frame(din, "a view inside the volume")
+# Orthographic proxies and view: the segment synthesis projects with the stored view's model.
+def ortho_at(degrees):
+    return F.Camera(F.rotate_about(POS0, FP, UP, degrees), FP, UP, ANGLE, W, H,
+                    model="Orthographic", scale=12.0)
+
+
+dor = show(F.proxy_image(SCENE, ortho_at(0.0)), "ortho")
+oc = ortho_at(15.0)
+R.set_camera(view, oc.pos, oc.fp, UP, parallel=True, scale=12.0)
+ortho_img = T.capture_view(view)
+results["orthographic, 15 deg"] = T.psnr(ortho_img, T.quantize(F.truth(SCENE, oc)[..., :3]))
+finite_frame(dor, "orthographic, 15 deg")
+R.set_camera(view, oc.pos, oc.fp, UP)  # back to perspective for the cases below
+
 # A set mixing views with and without segments: refused, by name.
 messages = vtkStringOutputWindow()
 previous = vtkOutputWindow.GetInstance()
@@ -257,6 +272,8 @@ FLOORS = {
     "single, 90 deg": 39.5,                   # 41.93
     "single, 180 deg": 31.0,                  # 33.43
     "inside the shell, moved 0.5": 25.0,      # 27.50
+    "orthographic, 15 deg": 37.5,             # 39.82
+    "layers, two views 60 deg apart, 40 deg": 20.0,  # 22.32 (one view: 9.84)
 }
 for k, floor in FLOORS.items():
     T.check(results[k] >= floor, "%s: %.2f dB >= %.1f dB" % (k, results[k], floor))
