@@ -178,7 +178,9 @@ bool ProxyRenderer::Internals::UpdatePrediction(FrameContext& ctx)
   const FrameSettings& s = ctx.Settings;
   PredictionState& st = this->Prediction;
   ctx.Prediction = &st;
-  if (!ctx.Reference || !s.ColorPrediction || !p.HasModel || s.OpacityTable.empty())
+  // Merged segments are not the stored Reference the colour model predicts: no prediction.
+  if (!ctx.Reference || ctx.MergeSegments || !s.ColorPrediction || !p.HasModel ||
+    s.OpacityTable.empty())
   {
     return false;
   }
