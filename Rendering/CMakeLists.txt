@@ -41,6 +41,7 @@ add_library(ProxyImagesRendering STATIC
   Core/PassGraph.cxx
   Core/ProxyRenderer.cxx
   Core/ViewSelection.cxx
+  Core/SegmentOccupancy.cxx
   ${pass_sources})
 target_include_directories(ProxyImagesRendering
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Core"

@@ -88,6 +88,9 @@ struct FrameResources
   std::vector<SegmentTextures> SegmentViews;
   long long FrameNumber = 0;
   gl::Texture MergedColor, Confidence;
+  // The chosen views' occupancy grid (empty-space skipping), per views and bounds.
+  gl::Texture Occupancy;
+  std::vector<double> OccupancyKey;
   // Layers colouring of a set: the other views' meshes and their layer depths (view-sized).
   std::vector<SetViewMeshes> SetMeshes;
   gl::Texture SetLayerDepth;

@@ -2,6 +2,7 @@
 
 #include "FrameContext.h"
 #include "ProxyGeometry.h"
+#include "SegmentOccupancy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +44,31 @@ void UploadSegments(const ProxySet& p, SegmentTextures& t)
   t.Depths.Allocate3D(w, h, pairs, depths.data());
   t.Info.Allocate2D(w, h, info.data(), false);
   t.Version = p.Version;
+}
+
+// The occupancy grid of the chosen views over the march bounds, rebuilt when they change.
+constexpr int OccupancyCells = 48;
+void EnsureOccupancy(FrameContext& ctx)
+{
+  FrameResources& r = ctx.Resources;
+  std::vector<double> key(ctx.MarchBounds, ctx.MarchBounds + 6);
+  for (const ProxySet* p : ctx.SegmentViews)
+  {
+    key.push_back(p->Version);
+  }
+  if (r.Occupancy && key == r.OccupancyKey)
+  {
+    return;
+  }
+  const std::vector<unsigned char> cells =
+    SegmentOccupancy(ctx.SegmentViews, ctx.MarchBounds, OccupancyCells);
+  std::vector<float> texels(4 * cells.size(), 0.0f);
+  for (size_t i = 0; i < cells.size(); ++i)
+  {
+    texels[4 * i] = cells[i] ? 1.0f : 0.0f;
+  }
+  r.Occupancy.Allocate3D(OccupancyCells, OccupancyCells, OccupancyCells, texels.data());
+  r.OccupancyKey = key;
 }
 
 SegmentTextures& Ensure(FrameResources& r, const ProxySet& p)
@@ -127,6 +153,9 @@ void BindSegmentViews(FrameContext& ctx, gl::Program& prog)
     // Ensure() may have moved entries (the cache grows): look each one up again.
     textures[v] = &Ensure(r, *ctx.SegmentViews[v]);
   }
+  EnsureOccupancy(ctx);
+  r.Occupancy.Bind(3 * MaxSegmentViews);
+  prog.Set("uOccupancy", 3 * MaxSegmentViews);
   for (int v = 0; v < MaxSegmentViews; ++v)
   {
     // Unused slots repeat view 0 (every sampler must name a texture of its type).

@@ -16,7 +16,9 @@
 // angle between the view ray and the source ray through x. The views' extinctions are averaged
 // with these weights (their optical depths averaged, so matter seen by two views is not counted
 // twice; for two equal weights this is the 1 - (1 - a)^(1/2) split of each view's runs), the
-// emission is extinction-weighted, and the samples are composited front to back.
+// emission is extinction-weighted, and the samples are composited front to back. Samples in the
+// cells of a conservative occupancy grid of the views' segments (SegmentOccupancy.h) that hold
+// no segment are skipped.
 //
 // PROXY_CONFIDENCE 0 writes the premultiplied RGBA (gl_FragData[0]);
 // PROXY_CONFIDENCE 1 writes the confidence map instead (gl_FragData[0]):
@@ -73,6 +75,8 @@ uniform sampler2D uInfo0;
 uniform sampler2D uInfo1;
 uniform sampler2D uInfo2;
 uniform sampler2D uInfo3;
+// Empty-space skipping: 1 in the cells of the bounds where some chosen view's segment may lie.
+uniform sampler3D uOccupancy;
 
 struct ViewSample
 {
@@ -248,6 +252,13 @@ void main()
     float len = min(h, t1 - ta);
     float t = ta + 0.5 * len;
     vec3 x = o + t * dir;
+#if PROXY_CONFIDENCE == 0
+    // No view has matter in this cell: nothing to sample (the confidence map samples it all).
+    if (texture(uOccupancy, (x - uBoundsMin) / (uBoundsMax - uBoundsMin)).r < 0.5)
+    {
+      continue;
+    }
+#endif
     ViewSample s[4];
     s[0] = sampleView(uColor0, uDepths0, uInfo0, 0, x, dir);
     s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
