@@ -10,6 +10,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -114,20 +115,14 @@ int vtkProxyImageRepresentation::RequestData(
   // (vtkPVDataDeliveryManager::Deliver) skips a representation whose piece is null, so the client
   // would not take part in the transfer the server starts (issue 7, client-server).
   this->Cache = vtkSmartPointer<vtkImageData>::New();
-  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1 &&
+    vtkMultiBlockDataSet::GetData(inputVector[0], 0))
+  {
+    this->CacheCameraSet(vtkMultiBlockDataSet::GetData(inputVector[0], 0));
+  }
+  else if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
     vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
-    if (auto* set = vtkMultiBlockDataSet::GetData(inputVector[0], 0))
-    {
-      // A camera set: view 0 is shown as a single proxy image data set (the merged synthesis
-      // of several views is the representation's next step).
-      input = set->GetNumberOfBlocks() > 0 ? vtkImageData::SafeDownCast(set->GetBlock(0)) : nullptr;
-      if (input && input->GetNumberOfPoints() > 0 && set->GetNumberOfBlocks() > 1)
-      {
-        vtkWarningMacro("the input is a camera set of " << set->GetNumberOfBlocks()
-                                                        << " views; only view 0 is shown.");
-      }
-    }
     // A distributed Proxy Images run leaves the image on rank 0; the other ranks' empty pieces
     // are not proxy images with missing field data.
     // What cannot be drawn as proxies is refused here, by name, and nothing of it is drawn
@@ -155,8 +150,9 @@ int vtkProxyImageRepresentation::RequestData(
     }
     if (input && input->GetNumberOfPoints() > 0)
     {
-      this->Cache = vtkSmartPointer<vtkImageData>::New();
-      this->Cache->ShallowCopy(input);
+      auto cache = vtkSmartPointer<vtkImageData>::New();
+      cache->ShallowCopy(input);
+      this->Cache = cache;
       std::string error;
       if (!proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), this->DataBounds, error))
       {
@@ -172,7 +168,7 @@ int vtkProxyImageRepresentation::RequestData(
           vtkNew<vtkFieldData> fd;
           fd->ShallowCopy(input->GetFieldData());
           proxyimages::fielddata::WriteVolumeBounds(fd, this->DataBounds);
-          this->Cache->SetFieldData(fd);
+          cache->SetFieldData(fd);
         }
         else
         {
@@ -182,6 +178,40 @@ int vtkProxyImageRepresentation::RequestData(
     }
   }
   return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+void vtkProxyImageRepresentation::CacheCameraSet(vtkMultiBlockDataSet* input)
+{
+  // The views are checked by the mapper's import (every leaf proxies; segments in all or none);
+  // here only the bounds: the union of the views' VolumeBounds (all from one volume).
+  auto cache = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  cache->ShallowCopy(input);
+  this->Cache = cache;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(input->NewIterator());
+  bool any = false;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkImageData* view = vtkImageData::SafeDownCast(it->GetCurrentDataObject());
+    double b[6];
+    std::string error;
+    if (!view || !proxyimages::fielddata::ReadVolumeBounds(view->GetFieldData(), b, error))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      this->DataBounds[2 * k] = any ? std::min(this->DataBounds[2 * k], b[2 * k]) : b[2 * k];
+      this->DataBounds[2 * k + 1] =
+        any ? std::max(this->DataBounds[2 * k + 1], b[2 * k + 1]) : b[2 * k + 1];
+    }
+    any = true;
+  }
+  if (!any && input->GetNumberOfBlocks() > 0)
+  {
+    vtkErrorMacro("the camera set's views have no VolumeBounds field data: nothing is drawn.");
+    this->Cache = vtkSmartPointer<vtkImageData>::New();
+  }
 }
 
 int vtkProxyImageRepresentation::ProcessViewRequest(
@@ -231,6 +261,8 @@ void vtkProxyImageRepresentation::SetVisibility(bool val)
 {
   this->Superclass::SetVisibility(val);
   this->Actor->SetVisibility(val ? 1 : 0);
+  // A hidden display shows no rotation warning either.
+  this->WarningText->SetVisibility(val ? 1 : 0);
 }
 
 // clang-format off
@@ -309,6 +341,14 @@ int vtkProxyImageRepresentation::GetRotationWarningShown() { return this->Mapper
 int vtkProxyImageRepresentation::GetNonFiniteTargetValues() { return this->Mapper->GetNonFiniteTargetValues(); }
 int vtkProxyImageRepresentation::GetTargetChecks() { return this->Mapper->GetTargetChecks(); }
 void vtkProxyImageRepresentation::SetTimePasses(int v) { this->Mapper->SetTimePasses(v != 0); }
+void vtkProxyImageRepresentation::SetShowConfidence(int v) { this->Mapper->SetShowConfidence(v != 0); }
+void vtkProxyImageRepresentation::SetSegmentSteps(int v) { this->Mapper->SetSegmentSteps(v); }
+void vtkProxyImageRepresentation::SetMaxMergedViews(int v) { this->Mapper->SetMaxMergedViews(v); }
+int vtkProxyImageRepresentation::GetSegmentSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SegmentSynthesisPass); }
+int vtkProxyImageRepresentation::GetConfidencePassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::ConfidencePass); }
+int vtkProxyImageRepresentation::GetSetLayersPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SetLayersPass); }
+int vtkProxyImageRepresentation::GetLastNumberOfChosenViews() { return this->Mapper->GetLastNumberOfChosenViews(); }
+int vtkProxyImageRepresentation::GetLastNearestView() { return this->Mapper->GetLastNearestView(); }
 double* vtkProxyImageRepresentation::GetPassTimes()
 {
   std::copy(this->Mapper->GetPassTimes(),

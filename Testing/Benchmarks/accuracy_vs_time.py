@@ -71,7 +71,7 @@ NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
 # (rows: points.csv rows it adds, with the `variant` column naming its setting; `cfg` is QUICK or
 # FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
 EXTRA_STAGES = ["stage_sampling", "stage_intervals", "stage_colour_model_variants", "stage_segments",
-                "stage_camera_sets", "stage_distortion", "stage_synthesis_speed"]
+                "stage_camera_sets", "stage_turned_views", "stage_distortion", "stage_synthesis_speed"]
 
 
 def parse_args():
@@ -594,6 +594,7 @@ def main():
     log("\nwrote %s, plots in %s, tables in %s (%.0f s)" % (a.doc, a.images, a.out, meta["wall_s"]))
     log("")
     AR.print_recommendation(AR.read_csv(os.path.join(a.out, "points.csv")), 35.0, 30.0)
+    AR.print_set_recommendation(AR.read_csv(os.path.join(a.out, "points.csv")), 30.0)
     if failed:
         raise SystemExit("accuracy_vs_time: %d stage(s) failed: %s" % (len(failed), "; ".join(failed)))
     if a.check:
