@@ -118,7 +118,9 @@ void SetView(gl::Program& prog, int v, const ProxySet& p)
   const float size[2] = { float(p.Width), float(p.Height) };
   prog.Set2(name("uSSize").c_str(), size);
   prog.Set(name("uSSlots").c_str(), p.NumSegments);
-  prog.Set(name("uSPad").c_str(), static_cast<float>(0.5 * std::max(0.0, p.SampleDistance)));
+  // The generator's segments span exactly the ray extent their matter came from (pre-integrated
+  // segments between ray points, Filters/Core/DepthSegments.h): no padding.
+  prog.Set(name("uSPad").c_str(), 0.0f);
 }
 } // namespace
 
