@@ -25,7 +25,7 @@ void SegmentAccumulator::Reset()
 void SegmentAccumulator::Add(
   double alpha, const double rgb[3], double tNear, double tFar, int interval)
 {
-  if (this->Done || !(alpha > 0.0))
+  if (this->Done || !(alpha > SegmentSettings::NegligibleAlpha))
   {
     return;
   }

@@ -70,6 +70,13 @@ struct SegmentSettings
   double Termination = 1e-6;
   /// Equal Opacity: samples per block of the ray's grid (the granularity of its cuts).
   static constexpr int SamplesPerBlock = 4;
+  /// Samples of opacity at or below this do not make or extend a run. A pre-integrated segment
+  /// that only touches the edge of the map's visible range gets an opacity of rounding size,
+  /// and whether it is 0 or 1e-15 depends on how the volume is split into pieces (the index
+  /// arithmetic of a piece's sampler differs in the last bits): without this floor a run could
+  /// start half a sample earlier on one split than on another. Such samples add at most this
+  /// much each to the pixel, far below the segments' float32 storage.
+  static constexpr double NegligibleAlpha = 1e-9;
 
   bool Enabled() const { return this->Mode != DepthSegmentMode::Off; }
 };
