@@ -61,6 +61,14 @@ def set_cameras(kind, degrees_of_ring):
     return [(360.0 * k / kind, 0.0) for k in range(kind)]
 
 
+def plugin_proxies():
+    """The plugin's proxies (ProxyImages, ProxyAnalyticVolume...): the namespace the report's
+    driver loaded them into (colour_model_testing.NS), loaded here when run on its own."""
+    import colour_model_testing as CM
+
+    return CM.load_plugin()
+
+
 def pearson(a, b):
     a, b = np.asarray(a, np.float64).ravel(), np.asarray(b, np.float64).ravel()
     if a.size < 3 or a.std() == 0.0 or b.std() == 0.0:
@@ -161,7 +169,7 @@ class GeneratorScene:
         from vtkmodules.vtkCommonDataModel import vtkImageData
 
         sc = self.s
-        gen = S.ProxyImages(Input=sc.src)
+        gen = plugin_proxies()["ProxyImages"](Input=sc.src)
         gen.Scalars = ["POINTS", sc.array]
         gen.CameraModel = "Perspective"
         for k, v in sc.cam.items():
@@ -370,9 +378,9 @@ def run(scenes, cfg, rows, out, log, images_dir=None, overrides=None):
     # MNI152 needs the generator's DepthSegments (issue 11 item 1).
     gen_has_segments = False
     try:
-        from paraview.simple import ProxyImages  # noqa: F401
         import paraview.simple as S
-        probe = S.ProxyImages(Input=S.ProxyAnalyticVolume(Dimensions=[8, 8, 8]))
+        ns = plugin_proxies()
+        probe = ns["ProxyImages"](Input=ns["ProxyAnalyticVolume"](Dimensions=[8, 8, 8]))
         gen_has_segments = hasattr(probe, "DepthSegments")
         S.Delete(probe)
     except Exception:  # noqa: BLE001
