@@ -390,6 +390,89 @@ inline long long JumpEmptySpace(const IntegrationSettings& s, const glm::dvec3& 
 }
 }
 
+namespace
+{
+/// Depth layers: the crossings of the isovalues not found yet between (ta, va) and (tb, vb),
+/// refined on the field; returns how many were found.
+template <typename Scalar>
+int FindCrossings(const VolumeSampler<Scalar>& grid, const glm::dvec3& o, const glm::dvec3& d,
+  const IntegrationSettings& s, int nIso, double ta, double va, double tb, double vb,
+  PixelProxy& out)
+{
+  int found = 0;
+  for (int l = 0; l < nIso; ++l)
+  {
+    const double iso = s.IsoValues[l];
+    const double fa = va - iso, fb = vb - iso;
+    if (out.Depth[l] < 0.0 && (fa < 0.0) != (fb < 0.0))
+    {
+      out.Depth[l] = RefineCrossing(grid, o, d, iso, ta, fa, tb, fb);
+      ++found;
+    }
+  }
+  return found;
+}
+
+/// Colour and attenuation of one traversal: the segments between consecutive ray points (the
+/// entry and exit faces, the samples, the voxel-plane crossings). A segment belongs to the piece
+/// that owns its front point, and its far point may lie in the next piece (a ghost layer gives
+/// its value). Depth segments record samples behind saturation too, up to the end of the run
+/// that was open there (DepthSegments.h), so that the pieces of a distributed ray agree.
+template <typename Scalar>
+struct ColorWalk
+{
+  const VolumeSampler<Scalar>& Grid;
+  const IntegrationSettings& S;
+  const glm::dvec3 O, D;
+  const double Own0, Own1;
+  PixelProxy& Out;
+  double T = 1.0;
+  bool Open = false; ///< Prev* hold this piece's last point, the front of the open segment
+  double PrevT = 0.0, PrevV = 0.0;
+  bool PrevFinite = false;
+  TauCache Cache;
+
+  bool GoesOn() const { return this->T > 0.0 || (this->Out.Segments && !this->Out.Segments->Finished()); }
+  /// Ends the open segment at point t (value v, `finite`), if colour still goes on.
+  void Close(double t, bool finite, double v)
+  {
+    AccumulateBetween(this->S, this->PrevT, this->PrevFinite, this->PrevV, t, finite, v, this->T,
+      this->Out.Attenuation.data(), this->Out, this->Cache);
+  }
+  void OpenAt(double t, bool finite, double v)
+  {
+    this->Open = true;
+    this->PrevT = t;
+    this->PrevV = v;
+    this->PrevFinite = finite;
+  }
+  /// The voxel-plane crossings before `until`: each one closes the open segment and, when
+  /// owned, opens the next; the first one this piece does not own ends its colour.
+  void CrossPlanes(VoxelPlanes& planes, double until)
+  {
+    for (double q = planes.Next(); q < until; q = planes.Next())
+    {
+      planes.Advance(q);
+      const bool qOwned = q >= this->Own0 && q < this->Own1;
+      const bool close = this->Open && this->GoesOn();
+      if (!close && !qOwned)
+      {
+        this->Open = false;
+        continue;
+      }
+      float vq;
+      const bool fq = ValueAt(this->Grid, this->O, this->D, q, vq);
+      if (close)
+      {
+        this->Close(q, fq, vq);
+      }
+      this->OpenAt(q, fq, vq);
+      this->Open = qOwned;
+    }
+  }
+};
+}
+
 template <typename Scalar>
 void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray, double t0, double t1,
   double own0, double own1, const IntegrationSettings& s, PixelProxy& out, RayStatistics* stats,
@@ -400,13 +483,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   const glm::dvec3 d = grid.WorldToIndex * ray.Direction;
   const int nIso = s.ComputeDepth ? static_cast<int>(s.IsoValues.size()) : 0;
   const bool needColor = s.ComputeAttenuation || s.ComputeReference || out.Segments;
-  // Depth segments record samples behind saturation too, up to the end of the run that was
-  // open there (DepthSegments.h), so that the pieces of a distributed ray agree with it.
-  auto segmentsOpen = [&out]() { return out.Segments && !out.Segments->Finished(); };
-
-  double T = 1.0;
-  auto colorGoesOn = [&]() { return T > 0.0 || segmentsOpen(); };
-  double* att = out.Attenuation.data();
+  ColorWalk<Scalar> color{ grid, s, o, d, own0, own1, out };
   int remainingIso = nIso;
   bool havePrev = false;
   double prevT = 0.0, prevV = 0.0;
@@ -426,29 +503,9 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
   // Depth also looks at the field on the volume's entry and exit faces (when this call owns
   // them), so that a crossing within half a sample of a face is not missed (thin volumes).
   auto findCrossings = [&](double tb, double vb) {
-    for (int l = 0; l < nIso; ++l)
-    {
-      if (out.Depth[l] >= 0.0)
-      {
-        continue;
-      }
-      const double iso = s.IsoValues[l];
-      const double fa = prevV - iso;
-      const double fb = vb - iso;
-      if ((fa < 0.0) != (fb < 0.0))
-      {
-        out.Depth[l] = RefineCrossing(grid, o, d, iso, prevT, fa, tb, fb);
-        --remainingIso;
-      }
-    }
+    remainingIso -= FindCrossings(grid, o, d, s, nIso, prevT, prevV, tb, vb, out);
   };
-  // Colour and attenuation integrate the segments between consecutive sample points (the
-  // entry and exit faces count as points); a segment belongs to the piece that owns its front
-  // point, and its far point may lie in the next piece (a ghost layer gives its value).
-  bool segOpen = false; // cPrev* hold this piece's last point
-  double cPrevT = 0.0, cPrevV = 0.0;
-  TauCache cache;
-  bool cPrevFinite = false, terminated = false;
+  bool terminated = false;
   if ((remainingIso > 0 || needColor) && own0 <= t0)
   {
     float v0;
@@ -459,13 +516,9 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       prevT = t0;
       prevV = v0;
     }
-    segOpen = needColor;
-    cPrevT = t0;
-    cPrevV = v0;
-    cPrevFinite = f0;
+    color.OpenAt(t0, f0, v0);
+    color.Open = needColor;
   }
-  // Voxel-plane crossings before `until`: each one closes the open segment and, when owned,
-  // opens the next; the first one this piece does not own ends its colour.
   VoxelPlanes planes(s.Planes ? *s.Planes : static_cast<const GridGeometry&>(grid), ray);
   if (needColor)
   {
@@ -476,26 +529,9 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     planes.Disable();
   }
   auto crossPlanes = [&](double until) {
-    for (double q = planes.Next(); needColor && q < until; q = planes.Next())
+    if (needColor)
     {
-      planes.Advance(q);
-      const bool qOwned = q >= own0 && q < own1;
-      const bool close = segOpen && colorGoesOn();
-      if (!close && !qOwned)
-      {
-        segOpen = false;
-        continue;
-      }
-      float vq;
-      const bool fq = ValueAt(grid, o, d, q, vq);
-      if (close)
-      {
-        AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, q, fq, vq, T, att, out, cache);
-      }
-      segOpen = qOwned;
-      cPrevT = q;
-      cPrevV = vq;
-      cPrevFinite = fq;
+      color.CrossPlanes(planes, until);
     }
   };
 
@@ -516,7 +552,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     }
     const bool owned = tm < own1;
     crossPlanes(tm);
-    const bool closeSegment = segOpen && colorGoesOn();
+    const bool closeSegment = color.Open && color.GoesOn();
     if (!owned && !closeSegment && (remainingIso == 0 || !havePrev))
     {
       leftToNext = true;
@@ -526,14 +562,11 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     const bool finite = ValueAt(grid, o, d, tm, v);
     if (closeSegment)
     {
-      AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, tm, finite, v, T, att, out, cache);
+      color.Close(tm, finite, v);
     }
     if (needColor && owned)
     {
-      segOpen = true;
-      cPrevT = tm;
-      cPrevV = v;
-      cPrevFinite = finite;
+      color.OpenAt(tm, finite, v);
     }
     if (reportBoundary && owned && !firstOwnedSeen)
     {
@@ -584,7 +617,8 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     prevV = v;
     ++samples;
 
-    if (remainingIso == 0 && (!needColor || T < s.TerminationTransmittance) && !segmentsOpen())
+    if (remainingIso == 0 && (!needColor || color.T < s.TerminationTransmittance) &&
+      !(out.Segments && !out.Segments->Finished()))
     {
       terminated = true;
       break;
@@ -595,7 +629,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
     if (s.EmptySpace && n + 2 < nEnd && tm >= noRunBefore)
     {
       const long long from = n;
-      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && colorGoesOn(), out,
+      n = JumpEmptySpace(s, o, d, n, nEnd, tm, own1, nIso, needColor && color.GoesOn(), out,
         noRunBefore, samples, emptySkipped);
       if (n != from && needColor)
       {
@@ -603,16 +637,16 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       }
     }
   }
-  if (needColor && !leftToNext && !terminated && colorGoesOn())
+  if (needColor && !leftToNext && !terminated && color.GoesOn())
   {
     crossPlanes(t1); // also where this piece owns planes behind the last sample
   }
-  if (segOpen && !leftToNext && !terminated && colorGoesOn() && cPrevT < t1)
+  if (color.Open && !leftToNext && !terminated && color.GoesOn() && color.PrevT < t1)
   {
     // The exit segment, for the piece that owns the last sample.
     float v1;
     const bool f1 = ValueAt(grid, o, d, t1, v1);
-    AccumulateBetween(s, cPrevT, cPrevFinite, cPrevV, t1, f1, v1, T, att, out, cache);
+    color.Close(t1, f1, v1);
   }
   if (remainingIso > 0 && havePrev && !leftToNext && prevT < t1)
   {
@@ -635,7 +669,7 @@ void RayIntegrator::Integrate(const VolumeSampler<Scalar>& grid, const Ray& ray,
       boundary->FirstV = v1;
     }
   }
-  out.Opacity = needColor ? 1.0 - T : 0.0;
+  out.Opacity = needColor ? 1.0 - color.T : 0.0;
   if (stats)
   {
     stats->Samples += samples;
