@@ -57,6 +57,16 @@ namespace
 {
 using namespace proxyimages;
 
+/// Whether this request is distributed: pieces requested and several ranks (scale-out.md).
+bool IsDistributedOutput(vtkInformation* outInfo)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int pieces = outInfo && outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  return IsDistributedRequest(vtkMultiProcessController::GetGlobalController(), pieces);
+}
+
 /// Size of the tabulated transfer functions.
 constexpr int TableSize = 4096;
 
@@ -239,11 +249,9 @@ int vtkProxyImageGenerator::RequestUpdateExtent(
   }
   int whole[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   using SDDP = vtkStreamingDemandDrivenPipeline;
-  const int pieces =
-    outInfo && outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
-  if (!proxyimages::IsDistributedRequest(vtkMultiProcessController::GetGlobalController(), pieces))
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!IsDistributedOutput(outInfo))
   {
     // Serial: every ray may cross the whole volume, ask for all of it.
     inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
@@ -268,7 +276,7 @@ int vtkProxyImageGenerator::RequestUpdateExtent(
   // for producers that can make sub-extents, and marks the ghost cells; the generator finds its
   // owned cells from them (Core/PieceComposition.h), so it does not split here itself.
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), piece);
-  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()));
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts);
   inInfo->Set(SDDP::UPDATE_EXTENT(), whole, 6);
   return 1;
@@ -486,20 +494,11 @@ int vtkProxyImageGenerator::RequestData(
     return 0;
   }
   output->Initialize();
-  this->NumberOfNonFiniteVoxels = 0;
-  this->NumberOfSamples = 0;
-  this->TraversalSeconds = 0.0;
-  Generation g;
   // Distributed execution (pvbatch / pvserver with MPI, Documentation/scale-out.md): each rank
   // traces the part of every ray inside the cells it owns; rank 0 composes. Every rank must
   // reach the same collective calls, so local failures are agreed on, not returned early.
-  g.Controller = vtkMultiProcessController::GetGlobalController();
-  g.OutInfo = outputVector->GetInformationObject(0);
-  const int requestedPieces =
-    g.OutInfo && g.OutInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    ? g.OutInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    : 1;
-  g.Distributed = IsDistributedRequest(g.Controller, requestedPieces);
+  Generation g;
+  this->BeginGeneration(g, outputVector);
   // 1. Validation: parameters, the input volume, its statistics.
   if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
   {
@@ -534,6 +533,17 @@ int vtkProxyImageGenerator::GenerateView(Generation& g, vtkImageData* output)
 }
 
 //------------------------------------------------------------------------------
+void vtkProxyImageGenerator::BeginGeneration(Generation& g, vtkInformationVector* outputVector)
+{
+  this->NumberOfNonFiniteVoxels = 0;
+  this->NumberOfSamples = 0;
+  this->TraversalSeconds = 0.0;
+  g.Controller = vtkMultiProcessController::GetGlobalController();
+  g.OutInfo = outputVector->GetInformationObject(0);
+  g.Distributed = IsDistributedOutput(g.OutInfo);
+}
+
+//------------------------------------------------------------------------------
 int vtkProxyImageGenerator::RequestCameraSet(vtkMultiBlockDataSet* output,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -543,18 +553,9 @@ int vtkProxyImageGenerator::RequestCameraSet(vtkMultiBlockDataSet* output,
     return 0;
   }
   output->Initialize();
-  this->NumberOfNonFiniteVoxels = 0;
-  this->NumberOfSamples = 0;
-  this->TraversalSeconds = 0.0;
-  Generation g;
   // Distributed exactly as a single view: every rank runs every view's collectives in turn.
-  g.Controller = vtkMultiProcessController::GetGlobalController();
-  g.OutInfo = outputVector->GetInformationObject(0);
-  using SDDP = vtkStreamingDemandDrivenPipeline;
-  const int requestedPieces = g.OutInfo && g.OutInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
-    ? g.OutInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
-    : 1;
-  g.Distributed = IsDistributedRequest(g.Controller, requestedPieces);
+  Generation g;
+  this->BeginGeneration(g, outputVector);
   // 1 and 2b once for the set: the volume, its statistics, the grids, the maps.
   if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
   {

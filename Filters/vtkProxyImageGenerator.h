@@ -314,6 +314,9 @@ private:
 
   // The steps of RequestData (each fails with an error message).
   struct Generation;
+  /// Resets the run's statistics; the controller, output information and whether the request
+  /// is distributed, into g (single views and camera sets alike).
+  void BeginGeneration(Generation& g, vtkInformationVector* outputVector);
   /// Validation: parameters, the input's type and volume.
   bool CheckInput(Generation& g, vtkInformationVector** inputVector);
   bool CheckVolume(Generation& g, vtkInformationVector** inputVector);
