@@ -8,6 +8,6 @@ set(classes
 
 vtk_module_add_module(ProxyImages::IO
   CLASSES ${classes}
-  SOURCES ProxyBundleFormat.cxx
-  PRIVATE_HEADERS ProxyBundleFormat.h)
+  SOURCES ProxyBundleFormat.cxx ExrHeaderScan.cxx
+  PRIVATE_HEADERS ProxyBundleFormat.h ExrHeaderScan.h)
 vtk_module_link(ProxyImages::IO PRIVATE OpenEXR::OpenEXR)

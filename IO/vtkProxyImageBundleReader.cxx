@@ -1,5 +1,6 @@
 #include "vtkProxyImageBundleReader.h"
 
+#include "ExrHeaderScan.h"
 #include "ProxyBundleFormat.h"
 
 #include "vtkFieldData.h"
@@ -132,7 +133,19 @@ struct BundleLayout
   double Spacing[3] = { 1, 1, 1 };
 };
 
-/// Opens the memory buffer or the file; `source` names it for messages.
+/// OpenEXR allocates what a damaged header declares before reading it: walk the headers first.
+bool ScanHeaders(Imf::IStream& stream, std::uint64_t size, const std::string& source, std::string& error)
+{
+  std::string why;
+  if (bundle::ScanExrHeaders(stream, size, bundle::MaxSetParts, why))
+  {
+    return true;
+  }
+  error = source + " is not a proxy image bundle, or the file is damaged or truncated: " + why;
+  return false;
+}
+
+/// Opens the memory buffer or the file (after ScanHeaders); `source` names it for messages.
 bool OpenStream(const char* fileName, const void* buffer, vtkIdType length,
   std::unique_ptr<Imf::IStream>& stream, std::string& source, std::string& error)
 {
@@ -141,7 +154,7 @@ bool OpenStream(const char* fileName, const void* buffer, vtkIdType length,
     source = "the memory buffer";
     stream.reset(new bundle::MemoryIStream(
       static_cast<const char*>(buffer), static_cast<std::size_t>(length)));
-    return true;
+    return ScanHeaders(*stream, static_cast<std::uint64_t>(length), source, error);
   }
   if (!fileName || !*fileName)
   {
@@ -163,7 +176,8 @@ bool OpenStream(const char* fileName, const void* buffer, vtkIdType length,
     error = "cannot open " + source + ": " + e.what();
     return false;
   }
-  return true;
+  return ScanHeaders(
+    *stream, static_cast<std::uint64_t>(vtksys::SystemTools::FileLength(fileName)), source, error);
 }
 
 /// The part count, the format version and the pxi.arrays list of the first part of a data set

@@ -17,12 +17,15 @@
 #include <ImfDoubleAttribute.h>
 #include <ImfIntAttribute.h>
 #include <ImfPartType.h>
+#include <ImfPreviewImage.h>
 #include <ImfRgbaFile.h>
 #include <ImfStringAttribute.h>
 #include <ImfStringVectorAttribute.h>
 #include <ImfTileDescription.h>
 #include <ImfTiledOutputPart.h>
 #include <ImfVecAttribute.h>
+
+#include <sys/resource.h>
 
 #include <cstring>
 #include <sstream>
@@ -160,6 +163,71 @@ std::string PatchDataWindow(const std::string& name, int xMin, int yMin, int xMa
   const std::string path = OutputPath(name);
   WriteBytes(path, bytes);
   return path;
+}
+
+/// The bytes of `source` with the int32 `offset` bytes after every occurrence of `key` (an
+/// attribute's name and type name, with their terminating nulls) set to `value`, in place.
+std::string PatchAfterKey(const std::string& name, const std::string& source, const std::string& key,
+  std::size_t offset, std::int32_t value)
+{
+  std::vector<char> bytes = FileBytes(source);
+  int patched = 0;
+  for (std::size_t at = 0; at + key.size() + offset + 4 <= bytes.size(); ++at)
+  {
+    if (std::memcmp(bytes.data() + at, key.data(), key.size()) == 0)
+    {
+      std::memcpy(bytes.data() + at + key.size() + offset, &value, 4); // little-endian, as EXR
+      ++patched;
+    }
+  }
+  CHECK(patched >= 1);
+  const std::string path = OutputPath(name);
+  WriteBytes(path, bytes);
+  return path;
+}
+
+/// An attribute's name and type name as they stand in the file, with their terminating nulls.
+template <std::size_t N>
+std::string Key(const char (&nameAndType)[N])
+{
+  return std::string(nameAndType, N); // the literal's own null ends the type name
+}
+
+/// Peak resident memory of this process so far, in MiB.
+double PeakMiB()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+/// Headers that make OpenEXR allocate what they declare before it reads a byte of it: each must
+/// be refused by the header walk (ExrHeaderScan) before OpenEXR sees it. The first case is the
+/// fuzzer's (a 32-bit size of 0x61680013 made OpenEXR 3.1 allocate and clear 1.6 GB: 24 s
+/// under ASan); with the walk, the peak memory of all of them together stays far below that.
+void AllocationBombs()
+{
+  const double before = PeakMiB();
+  const std::string str = Key("pxi.activeScalars\0string");
+  ExpectFailure("string attribute declaring 1.6 GB",
+    PatchAfterKey("bad_bomb_string.pxi.exr", GoodPath, str, 0, 0x61680013), "declares 1634205715 bytes");
+  ExpectFailure("negative attribute size",
+    PatchAfterKey("bad_bomb_negative.pxi.exr", GoodPath, str, 0, -5), "negative size (-5 bytes)");
+  const std::string list = Key("pxi.arrays\0stringvector");
+  ExpectFailure("string vector element of 2 GB",
+    PatchAfterKey("bad_bomb_vector.pxi.exr", GoodPath, list, 4, 0x7fff0000), "string vector");
+  const std::string chunks = Key("chunkCount\0int");
+  ExpectFailure("chunk count of 2^30",
+    PatchAfterKey("bad_bomb_chunks.pxi.exr", GoodPath, chunks, 4, 1 << 30), "chunk offset table");
+  const std::string withPreview = Rewrite("bad_preview_src.pxi.exr", [](std::vector<ExrPart>& parts) {
+    parts[0].Header.setPreviewImage(Imf::PreviewImage(2, 2));
+  });
+  const std::string preview = Key("preview\0preview");
+  ExpectFailure("preview of 100000 x 100000",
+    PatchAfterKey("bad_bomb_preview.pxi.exr", withPreview, preview, 4, 100000), "preview");
+  const double grew = PeakMiB() - before;
+  std::cout << "allocation bombs: peak memory grew " << grew << " MiB" << std::endl;
+  CHECK(grew < 256.0); // 1.6 GB and more each without the header walk
 }
 
 /// Sets attribute `name` of part `part` (every part if -1) to `value`.
@@ -485,6 +553,7 @@ int TestBundleBadInput(int, char*[])
     CHECK(probe->CanReadFile(path.c_str()) == 0);
     ExpectFailure("PNG bytes", path, "not an image file");
   }
+  AllocationBombs();
 
   // ---- Writer ------------------------------------------------------------------------------
   {
