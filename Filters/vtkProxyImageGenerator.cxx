@@ -498,19 +498,26 @@ int vtkProxyImageGenerator::RequestData(
   // traces the part of every ray inside the cells it owns; rank 0 composes. Every rank must
   // reach the same collective calls, so local failures are agreed on, not returned early.
   Generation g;
-  this->BeginGeneration(g, outputVector);
-  // 1. Validation: parameters, the input volume, its statistics.
-  if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
-  {
-    return 0;
-  }
-  this->UpdateProgress(0.05);
-  // 2. Framing: the grids, the camera, the maps.
-  if (!this->SetUpGeometry(g) || !this->SetUpMaps(g))
+  if (!this->PrepareGeneration(g, inputVector, outputVector))
   {
     return 0;
   }
   return this->GenerateView(g, output);
+}
+
+//------------------------------------------------------------------------------
+bool vtkProxyImageGenerator::PrepareGeneration(
+  Generation& g, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->BeginGeneration(g, outputVector);
+  // 1. Validation: parameters, the input volume, its statistics.
+  if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
+  {
+    return false;
+  }
+  this->UpdateProgress(0.05);
+  // 2. Framing: the grids, the camera, the maps.
+  return this->SetUpGeometry(g) && this->SetUpMaps(g);
 }
 
 //------------------------------------------------------------------------------
@@ -555,14 +562,8 @@ int vtkProxyImageGenerator::RequestCameraSet(vtkMultiBlockDataSet* output,
   output->Initialize();
   // Distributed exactly as a single view: every rank runs every view's collectives in turn.
   Generation g;
-  this->BeginGeneration(g, outputVector);
-  // 1 and 2b once for the set: the volume, its statistics, the grids, the maps.
-  if (!this->CheckInput(g, inputVector) || !this->PrepareVolume(g))
-  {
-    return 0;
-  }
-  this->UpdateProgress(0.05);
-  if (!this->SetUpGeometry(g) || !this->SetUpMaps(g))
+  // 1 and 2 once for the set: the volume, its statistics, the grids, the maps.
+  if (!this->PrepareGeneration(g, inputVector, outputVector))
   {
     return 0;
   }

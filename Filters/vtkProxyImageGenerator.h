@@ -317,6 +317,10 @@ private:
   /// Resets the run's statistics; the controller, output information and whether the request
   /// is distributed, into g (single views and camera sets alike).
   void BeginGeneration(Generation& g, vtkInformationVector* outputVector);
+  /// BeginGeneration, then validation and framing (steps 1 and 2), shared by a single view and a
+  /// camera set; false when a step failed (it said why).
+  bool PrepareGeneration(
+    Generation& g, vtkInformationVector** inputVector, vtkInformationVector* outputVector);
   /// Validation: parameters, the input's type and volume.
   bool CheckInput(Generation& g, vtkInformationVector** inputVector);
   bool CheckVolume(Generation& g, vtkInformationVector** inputVector);
