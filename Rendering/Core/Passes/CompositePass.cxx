@@ -90,6 +90,22 @@ void CompositePass::SetState(FrameContext& ctx, const Features& f)
   }
 }
 
+// A pixel's footprint at view-ray distance t is a t + b (the larger of the view's and the
+// nearest proxy camera's: perspective a = 1 / pixels per plane unit, orthographic b = 1 / pixels
+// per world unit); `constant` picks b. The proxy's footprint is taken at the same distance
+// (the views of a set turn about the same focal point).
+float CompositePass::SetFootprint(const FrameContext& ctx, bool constant)
+{
+  double a = 0.0, b = 0.0;
+  for (const ProxyCamera* cam : { &ctx.ViewCam, &ctx.ProxyCam })
+  {
+    const bool ortho = cam->Spec().Model == CameraModelType::Orthographic;
+    const double f = 1.0 / std::max(cam->PixelsPerPlaneUnit(), 1e-12);
+    (ortho ? b : a) = std::max(ortho ? b : a, f);
+  }
+  return static_cast<float>(constant ? b : a);
+}
+
 void CompositePass::SetUniforms(FrameContext& ctx, gl::Program& prog, const Features& f)
 {
   const FrameSettings& s = ctx.Settings;
@@ -118,6 +134,11 @@ void CompositePass::SetUniforms(FrameContext& ctx, gl::Program& prog, const Feat
   bind("uConfidence", f.Confidence ? &r.Confidence : nullptr);
   bind("uSetLayers", f.SetLayers ? &r.SetLayerDepth : nullptr);
   prog.Set("uSetLayersOn", f.SetLayers ? 1 : 0);
+  if (f.SetLayers)
+  {
+    const float fp[2] = { SetFootprint(ctx, false), SetFootprint(ctx, true) };
+    prog.Set2("uFootprint", fp);
+  }
   prog.Set("uVolumeOn", f.Volume ? 1 : 0);
   prog.Set("uMergedOn", f.Merged ? 1 : 0);
   prog.Set("uConfidenceOn", f.Confidence ? 1 : 0);

@@ -42,8 +42,10 @@ private:
     bool Lighting, AO, Enhance, Volume;
     int Layers;
     bool Merged, Confidence; ///< segment synthesis colour; the confidence map drawn over it
-    bool SetLayers;          ///< a set's other views fill the layers the nearest one missed
+    bool SetLayers;          ///< a set's other views win layers the nearest one missed or hid
   };
+  /// The set layers' pixel footprint a t + b at view-ray distance t: a, or b with `constant`.
+  static float SetFootprint(const FrameContext& ctx, bool constant);
   static Features FeaturesOf(const FrameContext& ctx);
   static void SetState(FrameContext& ctx, const Features& f);
   static void SetUniforms(FrameContext& ctx, gl::Program& prog, const Features& f);

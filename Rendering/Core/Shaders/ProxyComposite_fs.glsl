@@ -8,8 +8,11 @@
 //   depth layer or, with volume synthesis, where nearer, by the edge and back of the front
 //   surface thickened along the proxy rays (uVolume); at the generating camera it is shown as
 //   it is. Relighting and ambient occlusion of the front surface modulate it.
-// uSetLayersOn 1 (a camera set, Layers colouring): where the nearest view has no hit for a
-//   layer, the other chosen views' hit (uSetLayers) is used, unshaded.
+// uSetLayersOn 1 (a camera set, Layers colouring): per layer, the other chosen views' hit
+//   (uSetLayers, the nearest of them) is used, unshaded, where the nearest view has no hit or
+//   where it lies in front of the nearest view's hit by more than the tolerance setTolerance()
+//   (the nearest view could not see that matter: outside its frame or hidden from it); within
+//   the tolerance the nearest view wins.
 // uMergedOn 1 (segment synthesis): the Reference colour is the merged segments' (uMerged).
 // uConfidenceOn 1: the confidence map (uConfidence) is drawn over the result, half opaque: green
 //   where the matter was seen by a stored view along a near ray, to red at 45 deg or unseen.
@@ -35,6 +38,9 @@ uniform sampler2D uConfidence; // confidence map (views, angle, depth spread, un
 uniform sampler2D uSetLayers; // a set's other views: layer depths where the nearest view missed
 uniform vec2 uProxySize;
 uniform vec2 uDepthRange;
+// Set layers: a pixel footprint at view-ray distance t is uFootprint.x * t + uFootprint.y (the
+// larger of the view's and the nearest proxy camera's).
+uniform vec2 uFootprint;
 // The feature switches: compile-time constants in a specialised variant (the mapper defines
 // them, one variant per feature set; llvmpipe would otherwise run every branch), else uniforms.
 #ifndef PROXY_SPECIALISED
@@ -92,19 +98,44 @@ float shade(int l, ivec2 p, out float spec)
   return ao * (uAmbient + uDiffuseK * texelFetch(uDiffuse, p, 0)[l]);
 }
 
+// The depth tolerance of the set layers' test at pixel p for layer l hit at distance t: two
+// pixel footprints plus the layer's depth change to its neighbours (its slope over a pixel; a
+// surface seen at a grazing angle moves that much between two views' samplings of it), the
+// slope capped at eight footprints (a silhouette's jump is no slope).
+float setTolerance(int l, ivec2 p, float t)
+{
+  float fp = uFootprint.x * t + uFootprint.y;
+  ivec2 size = textureSize(uDepth, 0);
+  float slope = 0.0;
+  ivec2 steps[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+  for (int k = 0; k < 4; ++k)
+  {
+    ivec2 q = clamp(p + steps[k], ivec2(0), size - 1);
+    float n = texelFetch(uDepth, q, 0)[l];
+    slope = n >= 0.0 ? max(slope, abs(n - t)) : slope;
+  }
+  return 2.0 * fp + min(slope, 8.0 * fp);
+}
+
 void main()
 {
   ivec2 p = ivec2(texCoord * vec2(textureSize(uDepth, 0)));
   vec4 d = texelFetch(uDepth, p, 0);
-  // A set's other views fill the layers the nearest view did not hit here (unshaded: the
-  // proxy-space effects are looked up in the nearest view).
-  bvec4 filled = bvec4(false);
+  // A set's other views win a layer where the nearest view did not hit it, or hit it behind
+  // their surface by more than the tolerance (unshaded: the proxy-space effects are looked up
+  // in the nearest view).
+  bool filled[4] = bool[4](false, false, false, false);
   if (uSetLayersOn != 0)
   {
     vec4 m = texelFetch(uSetLayers, p, 0);
-    filled = bvec4(d.x < 0.0 && m.x >= 0.0, d.y < 0.0 && m.y >= 0.0, d.z < 0.0 && m.z >= 0.0,
-      d.w < 0.0 && m.w >= 0.0);
-    d = mix(d, m, vec4(filled));
+    for (int l = 0; l < 4; ++l)
+    {
+      if (l < uNumLayers && m[l] >= 0.0 && (d[l] < 0.0 || m[l] < d[l] - setTolerance(l, p, d[l])))
+      {
+        filled[l] = true;
+        d[l] = m[l];
+      }
+    }
   }
   // Sort the layers hit here by depth (at most 4).
   int order[4];
