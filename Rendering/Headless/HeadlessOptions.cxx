@@ -271,6 +271,15 @@ void AddDisplayOptions(OptionTable& t, Options& o)
   t.Valued["--volume-steps"] = [&s](const std::string& v) {
     return Integer(v, s.VolumeSteps) && s.VolumeSteps >= 1;
   };
+  // Camera sets and depth segments (the representation's SegmentSteps, MaxMergedViews and
+  // ShowConfidence, with the XML's ranges).
+  t.Valued["--segment-steps"] = [&s](const std::string& v) {
+    return Integer(v, s.SegmentSteps) && s.SegmentSteps >= 8 && s.SegmentSteps <= 4096;
+  };
+  t.Valued["--max-merged-views"] = [&s](const std::string& v) {
+    return Integer(v, s.MaxMergedViews) && s.MaxMergedViews >= 1 && s.MaxMergedViews <= 4;
+  };
+  t.Flags["--show-confidence"] = [&s] { s.ShowConfidence = true; };
   t.Flags["--lighting"] = [&s] {
     s.Relighting = true;
     s.RelightReference = true;
@@ -479,6 +488,12 @@ Display (as the Proxy Image representation's properties):
   --volume-synthesis on|off  volumetric synthesis of the Reference colouring (default on)
   --volume-steps N           its thickness divisor (default 96)
 
+Camera sets and depth segments (a bundle of a set draws from the views nearest the camera):
+  --segment-steps N          segment synthesis: steps of the view ray's march over the volume
+                             bounds' diagonal (8..4096, default 256)
+  --max-merged-views N       at most N nearest views of a set are merged (1..4, default 4)
+  --show-confidence          draw the confidence map over the view (depth segments only)
+
 Colour prediction (needs a bundle with a colour model; implies --coloring reference):
   --opacity-map MAP.json     a ParaView transfer-function preset file (its first preset with
                              opacity "Points", or the one named by --preset-name)
@@ -494,6 +509,7 @@ Benchmark and diagnostics:
   --bench-step DEG           azimuth step between bench frames (default 0.5)
   --check-targets            count non-finite values in the float render targets
   --print-view               print each frame's camera, clipping range and lights on stdout
+                             (and for a set, the views chosen, nearest first)
   --device N|list            use EGL device N only, or list the EGL devices and exit
   --egl-platform auto|device|surfaceless|default   try only that kind of EGL display
                              (default auto: devices, then surfaceless Mesa, then the default)

@@ -72,6 +72,19 @@ void PrintView(const render::FrameView& view)
   std::cout << o.str() << std::endl;
 }
 
+// One line a frame of a set: the views drawn from, nearest first.
+void PrintChosenViews(const std::vector<int>& chosen, size_t count)
+{
+  std::ostringstream o;
+  o << "views: chosen";
+  for (int v : chosen)
+  {
+    o << " " << v;
+  }
+  o << " of " << count << std::endl;
+  std::cout << o.str();
+}
+
 std::string PassList(int bits)
 {
   std::string s;
@@ -138,6 +151,10 @@ bool RenderSession::Frame(double extraAzimuth, bool timePasses, render::FrameSta
   {
     this->Error = "rendering failed: " + this->Renderer.Error();
     return false;
+  }
+  if (opt.PrintView && this->Views && this->Views->Views.size() > 1)
+  {
+    PrintChosenViews(stats.ChosenViews, this->Views->Views.size());
   }
   const std::string w = this->Renderer.TakeWarning();
   if (!w.empty())

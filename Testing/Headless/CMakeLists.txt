@@ -155,6 +155,48 @@ proxyimages_headless_test(PredictionNoPreset RC nonzero
     --preset-name nope
   STDERR "error: .*has no preset named 'nope' \\(it has 'inner shell', 'outer shell'\\)")
 
+# Camera sets (set.pxi.exr: a Ring of 4 with depth segments, format 2): the set's options, the
+# views chosen (--print-view), the passes a set runs, and bad values (exit 2, one line).
+proxyimages_headless_test(SetReferenceHalfway RC 0
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/set-ref.png" --coloring reference --azimuth 45
+    --segment-steps 64 --max-merged-views 2 --print-view
+  STDOUT "views: chosen 1 0 of 4" STDERR "passes: composite, segment synthesis[)]"
+  FILES "${dir}/set-ref.png=52x44")
+proxyimages_headless_test(SetStoredCamera RC 0
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/set-stored.png" --coloring reference --azimuth 90
+    --print-view
+  STDOUT "views: chosen 1 of 4" FILES "${dir}/set-stored.png=52x44")
+proxyimages_headless_test(SetOneMergedView RC 0
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/set-one.png" --coloring reference --azimuth 45
+    --max-merged-views 1 --print-view
+  STDOUT "views: chosen [01] of 4" FILES "${dir}/set-one.png=52x44")
+proxyimages_headless_test(SetConfidence RC 0
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/set-conf.png" --coloring reference --azimuth 30
+    --show-confidence --segment-steps 32
+  STDERR "passes: composite, segment synthesis, confidence[)]" FILES "${dir}/set-conf.png=52x44")
+proxyimages_headless_test(SetLayers RC 0
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/set-layers.png" --azimuth 45 --check-targets
+  STDERR "non-finite target values: 0,.*passes: layer synthesis, composite, set layers[)]"
+  FILES "${dir}/set-layers.png=52x44")
+proxyimages_headless_test(SetSegmentStepsLow RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps 7
+  STDERR "error: malformed value '7' for --segment-steps" ABSENT "${dir}/x.png")
+proxyimages_headless_test(SetSegmentStepsHigh RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps 4097
+  STDERR "error: malformed value '4097' for --segment-steps")
+proxyimages_headless_test(SetSegmentStepsText RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps many
+  STDERR "error: malformed value 'many' for --segment-steps")
+proxyimages_headless_test(SetMaxMergedViewsZero RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --max-merged-views 0
+  STDERR "error: malformed value '0' for --max-merged-views")
+proxyimages_headless_test(SetMaxMergedViewsFive RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --max-merged-views 5
+  STDERR "error: malformed value '5' for --max-merged-views")
+proxyimages_headless_test(SetConfidenceValue RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --show-confidence=1
+  STDERR "error: option --show-confidence takes no value")
+
 # The benchmark table.
 proxyimages_headless_test(Bench RC 0
   ARGS "${dir}/perspective.pxi.exr" -o "${dir}/bench.png" --bench --bench-frames 3 --lighting
@@ -171,6 +213,14 @@ if (PVPYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessSamePixels.py"
       $<TARGET_FILE:proxyimages-render> "${dir}")
   set_tests_properties(headless.SamePixelsAsParaView PROPERTIES
+    FIXTURES_REQUIRED HeadlessBundles TIMEOUT 900
+    ENVIRONMENT "PROXYIMAGES_PLUGIN=${PROXYIMAGES_PLUGIN_FILE};PROXYIMAGES_SOURCE=${PROJECT_SOURCE_DIR};PYTHONPATH=${PROJECT_SOURCE_DIR}/Testing/Python")
+  # A camera set in both clients: the same pixels (Layers and segment synthesis).
+  add_test(NAME headless.SetSamePixelsAsParaView
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/xvfb-exec.sh" ${PVPYTHON} --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestHeadlessSetSamePixels.py"
+      $<TARGET_FILE:proxyimages-render> "${dir}")
+  set_tests_properties(headless.SetSamePixelsAsParaView PROPERTIES
     FIXTURES_REQUIRED HeadlessBundles TIMEOUT 900
     ENVIRONMENT "PROXYIMAGES_PLUGIN=${PROXYIMAGES_PLUGIN_FILE};PROXYIMAGES_SOURCE=${PROJECT_SOURCE_DIR};PYTHONPATH=${PROJECT_SOURCE_DIR}/Testing/Python")
   add_test(NAME headless.ViewMatchesParaView

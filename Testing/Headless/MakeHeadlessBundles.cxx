@@ -4,11 +4,14 @@
  *   no colour model;
  * - orthographic.pxi.exr, distortion.pxi.exr: the same with the other camera models;
  * - model.pxi.exr: perspective proxies (L = 8) with a colour model fitted on two maps;
+ * - set.pxi.exr: a camera set (Ring of 4, Overscan 0.1) of perspective proxies with two depth
+ *   layers and depth segments (Interval Runs, at most 8), a bundle of format 2;
  * - truncated.pxi.exr (the first bundle cut in half) and notabundle.pxi.exr (text);
  * - maps.json: a ParaView preset file with two opacity presets, and bad.json (not JSON).
  */
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkProxyAnalyticVolume.h"
@@ -39,8 +42,9 @@ vtkSmartPointer<vtkPiecewiseFunction> Map(double outer, double inner)
   return f;
 }
 
-vtkSmartPointer<vtkImageData> Generate(
-  vtkProxyAnalyticVolume* vol, vtkPiecewiseFunction* map, int model, int intervals)
+// The proxies of `vol` (Single: an image; with `set`, a Ring of 4 views with depth segments).
+vtkSmartPointer<vtkDataObject> GenerateAny(
+  vtkProxyAnalyticVolume* vol, vtkPiecewiseFunction* map, int model, int intervals, bool set)
 {
   vtkNew<vtkColorTransferFunction> lut;
   lut->AddRGBPoint(0.0, 0.2, 0.3, 0.8);
@@ -61,13 +65,28 @@ vtkSmartPointer<vtkImageData> Generate(
   gen->SetCameraFocalPoint(15.5, 15.5, 15.5);
   gen->SetCameraViewUp(0, 0, 1);
   gen->SetCameraParallelScale(22.0);
+  if (set)
+  {
+    gen->SetCameraSet(vtkProxyImageGenerator::RING);
+    gen->SetNumberOfViews(4);
+    gen->SetOverscan(0.1);
+    gen->SetDepthSegments(vtkProxyImageGenerator::INTERVAL_RUNS);
+    gen->SetMaximumSegments(8);
+  }
   gen->Update();
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->DeepCopy(gen->GetOutput());
+  vtkSmartPointer<vtkDataObject> out;
+  out.TakeReference(gen->GetOutputDataObject(0)->NewInstance());
+  out->DeepCopy(gen->GetOutputDataObject(0));
   return out;
 }
 
-bool Write(vtkImageData* img, const std::string& path)
+vtkSmartPointer<vtkImageData> Generate(
+  vtkProxyAnalyticVolume* vol, vtkPiecewiseFunction* map, int model, int intervals)
+{
+  return vtkImageData::SafeDownCast(GenerateAny(vol, map, model, intervals, false));
+}
+
+bool Write(vtkDataObject* img, const std::string& path)
 {
   vtkNew<vtkProxyImageBundleWriter> w;
   w->SetInputData(img);
@@ -105,7 +124,8 @@ int main(int argc, char** argv)
 
   bool ok = Write(Generate(vol, m0, 0, 16), dir + "/perspective.pxi.exr") &&
     Write(Generate(vol, m0, 1, 16), dir + "/orthographic.pxi.exr") &&
-    Write(Generate(vol, m0, 2, 16), dir + "/distortion.pxi.exr");
+    Write(Generate(vol, m0, 2, 16), dir + "/distortion.pxi.exr") &&
+    Write(GenerateAny(vol, m0, 0, 16, true), dir + "/set.pxi.exr");
 
   vtkNew<vtkProxyColorModel> cm;
   cm->AddInputData(Generate(vol, m0, 0, 8));
