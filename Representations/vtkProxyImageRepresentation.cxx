@@ -17,6 +17,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPVRenderView.h"
+#include "vtkPVSession.h"
+#include "vtkProcessModule.h"
 #include "vtkProxyImageMapper.h"
 #include "vtkRenderer.h"
 #include "vtkTextActor.h"
@@ -29,6 +31,71 @@ vtkStandardNewMacro(vtkProxyImageRepresentation);
 
 namespace
 {
+// Client-server transport of proxies (issue 11 item 3). Data delivery
+// (vtkPVRenderViewDataDeliveryManager::MoveData) gives each process's vtkMPIMoveData the type of
+// that process's own piece, so the client, which has no input, must hold a piece of the type the
+// server sends before anything arrives. In a client-server session the server therefore always
+// sends a vtkMultiBlockDataSet: a camera set as it is, one proxy image wrapped as the single
+// block named TransportBlockName (unwrapped before drawing); the client's empty piece is a
+// multiblock. The server ranks without proxies (a distributed run composes them on rank 0) keep
+// an empty vtkImageData, which sends nothing, so rank 0's piece is delivered as it is (no merge).
+const char* const TransportBlockName = "ProxyImages transport";
+
+int SessionRoles()
+{
+  vtkProcessModule* pm = vtkProcessModule::GetProcessModule();
+  vtkPVSession* session = pm ? vtkPVSession::SafeDownCast(pm->GetActiveSession()) : nullptr;
+  return session ? session->GetProcessRoles() : 0;
+}
+
+/// The client of a remote server (not the builtin session, not pvbatch).
+bool RemoteClient()
+{
+  const int roles = SessionRoles();
+  return (roles & vtkPVSession::CLIENT) && !(roles & vtkPVSession::DATA_SERVER);
+}
+
+/// A data server of a remote client.
+bool RemoteServer()
+{
+  const int roles = SessionRoles();
+  return (roles & vtkPVSession::DATA_SERVER) && !(roles & vtkPVSession::CLIENT);
+}
+
+/// The proxies as the server sends them to a remote client (see TransportBlockName).
+vtkSmartPointer<vtkDataObject> WrapForTransport(vtkImageData* proxies)
+{
+  auto mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  mb->SetNumberOfBlocks(1);
+  mb->SetBlock(0, proxies);
+  mb->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), TransportBlockName);
+  return mb;
+}
+
+/// What the mapper draws of a delivered piece: a transported proxy image unwrapped, an empty
+/// multiblock (nothing delivered) as `empty`, anything else as it is.
+vtkDataObject* Unwrapped(vtkDataObject* piece, vtkImageData* empty)
+{
+  auto* mb = vtkMultiBlockDataSet::SafeDownCast(piece);
+  if (!mb)
+  {
+    return piece;
+  }
+  if (mb->GetNumberOfBlocks() == 0)
+  {
+    return empty;
+  }
+  const char* name = mb->HasMetaData(0u)
+    ? mb->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME())
+    : nullptr;
+  if (mb->GetNumberOfBlocks() == 1 && name && std::string(name) == TransportBlockName)
+  {
+    vtkDataObject* image = mb->GetBlock(0);
+    return image ? image : empty;
+  }
+  return piece;
+}
+
 /// The world bounds of the depth hits of proxies (every layer); false when there is none.
 bool HitBounds(vtkImageData* proxies, const proxyimages::CameraSpec& spec, double bounds[6])
 {
@@ -115,6 +182,10 @@ int vtkProxyImageRepresentation::RequestData(
   // (vtkPVDataDeliveryManager::Deliver) skips a representation whose piece is null, so the client
   // would not take part in the transfer the server starts (issue 7, client-server).
   this->Cache = vtkSmartPointer<vtkImageData>::New();
+  if (inputVector[0]->GetNumberOfInformationObjects() == 0 && RemoteClient())
+  {
+    this->Cache = vtkSmartPointer<vtkMultiBlockDataSet>::New(); // see TransportBlockName
+  }
   if (inputVector[0]->GetNumberOfInformationObjects() == 1 &&
     vtkMultiBlockDataSet::GetData(inputVector[0], 0))
   {
@@ -152,7 +223,7 @@ int vtkProxyImageRepresentation::RequestData(
     {
       auto cache = vtkSmartPointer<vtkImageData>::New();
       cache->ShallowCopy(input);
-      this->Cache = cache;
+      this->Cache = RemoteServer() ? WrapForTransport(cache) : vtkSmartPointer<vtkDataObject>(cache);
       std::string error;
       if (!proxyimages::fielddata::ReadVolumeBounds(input->GetFieldData(), this->DataBounds, error))
       {
@@ -184,12 +255,23 @@ void vtkProxyImageRepresentation::CacheCameraSet(vtkMultiBlockDataSet* input)
 {
   // The views are checked by the mapper's import (every leaf proxies; segments in all or none);
   // here only the bounds: the union of the views' VolumeBounds (all from one volume).
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(input->NewIterator());
+  bool any = false, points = false;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataSet* view = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    points = points || (view && view->GetNumberOfPoints() > 0);
+  }
+  if (!points && input->GetNumberOfBlocks() > 0)
+  {
+    // A server rank without proxies (a distributed set is composed on rank 0): nothing to
+    // draw, and an empty image piece (see TransportBlockName).
+    return;
+  }
   auto cache = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   cache->ShallowCopy(input);
   this->Cache = cache;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(input->NewIterator());
-  bool any = false;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     vtkImageData* view = vtkImageData::SafeDownCast(it->GetCurrentDataObject());
@@ -228,7 +310,8 @@ int vtkProxyImageRepresentation::ProcessViewRequest(
   }
   else if (request == vtkPVView::REQUEST_RENDER())
   {
-    this->Mapper->SetInputDataObject(vtkPVView::GetDeliveredPiece(inInfo, this));
+    this->Mapper->SetInputDataObject(
+      Unwrapped(vtkPVView::GetDeliveredPiece(inInfo, this), this->EmptyPiece));
   }
   return 1;
 }

@@ -15,6 +15,7 @@
 
 #include "vtkPVDataRepresentation.h"
 #include "vtkProxyImagesRepresentationsModule.h" // for export macro
+#include "vtkNew.h"                             // for vtkNew
 #include "vtkSmartPointer.h"                     // for vtkSmartPointer
 
 class vtkActor;
@@ -139,6 +140,7 @@ protected:
   bool RemoveFromView(vtkView* view) override;
 
   vtkSmartPointer<vtkDataObject> Cache; // the proxy image data set, or a camera set of them
+  vtkNew<vtkImageData> EmptyPiece;        // what is drawn where nothing was delivered
   vtkProxyImageMapper* Mapper;
   vtkActor* Actor;
   double DataBounds[6];

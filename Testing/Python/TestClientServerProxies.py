@@ -19,14 +19,10 @@ Asserts:
 The server is always stopped: try/finally kills its whole process group (start_new_session),
 and waits for it; ctest gives the test a 300 s timeout and pvserver its own --timeout.
 """
-import ctypes
 import os
-import re
 import signal
 import socket
-import subprocess
 import sys
-import time
 
 import numpy as np
 
@@ -34,89 +30,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import proxyimages_testing as pt  # noqa: E402
 import representation_testing as rt  # noqa: E402
 
-CLONE_NEWNET = 0x40000000
-
-
-def private_network():
-    """Moves this process into a network namespace with only 'lo' (up). True on success."""
-    try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        if libc.unshare(CLONE_NEWNET) != 0:
-            print("note: unshare(CLONE_NEWNET) failed (errno %d); staying in the host network "
-                  "namespace" % ctypes.get_errno())
-            return False
-    except (OSError, AttributeError) as e:
-        print("note: no unshare (%s); staying in the host network namespace" % e)
-        return False
-    r = subprocess.run(["ip", "link", "set", "lo", "up"], capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError("new network namespace, but could not bring lo up: " + r.stderr)
-    links = subprocess.run(["ip", "-o", "link"], capture_output=True, text=True).stdout
-    print("network namespace: private, interfaces: %s"
-          % ", ".join(re.findall(r"^\d+: (\S+?):", links, re.M)))
-    return True
-
-
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
-def which(name):
-    for d in os.environ.get("PATH", "").split(os.pathsep):
-        p = os.path.join(d, name)
-        if os.access(p, os.X_OK):
-            return p
-    raise RuntimeError("%s not found on PATH" % name)
-
-
-def start_server(port, log_path, started):
-    """Starts pvserver; `started` (a list) gets the process at once, so that the caller stops it
-    even when waiting for it fails."""
-    cmd = [which("mpiexec"), "--allow-run-as-root", "--oversubscribe", "-np", "2",
-           which("pvserver"), "--server-port=%d" % port, "--force-offscreen-rendering",
-           "--timeout=5"]
-    print("starting:", " ".join(cmd), flush=True)
-    # pvpython is an MPI singleton: its OMPI_/PMIX_ variables would make mpiexec a child of it.
-    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-    log = open(log_path, "w")
-    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
-                            env=env)
-    started.append(proc)
-    log.close()
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if proc.poll() is not None:
-            raise RuntimeError("pvserver exited (%s) before listening:\n%s"
-                               % (proc.returncode, open(log_path).read()))
-        text = open(log_path).read()
-        if re.search(r"Accepting connection\(s\): \S+:%d" % port, text):
-            return proc
-        time.sleep(0.2)
-    raise RuntimeError("pvserver did not listen within 120 s:\n" + open(log_path).read())
-
-
-def stop_server(proc):
-    if proc is None or proc.poll() is not None:
-        return
-    for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
-        try:
-            os.killpg(proc.pid, sig)
-        except ProcessLookupError:
-            return
-        try:
-            proc.wait(wait)
-            return
-        except subprocess.TimeoutExpired:
-            continue
-
-
-def listen_addresses(port):
-    r = subprocess.run(["ss", "-ltnH", "sport = :%d" % port], capture_output=True, text=True)
-    return sorted(set(line.split()[3] for line in r.stdout.splitlines() if line.strip()))
+from client_server_testing import (free_port, listen_addresses, private_network,  # noqa: E402
+                                   start_server, stop_server)
 
 
 W, H = 64, 56
