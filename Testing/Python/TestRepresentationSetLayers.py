@@ -28,15 +28,11 @@ import proxyimages_testing as T
 import representation_testing as R
 import segment_fixtures as F
 from paraview.simple import *  # noqa: F401,F403
+from set_layers_fixtures import (A_DEG, ANGLE, B_DEG, C_DEG, FP, POS0, SCENE, UP,  # noqa: E402
+                                 ball_mask, layered_proxies)
 
 R.setup(globals())
 W, H = 96, 80
-SCENE = F.occluding_scene()
-FP = np.array([-2.0, 0.0, 0.0])
-UP = np.array([0.0, 1.0, 0.0])
-POS0 = FP + np.array([8.0, 10.0, 55.0])
-ANGLE = 30.0
-A_DEG, B_DEG, C_DEG = -180.0, -60.0, -130.0
 DEPTH_LO, DEPTH_HI = 10.0, 120.0
 view = R.make_view(W, H)
 producers = []
@@ -46,58 +42,9 @@ def cam_at(degrees, pos=POS0):
     return F.Camera(F.rotate_about(pos, FP, UP, degrees), FP, UP, ANGLE, W, H)
 
 
-def first_hits(scene, o, d):
-    """Per ray: the index of the first piece hit (-1 none) and its distance (inf none)."""
-    t = np.stack([np.nan_to_num(p.intervals(o, d)[:, 0, 0], nan=np.inf) for p in scene], 1)
-    return np.where(np.isfinite(t.min(1)), np.argmin(t, 1), -1), t.min(1)
-
-
-def seen_by(cam, x):
-    """Whether `cam` sees the points x first (x its first hit along the ray to x)."""
-    d = x - cam.pos
-    dist = np.linalg.norm(d, axis=1)
-    _, t = first_hits(SCENE, np.tile(cam.pos, (len(x), 1)), d / dist[:, None])
-    return np.abs(t - dist) < 1e-3 * dist
-
-
-def surface_behind(cam, o, d, t_hit):
-    """Whether `cam`'s front surface crosses the rays o + t d somewhere behind t_hit (sampled
-    every 0.25 over 40 units; a surface point is within 0.3 of the camera's first hit)."""
-    out = np.zeros(len(o), bool)
-    for s in np.arange(0.3, 40.0, 0.25):
-        y = o + (t_hit + s)[:, None] * d
-        dy = y - cam.pos
-        dist = np.linalg.norm(dy, axis=1)
-        _, t = first_hits(SCENE, np.tile(cam.pos, (len(y), 1)), dy / dist[:, None])
-        out |= np.abs(t - dist) < 0.3
-    return out
-
-
-def ball_mask(a, b, c):
-    """C's pixels (H, W) whose front matter is the ball beside the slab, unseen by A, seen by B,
-    with a surface A saw behind it on C's ray; and C's exact front depth (NaN none)."""
-    o, d = c.rays()
-    k, t = first_hits(SCENE, o, d)
-    x = o + np.where(np.isfinite(t), t, 0.0)[:, None] * d
-    m = (k == 3) & ~seen_by(a, x) & seen_by(b, x)
-    idx = np.flatnonzero(m)
-    m[idx] = surface_behind(a, o[idx], d[idx], t[idx])
-    return m.reshape(H, W), np.where(np.isfinite(t), t, np.nan).reshape(H, W)
-
-
 def two_layer_proxies(cam):
     """Proxies of SCENE at `cam` with two depth layers: the first and second segments' nears."""
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-
-    img = F.proxy_image(SCENE, cam)
-    _, depths, counts = F.segments(SCENE, cam)
-    depth = np.stack([np.where(counts > 0, depths[:, 0, 0], -1.0),
-                      np.where(counts > 1, depths[:, 1, 0], -1.0)], 1)
-    v = numpy_to_vtk(np.ascontiguousarray(depth, dtype=np.float32), deep=1)
-    v.SetName("Depth")
-    img.GetPointData().RemoveArray("Depth")
-    img.GetPointData().AddArray(v)
-    return img
+    return layered_proxies(cam, 2)
 
 
 def show(data, name, opacities=(1.0,)):
@@ -108,6 +55,7 @@ def show(data, name, opacities=(1.0,)):
     d = R.show_proxy(p, view)
     d.ProxyColoring = "Layers"
     d.Relighting = 0
+    d.RotationErrorThreshold = 1.0  # no warning text over the picture or the encoded depth
     d.LayerColors = [0.9, 0.7, 0.4, 0.3, 0.6, 1.0][:3 * len(opacities)]
     d.LayerOpacities = list(opacities)
     return d
@@ -225,12 +173,13 @@ def inside(deg):
     return F.Camera([0.0, 0.0, 1.0], d + np.array([0.0, 0.0, 1.0]), UP, 60.0, W, H)
 
 
-din = show(F.camera_set([F.proxy_image(SCENE, inside(0.0)), F.proxy_image(SCENE, inside(40.0))]),
-           "inside")
+din = show(F.camera_set([layered_proxies(inside(0.0)), layered_proxies(inside(40.0))]), "inside")
 ic = inside(15.0)
 R.set_camera(view, ic.pos, ic.fp, UP, angle=60.0)
 inner = T.capture_view(view)
-T.check(inner.max() > 0.0, "a set inside the volume draws the shell around it")
+lit_inside = int((inner.max(axis=2) > 0).sum())
+T.check(lit_inside > 0.9 * W * H, "a set inside the volume draws the shell around it (%d of %d pixels)"
+        % (lit_inside, W * H))
 finite(din, "views inside the volume")
 
 for k, v in results.items():
@@ -238,8 +187,8 @@ for k, v in results.items():
 
 # Floors (llvmpipe under Xvfb, 96x80, 2026-12-17), measured: 74 mask pixels; A alone median
 # error 10.19; the set 0.023; B's synthesis shows the ball on 61, the set on all 61 (1.000);
-# mean error over all hits 3.31 (A alone) and 1.16 (set); PSNR against C's own layers 8.54 and
-# 14.38 dB. Floors: the measured value with a margin (median 0.5 for 0.023, fraction 0.95).
+# mean error over all hits 3.31 (A alone) and 1.16 (set); PSNR against C's own layers 9.59 and
+# 21.89 dB. Floors: the measured value with a margin (median 0.5 for 0.023, fraction 0.95).
 T.check(results["ball: median depth error, A alone"] >= 2.0,
         "A alone draws a surface behind the ball (median error %.2f)"
         % results["ball: median depth error, A alone"])
