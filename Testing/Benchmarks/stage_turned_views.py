@@ -121,7 +121,7 @@ class AnalyticScene:
             up = self.up
         return F.Camera(pos, self.fp, up, self.angle, self.size, self.size)
 
-    def views(self, cams, slots, segments):
+    def views(self, cams, slots, segments, kind=None):
         t0 = time.perf_counter()
         images = [self.F.proxy_image(self.scene, self.camera(a, e), slots, with_segments=segments)
                   for a, e in cams]
@@ -140,9 +140,11 @@ class GeneratorScene:
     """A report scene (accuracy_vs_time's Scene: MNI152) through the generator: each view's
     proxies with DepthSegments, the truth the generator's Reference at the turned camera."""
 
-    def __init__(self, scene, size, depth_segments="Interval Runs"):
+    def __init__(self, scene, size, depth_segments="Interval Runs", camera_sets=False):
         self.s = scene
         self.name = scene.name
+        # Rings from the generator's CameraSet (with its Overscan), not view by view.
+        self.camera_sets = camera_sets
         self.size = size
         self.mode = depth_segments
         self.fp = np.asarray(scene.fp, np.float64)
@@ -163,7 +165,7 @@ class GeneratorScene:
             up = F.rotate_about(self.fp + self.up, self.fp, axis, elevation) - self.fp
         return F.Camera(pos, self.fp, up, self.angle, self.size, self.size)
 
-    def _generate(self, cam, slots, segments):
+    def _generator(self, cam, slots, segments):
         import paraview.simple as S
         from paraview import servermanager
         from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -184,16 +186,42 @@ class GeneratorScene:
         if segments:
             gen.DepthSegments = self.mode
             gen.MaximumSegments = slots
+        return gen
+
+    def _generate(self, cam, slots, segments):
+        import paraview.simple as S
+        from paraview import servermanager
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+
+        gen = self._generator(cam, slots, segments)
         gen.UpdatePipeline()
         out = vtkImageData()
         out.DeepCopy(servermanager.Fetch(gen))
         S.Delete(gen)
         return out
 
-    def views(self, cams, slots, segments):
+    def _generate_ring(self, n, slots, segments):
+        """The generator's CameraSet 'Ring' of n views about the base camera (Overscan default)."""
+        import paraview.simple as S
+        from paraview import servermanager
+        from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+
+        gen = self._generator(self.camera(0.0), slots, segments)
+        gen.CameraSet = "Ring"
+        gen.NumberOfViews = n
+        gen.UpdatePipeline()
+        out = vtkMultiBlockDataSet()
+        out.DeepCopy(servermanager.Fetch(gen))
+        S.Delete(gen)
+        return out, [out.GetBlock(i) for i in range(out.GetNumberOfBlocks())]
+
+    def views(self, cams, slots, segments, kind=None):
         import segment_fixtures as F
 
         t0 = time.perf_counter()
+        if self.camera_sets and isinstance(kind, int):
+            data, images = self._generate_ring(kind, slots, segments)
+            return data, images, time.perf_counter() - t0
         images = [self._generate(self.camera(a, e), slots, segments) for a, e in cams]
         data = images[0] if len(images) == 1 else F.camera_set(images)
         return data, images, time.perf_counter() - t0
@@ -206,6 +234,33 @@ class GeneratorScene:
         ref = vtk_to_numpy(img.GetPointData().GetArray("Reference")).reshape(n, n, 4)
         depth = vtk_to_numpy(img.GetPointData().GetArray("Depth")).reshape(n, n, -1)[..., 0]
         return ref.astype(np.float64), np.where(depth >= 0, depth, np.nan)
+
+
+# The harder MNI152 case (issue 11's own description: a semi-transparent map, two isovalues, the
+# source frame cutting the head off): the report's maps with the opacity x8, the view angle 30 ->
+# 24 deg (the frame cuts the bottom of the head), isovalues 100 and 160; rings from the
+# generator's CameraSet, so its Overscan (10%) brings back what the frame cut.
+DENSE = dict(opacity_scale=8.0, view_angle=24.0, iso=[100.0, 160.0],
+             sets=["1 view", "ring of 6", "ring of 12"], slots=[16])
+
+
+def dense_variant(scene):
+    """A copy of the MNI152 Scene with DENSE's map, view angle and isovalues."""
+    import copy
+    from paraview.simple import GetOpacityTransferFunction
+
+    d = copy.copy(scene)
+    d.name = scene.name + " (denser map, tight frame)"
+    pwf = GetOpacityTransferFunction("TurnedViewsDense")
+    pts = list(scene.pwf.Points)
+    for i in range(1, len(pts), 4):
+        pts[i] = min(1.0, pts[i] * DENSE["opacity_scale"])
+    pwf.Points = pts
+    d.pwf = pwf
+    d.cam = dict(scene.cam, CameraViewAngle=DENSE["view_angle"])
+    d.angle = DENSE["view_angle"]
+    d.iso = list(DENSE["iso"])
+    return d
 
 
 def image_bytes(images):
@@ -233,7 +288,7 @@ def measure_set(sc, label, kind, slots, segments, cfg, rows, log, keep_images=No
     from paraview.simple import Delete, Render
 
     cams = set_cameras(kind, None)
-    data, images, gen_s = sc.views(cams, slots, segments)
+    data, images, gen_s = sc.views(cams, slots, segments, kind=kind)
     nbytes = image_bytes(images)
     src = T.producer_for(data, "turned-%s-%d-%d" % (label, slots, segments))
     view = R.make_view(sc.size, sc.size)
@@ -398,6 +453,20 @@ def run(scenes, cfg, rows, out, log, images_dir=None, overrides=None):
                 for slots in (c["slots"] if segments else [c["slots"][0]]):
                     cr = measure_set(gs, label, kind, slots, segments, c, new_rows, log)
                     corr += [(gs.name, "%s, S=%d" % (label, slots), a, cc, n) for a, cc, n in cr]
+        hard = GeneratorScene(dense_variant(scenes["MNI152"]), c["size"], camera_sets=True)
+        hc = dict(c, sets=DENSE["sets"], slots=DENSE["slots"])
+        notes.append("%s: opacity x%g, view angle %g deg, isovalues %s; its rings come from the "
+                     "generator's CameraSet (Overscan 10%%), its single view is the base camera's."
+                     % (hard.name, DENSE["opacity_scale"], DENSE["view_angle"], DENSE["iso"]))
+        for label, kind in SETS:
+            if label not in hc["sets"]:
+                continue
+            for segments in (True, False):
+                if not segments and label != "1 view":
+                    continue
+                for slots in hc["slots"]:
+                    cr = measure_set(hard, label, kind, slots, segments, hc, new_rows, log)
+                    corr += [(hard.name, "%s, S=%d" % (label, slots), a, cc, n) for a, cc, n in cr]
     rows += new_rows
     if keep is not None:
         save_doc_images(keep, images_dir)
