@@ -54,6 +54,13 @@ void KeptTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float
 {
   const bool ortho = cam.Spec().Model == CameraModelType::Orthographic;
   const double scale = cam.PixelsPerPlaneUnit();
+  // The footprint is the distance between neighbouring rays at the nearest depth. Volume
+  // distortion rays meet k z0 behind the eye, 1 / ((1 + k) scale) radians apart: at distance t
+  // from the camera plane they lie (t + k z0) / ((1 + k) scale) apart, not t / scale (at k = 2
+  // and t = 0.7 z0, 1.3 times as far); k = 0 is the pinhole footprint.
+  const bool distortion = cam.Spec().Model == CameraModelType::VolumeDistortion;
+  const double k = distortion ? cam.Spec().DistortionStrength : 0.0;
+  const double behind = k * cam.Spec().DistortionNearDepth;
   auto keep = [&](size_t a, size_t b, size_t c) {
     const double ta = t[a], tb = t[b], tc = t[c];
     if (ta < 0.0 || tb < 0.0 || tc < 0.0)
@@ -64,7 +71,7 @@ void KeptTriangles(const ProxyCamera& cam, int w, int h, const std::vector<float
     const double tmax = std::max(ta, std::max(tb, tc));
     // Relative to the nearest depth, with no absolute floor: a floor in world units (it was
     // 1e-6) widens the threshold of scenes whose depths are below it.
-    const double footprint = (ortho ? 1.0 : tmin) / scale;
+    const double footprint = ortho ? 1.0 / scale : (tmin + behind) / ((1.0 + k) * scale);
     return tmax - tmin <= threshold * footprint;
   };
   idx.clear();
@@ -280,13 +287,19 @@ private:
 // covers what the pinhole camera sees. A vertex on the edge of the mesh (some of the six
 // triangles about it dropped) moves, at its own camera depth, into the dropped sectors (their
 // mean direction u, in proxy pixels mapped to the pinhole image at that depth):
-// - at the outline (a dropped triangle with a pixel without a hit), OutlineStep of a pinhole
-//   pixel (at most a proxy pixel): the silhouette lies between the last hit and the first miss,
-//   nearer the hit at grazing incidence;
+// - at the outline (a dropped triangle with a pixel without a hit): the surface's chord from
+//   the inner neighbour to the vertex, extended to the missing pixel's ray (ExtendedOutline),
+//   OutlineExtension of the way in the pinhole image (at most a proxy pixel, never inwards):
+//   where the pinhole camera's silhouette lies on the stored surface (the distortion camera
+//   sees it from farther back, past the pinhole camera's contour), the chord turns back in the
+//   pinhole image and the vertex stays; where the silhouette lies beyond the last hit, it moves
+//   out. Without an inner neighbour, OutlineStep of a pinhole pixel (at most a proxy pixel);
 // - else across a depth jump (a dropped triangle whose three pixels hit), half a proxy pixel,
 //   so that the two sides meet half way, and farther by as much as a nearer neighbour across it
 //   was seen farther out than its ray lies at this depth (the gap the warp opened: there the
-//   pinhole camera sees the farther surface going on under the nearer one).
+//   pinhole camera sees the farther surface going on under the nearer one); never farther
+//   along u than the farthest of those neighbours lies in the pinhole image (a vertex beside a
+//   grazing outline went past it: 1-2 dB of extra outline at k = 1 and 2).
 // At k = 0 every vertex sits on its pixel centre and either step puts that centre strictly
 // inside the mesh. Pixels of no kept triangle (isolated hits) are not drawn, as before.
 constexpr double JumpStep = 0.5;
@@ -294,6 +307,80 @@ constexpr double JumpStep = 0.5;
 // own camera, an earlier variant with one step in proxy pixels for all sectors): 0.25: 30.4 dB,
 // 0.35: 30.9 dB, 0.5: 30.2 dB.
 constexpr double OutlineStep = 0.35;
+// The same scene with the gap-filling triangles, k = 0.3 / 1 / 2: 0.35: 34.31 / 35.07 / 34.93
+// dB; 0.45: 33.82 / 34.36 / 34.37 (unbiased outline at k = 0.3 but more pixels off by one);
+// OutlineStep alone: 34.19 / 34.69 / 34.81.
+constexpr double OutlineExtension = 0.35;
+
+// The proxy (distortion camera) pixel position of the point at pinhole pixel p and camera depth
+// z > 0: the inverse of PinholeAtDepth.
+glm::dvec2 DistortionPixel(const ProxyCamera& cam, const glm::dvec2& p, double z)
+{
+  const double k = cam.Spec().DistortionStrength;
+  const double spread = (1.0 + k) / (1.0 + k * cam.Spec().DistortionNearDepth / z);
+  return cam.Pole() + spread * (p - cam.Pole());
+}
+
+// Outline vertex a at proxy pixel (i, j) whose missing neighbour lies at the pixel offset o
+// (components -1..1): the surface's chord from the inner neighbour b = a - o to a, extended
+// until it reaches the missing pixel's ray (|o| proxy pixels along o), as a pinhole pixel
+// position in `end`; a itself when the chord runs back along o in the pinhole image (the
+// pinhole camera's silhouette lies inside the stored surface). False when b has no hit or the
+// extension does not reach that ray within four chords (a chord along the rays).
+bool ExtendedOutline(const ProxyCamera& cam, int w, int h, int i, int j, const glm::ivec2& o,
+  const std::vector<float>& t, const std::vector<glm::dvec2>& pinhole,
+  const std::vector<double>& depthZ, glm::dvec2& end)
+{
+  const int bi = i - o.x, bj = j - o.y;
+  if (bi < 0 || bj < 0 || bi >= w || bj >= h)
+  {
+    return false;
+  }
+  const size_t a = static_cast<size_t>(j) * w + i, b = static_cast<size_t>(bj) * w + bi;
+  if (t[b] < 0.0f || !(depthZ[b] > 0.0))
+  {
+    return false;
+  }
+  const glm::dvec2 du = glm::dvec2(o) / glm::length(glm::dvec2(o));
+  if (!(glm::dot(pinhole[a] - pinhole[b], du) > 0.0))
+  {
+    end = pinhole[a]; // the chord turns back in the pinhole image: the silhouette is inside
+    return true;
+  }
+  const glm::dvec3 xa = cam.UnprojectPinhole(pinhole[a], depthZ[a]);
+  const glm::dvec3 d = xa - cam.UnprojectPinhole(pinhole[b], depthZ[b]);
+  const double reach = glm::length(glm::dvec2(o));
+  const glm::dvec2 qa(i + 0.5, j + 0.5);
+  // f(s) = du . (proxy pixel of xa + s d - qa) is a projective function of s (the distortion
+  // rays meet in one point): f(s) = A s / (1 + B s), fitted at s = 1/2 and 1 (a chord
+  // towards the camera may cross the camera plane soon after a).
+  double v[2];
+  for (int m = 0; m < 2; ++m)
+  {
+    glm::dvec2 p;
+    double z;
+    if (!cam.ProjectPinhole(xa + 0.5 * double(m + 1) * d, p, z) || !(z > 0.0))
+    {
+      return false;
+    }
+    v[m] = glm::dot(DistortionPixel(cam, p, z) - qa, du);
+  }
+  if (!(std::abs(v[1] - v[0]) > 1e-12))
+  {
+    return false;
+  }
+  const double B = (v[1] - 2.0 * v[0]) / (v[0] - v[1]);
+  const double A = v[1] * (1.0 + B);
+  const double den = A - B * reach;
+  const double s = den > 0.0 ? reach / den : -1.0;
+  if (!(s > 0.0 && s <= 4.0))
+  {
+    return false;
+  }
+  double z;
+  return cam.ProjectPinhole(xa + s * d, end, z) && z > 0.0;
+}
+
 void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
   const std::vector<glm::dvec2>& pinhole, const std::vector<double>& depthZ,
   const std::vector<unsigned int>& idx, std::vector<float>& xyz)
@@ -352,7 +439,7 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
       // Whether a dropped sector is a depth jump (all three pixels hit), and how much farther
       // out than its ray at depth z a nearer neighbour across one was seen.
       bool jump = false, outline = false;
-      double extra = 0.0;
+      double extra = 0.0, reach = 0.0;
       for (const Sector& sc : sectors)
       {
         const int bi = i + sc.Di, bj = j + sc.Dj;
@@ -373,6 +460,7 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
         {
           const int ni = i + off[0], nj = j + off[1];
           const size_t n = nj * ww + ni;
+          reach = std::max(reach, glm::dot(pinhole[n] - pinhole[a], u));
           if (depthZ[n] < z)
           {
             const glm::dvec2 e =
@@ -382,8 +470,40 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
         }
       }
       const glm::dvec2 grid = cam.PinholeAtDepth(q + u, z) - here; // a proxy pixel along u
-      const glm::dvec2 move = (jump && !outline) ? JumpStep * grid + extra * u
-                                   : OutlineStep * grid / std::max(1.0, glm::length(grid));
+      const double gridLength = glm::length(grid);
+      glm::dvec2 move;
+      if (jump && !outline)
+      {
+        move = JumpStep * grid + extra * u;
+        const double along = glm::dot(move, u);
+        if (along > reach)
+        {
+          move *= std::max(0.0, reach) / along;
+        }
+      }
+      else
+      {
+        move = OutlineStep * grid / std::max(1.0, gridLength);
+        // The pixel neighbour nearest u (|u| = 1: a diagonal has both components near 0.71).
+        const glm::ivec2 o(static_cast<int>(std::lround(u.x * std::sqrt(2.0))),
+          static_cast<int>(std::lround(u.y * std::sqrt(2.0))));
+        const glm::ivec2 oc = glm::clamp(o, glm::ivec2(-1), glm::ivec2(1));
+        glm::dvec2 end;
+        if (outline && (oc.x != 0 || oc.y != 0) && gridLength > 0.0 &&
+          ExtendedOutline(cam, w, h, i, j, oc, t, pinhole, depthZ, end))
+        {
+          move = OutlineExtension * (end - pinhole[a]);
+          const double len = glm::length(move);
+          if (len > gridLength)
+          {
+            move *= gridLength / len;
+          }
+          if (!(glm::dot(move, u) > 0.0))
+          {
+            move = glm::dvec2(0.0);
+          }
+        }
+      }
       const glm::dvec3 x = cam.UnprojectPinhole(pinhole[a] + move, z);
       xyz[3 * a] = static_cast<float>(x.x);
       xyz[3 * a + 1] = static_cast<float>(x.y);
@@ -391,10 +511,39 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
     }
   }
 }
+
+// Appends the triangles whose three pixels hit that `kept` (KeptTriangles' list) lacks: the
+// ones the silhouette test dropped at depth jumps.
+void AppendJumpTriangles(int w, int h, const std::vector<float>& t,
+  const std::vector<unsigned int>& kept, std::vector<unsigned int>& idx)
+{
+  std::vector<unsigned char> bits(static_cast<size_t>(w) * h, 0);
+  for (size_t q = 0; q + 2 < kept.size(); q += 3)
+  {
+    bits[kept[q]] |= kept[q + 1] == kept[q] + 1 ? 1 : 2;
+  }
+  const unsigned int ww = static_cast<unsigned int>(w);
+  auto hit = [&](unsigned int v) { return t[v] >= 0.0f; };
+  for (int j = 0; j + 1 < h; ++j)
+  {
+    for (int i = 0; i + 1 < w; ++i)
+    {
+      const unsigned int a = static_cast<unsigned int>(j * w + i);
+      if (!(bits[a] & 1) && hit(a) && hit(a + 1) && hit(a + ww + 1))
+      {
+        idx.insert(idx.end(), { a, a + 1, a + ww + 1 });
+      }
+      if (!(bits[a] & 2) && hit(a) && hit(a + ww + 1) && hit(a + ww))
+      {
+        idx.insert(idx.end(), { a, a + ww + 1, a + ww });
+      }
+    }
+  }
+}
 } // namespace
 
 LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int layer,
-  double threshold, double mergeTolerance, int mergeLevels)
+  double threshold, double mergeTolerance, int mergeLevels, bool fillJumps)
 {
   LayerSurface out;
   const int w = s.Width, h = s.Height;
@@ -426,9 +575,9 @@ LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int la
       }
     }
   }
+  std::vector<unsigned int> fine;
   if (distortion)
   {
-    std::vector<unsigned int> fine;
     KeptTriangles(cam, w, h, out.T, threshold, fine);
     CloseDistortionGaps(cam, w, h, out.T, pinhole, depthZ, fine, out.Xyz);
   }
@@ -436,9 +585,17 @@ LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int la
   {
     CellMerger(cam, w, h, out.T, out.Xyz, threshold, mergeTolerance, mergeLevels).Emit(out.Indices);
   }
+  else if (distortion)
+  {
+    out.Indices = fine;
+  }
   else
   {
     KeptTriangles(cam, w, h, out.T, threshold, out.Indices);
+  }
+  if (distortion && fillJumps)
+  {
+    AppendJumpTriangles(w, h, out.T, fine, out.Indices);
   }
   out.Lo = glm::dvec3(std::numeric_limits<double>::max());
   out.Hi = glm::dvec3(-std::numeric_limits<double>::max());

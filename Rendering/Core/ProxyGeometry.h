@@ -40,8 +40,18 @@ struct LayerSurface
 /// position; the points strictly inside the edges of such a cell are moved onto the edge (Xyz,
 /// coarser cells first) so that the finer triangles beside it meet the coarse edge there (no
 /// T-junction crack). mergeLevels 1 is the 2x2-block merging of earlier versions.
+///
+/// Volume distortion proxies (their own camera model and a Distortion array): the footprint is
+/// the distortion rays' own spacing (they meet k z0 behind the eye), the edge vertices move to
+/// close the gaps that dropped triangles and the warp leave in the pinhole image
+/// (CloseDistortionGaps), and with `fillJumps` the triangles the silhouette test dropped whose
+/// three pixels hit are appended after the kept ones (Indices: kept, then those): between the
+/// two sides of a depth jump the pinhole camera sees the same layer (the near side going on,
+/// or the far one under it), so drawing them fills the holes through which an inner layer
+/// showed (layer synthesis; MNI152 at 256^2, Layers at the own camera: +0.5 to +1 dB, and +2
+/// to +5 dB turned by 15 and 30 degrees).
 LayerSurface BuildLayerSurface(const ProxySet& proxies, const ProxyCamera& proxyCamera, int layer,
-  double threshold, double mergeTolerance = 0.0, int mergeLevels = 1);
+  double threshold, double mergeTolerance = 0.0, int mergeLevels = 1, bool fillJumps = false);
 
 /// The depth layer whose surface is the front-most one at every pixel (it hits wherever any
 /// layer hits, nearer than the layers before it and no farther than those after it, as

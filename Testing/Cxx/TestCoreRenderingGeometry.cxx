@@ -369,13 +369,15 @@ void TestVolumeDistortionPoints(int w, int h)
 /// Hand-listed triangles of a 4x3 image: all of them, and with pixel 5 (1, 1) a hole.
 /// Volume distortion proxies: the gaps that dropped triangles and the warp leave in the pinhole
 /// image are closed (CloseDistortionGaps). A plane at depth 10 beside one at depth 20 (a jump
-/// far over the threshold: the triangles between them are dropped), z0 = 20. At k = 0 the two
+/// over the threshold 4: 10 > 4 x 1.56, the distortion footprint (10 + k z0) / ((1 + k) 9.6)
+/// at k = 1; the triangles between them are dropped), z0 = 20. At k = 0 the two
 /// sides move half a pixel each and meet on the pixel edge; at k = 1 the nearer plane is seen
 /// 1.5 times as far from the pole as its pixels, so on the side away from the pole the warp
 /// opens a gap of 2.5 pixels between the planes, which the farther plane's edge closes (it
 /// reaches under the nearer one); on the pole side they overlap and stay as they are.
 void TestDistortionGapClosing()
 {
+  constexpr double GapThreshold = 4.0;
   const int w = 9, h = 7;
   for (double k : { 0.0, 1.0 })
   {
@@ -408,7 +410,7 @@ void TestDistortionGapClosing()
           cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + double(t[p]) * r.Direction));
       }
     }
-    const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+    const LayerSurface s = BuildLayerSurface(set, cam, 0, GapThreshold);
     // No triangle joins the planes.
     for (size_t q = 0; q < s.Indices.size(); q += 3)
     {
@@ -444,8 +446,9 @@ void TestDistortionGapClosing()
     }
   }
   // The pole side: the near plane holds the pole (columns 0-6 at depth 10), the far one lies
-  // outside it (7-8 at 20): the warp pushes the near plane outwards over the far one, whose
-  // edge moves half a pixel and no farther.
+  // outside it (7-8 at 20): the warp pushes the near plane outwards over the far one, so
+  // there is no gap and the far one's edge stays (it never moves past the near neighbours
+  // across its dropped triangles, which lie beyond it in the pinhole image).
   {
     CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
     c.DistortionStrength = 1.0;
@@ -468,13 +471,136 @@ void TestDistortionGapClosing()
           cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
       }
     }
-    const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+    const LayerSurface s = BuildLayerSurface(set, cam, 0, GapThreshold);
     for (int j = 1; j + 1 < h; ++j)
     {
       glm::dvec2 pf;
       double z;
       CHECK(cam.ProjectPinhole(Point(s, static_cast<size_t>(j) * w + 7), pf, z));
-      CHECK_NEAR(pf.x, 7.0, 1e-4);
+      CHECK_NEAR(pf.x, 7.5, 1e-4);
+    }
+  }
+}
+
+/// The distortion camera's footprint is its rays' spacing, (t + k z0) / ((1 + k) scale): a step
+/// of f times the threshold's depth range at that footprint keeps 12 (f < 1) or 8 (f > 1)
+/// triangles of a 4x3 image at k = 0.3, 1, 2 (k = 0: the pinhole footprint t / scale), and
+/// with fillJumps (layer synthesis) the 4 dropped triangles are appended after the 8 kept ones;
+/// other camera models append nothing.
+void TestDistortionFootprintAndFill()
+{
+  const int w = 4, h = 3;
+  for (double k : { 0.0, 0.3, 1.0, 2.0 })
+  {
+    for (double f : { 0.999, 1.001 })
+    {
+      CameraSpec c = Generic(CameraModelType::VolumeDistortion, w, h, 1.0);
+      c.DistortionStrength = k;
+      c.DistortionNearDepth = 0.9;
+      const ProxyCamera cam(c);
+      const double tNear = 0.5, threshold = 8.0;
+      const double footprint = (tNear + k * c.DistortionNearDepth) / ((1.0 + k) * PlaneScale(c));
+      const float tFar = static_cast<float>(tNear + f * threshold * footprint);
+      std::vector<float> t(12);
+      for (int q = 0; q < 12; ++q)
+      {
+        t[q] = q % w < 2 ? static_cast<float>(tNear) : tFar;
+      }
+      // Recomputed from the stored floats, as the code sees them.
+      const bool keepStep = double(tFar) - double(float(tNear)) <=
+        threshold * (double(float(tNear)) + k * c.DistortionNearDepth) / ((1.0 + k) * PlaneScale(c));
+      const ProxySet set = MakeSet(c, { t });
+      const LayerSurface plain = BuildLayerSurface(set, cam, 0, threshold);
+      CHECK(plain.Indices.size() / 3 == (keepStep ? 12u : 8u));
+      CHECK(keepStep == (f < 1.0));
+      // No Distortion array: fillJumps appends the dropped triangles all the same (the mesh
+      // follows the camera model's rays).
+      ProxySet withDistortion = set;
+      withDistortion.HasDistortion = true;
+      const LayerSurface filled = BuildLayerSurface(withDistortion, cam, 0, threshold, 0.0, 1, true);
+      const LayerSurface kept = BuildLayerSurface(withDistortion, cam, 0, threshold);
+      CHECK(filled.Indices.size() == 36u);
+      CHECK(std::equal(kept.Indices.begin(), kept.Indices.end(), filled.Indices.begin()));
+      std::vector<Tri> all = Triangles(filled);
+      CHECK(std::adjacent_find(all.begin(), all.end()) == all.end()); // no triangle twice
+      // A hole: no triangle with a pixel without a hit is ever appended.
+      ProxySet holed = withDistortion;
+      holed.Depth[4 * 5] = -1.0f;
+      const LayerSurface hf = BuildLayerSurface(holed, cam, 0, threshold, 0.0, 1, true);
+      for (unsigned int v : hf.Indices)
+      {
+        CHECK(v != 5u);
+      }
+    }
+  }
+  for (CameraModelType model : { CameraModelType::Perspective, CameraModelType::Orthographic })
+  {
+    const CameraSpec c = Generic(model, w, h, 1.0);
+    const ProxyCamera cam(c);
+    std::vector<float> t(12);
+    for (int q = 0; q < 12; ++q)
+    {
+      t[q] = q % w < 2 ? 0.5f : 50.0f;
+    }
+    const ProxySet set = MakeSet(c, { t });
+    CHECK(BuildLayerSurface(set, cam, 0, 8.0, 0.0, 1, true).Indices ==
+      BuildLayerSurface(set, cam, 0, 8.0).Indices);
+  }
+}
+
+/// Outline vertices of distortion proxies (CloseDistortionGaps): a plane facing the camera that
+/// ends at column 4 of 9 (no hits beyond): the chord along the plane reaches the missing ray
+/// at the plane's depth, so the edge moves OutlineExtension (0.35) of that proxy pixel outwards
+/// in the pinhole image. A rim bent towards the camera (the edge column at depth 8, the rest at
+/// 20; k = 2, z0 = 60): the edge is seen farther from the missing ray in the pinhole image than
+/// its inner neighbour (the chord turns back: the pinhole camera's silhouette lies inside the
+/// stored surface), so it stays on its pixel's point. Every point keeps its camera depth.
+void TestDistortionOutline()
+{
+  const int w = 9, h = 7;
+  for (bool bent : { false, true })
+  {
+    CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+    c.DistortionStrength = 2.0;
+    c.DistortionNearDepth = 60.0;
+    const ProxyCamera cam(c);
+    ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+    set.HasDistortion = true;
+    std::vector<double> depth(static_cast<size_t>(w) * h, -1.0);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 5; i < w; ++i) // columns 5-8 hit, right of the pole (x = 4.5)
+      {
+        const size_t p = static_cast<size_t>(j) * w + i;
+        const double z = bent && i == 5 ? 8.0 : 20.0; // column 5: the edge
+        const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+        const double tt = (z - glm::dot(r.Origin - c.Position, cam.Forward())) /
+          glm::dot(r.Direction, cam.Forward());
+        depth[p] = z;
+        set.Depth[4 * p] = static_cast<float>(tt);
+        set.Distortion[4 * p] = static_cast<float>(
+          cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+      }
+    }
+    const LayerSurface s = BuildLayerSurface(set, cam, 0, 1e6);
+    for (int j = 1; j + 1 < h; ++j)
+    {
+      const size_t p = static_cast<size_t>(j) * w + 5;
+      glm::dvec2 pe;
+      double z;
+      CHECK(cam.ProjectPinhole(Point(s, p), pe, z));
+      CHECK_NEAR(z, depth[p], 1e-3);
+      const glm::dvec2 at = cam.PinholeAtDepth(glm::dvec2(5.5, j + 0.5), depth[p]);
+      const glm::dvec2 miss = cam.PinholeAtDepth(glm::dvec2(4.5, j + 0.5), depth[p]);
+      if (!bent)
+      {
+        CHECK_NEAR(pe.x, at.x + 0.35 * (miss.x - at.x), 1e-3);
+      }
+      else
+      {
+        CHECK_NEAR(pe.x, at.x, 1e-3);
+      }
+      CHECK_NEAR(pe.y, at.y, 1e-3);
     }
   }
 }
@@ -1281,6 +1407,8 @@ int main()
   TestVolumeDistortionPoints(4, 3);
   TestVolumeDistortionPoints(7, 5);
   TestDistortionGapClosing();
+  TestDistortionFootprintAndFill();
+  TestDistortionOutline();
   TestHandListed();
   TestThresholdStep();
   TestRandomAgainstBruteForce();

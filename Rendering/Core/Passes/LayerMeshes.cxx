@@ -18,7 +18,9 @@ MeshBuffers& EnsureMesh(FrameContext& ctx, int layer)
   {
     return mesh;
   }
-  LayerSurface surface = BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance, levels);
+  // Distortion proxies fill their depth jumps (BuildLayerSurface): no effect on other models.
+  LayerSurface surface =
+    BuildLayerSurface(ctx.Proxies, ctx.ProxyCam, layer, threshold, tolerance, levels, true);
   mesh.Count = static_cast<int>(surface.Indices.size());
   mesh.Lo = surface.Lo;
   mesh.Hi = surface.Hi;
