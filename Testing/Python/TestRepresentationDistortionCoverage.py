@@ -7,8 +7,9 @@ frame's edge ran inside the pinhole frame deeper down and missed its rim (the lo
 head that fills the frame); the generator now puts it at the farthest corner, so nearer depths
 are seen beyond the frame and nothing the pinhole frame holds is missed. The synthesis of
 their layers closes the gaps that dropped (silhouette) triangles and the warp leave in the
-pinhole image (ProxyGeometry's CloseDistortionGaps), so the front layer has no holes where the
-inner layer would show through.
+pinhole image (ProxyGeometry's CloseDistortionGaps) and draws the triangles the silhouette
+test dropped at depth jumps (BuildLayerSurface's fillJumps), so the front layer has no holes
+where the inner layer would show through.
 
 Here distortion proxies (k = 0, 0.3, 1, 2 and a very large 50) are shown at their own camera in
 the Layers colouring (unlit, layer opacities 0.6 and 1, two isovalues) and compared with the
@@ -19,8 +20,9 @@ perspective proxies of the same camera shown the same way (the exact pinhole lay
 - every float render target finite (CheckRenderTargets).
 Scenes: the nested shells framed with a margin; the same with the volume filling the frame (the
 frame cuts it); a camera inside the volume; asymmetric blobs at the edge of the frame (rays at
-the frame's edge graze them). The floors are the measured values minus a stated margin (see
-FLOORS, with the values before the fix: every scene but the framed one failed by far).
+the frame's edge graze them); a constant volume (hard case: nothing to draw). The floors are
+the measured values minus a stated margin (see FLOORS, with the values before the fixes: every
+scene but the framed one failed by far before the first).
 """
 import os
 import sys
@@ -42,6 +44,21 @@ KS = [0.0, 0.3, 1.0, 2.0, 50.0]
 
 shells = ProxyAnalyticVolume(Shape="Nested Shells", Dimensions=[N, N, N])
 blobs = ProxyAnalyticVolume(Shape="Asymmetric Blobs", Dimensions=[N, N, N])
+
+
+def constant_volume(value):
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    image = vtkImageData()
+    image.SetDimensions(N, N, N)
+    scalars = numpy_to_vtk(np.full(N * N * N, value, dtype=np.float32), deep=1)
+    scalars.SetName("constant")
+    image.GetPointData().SetScalars(scalars)
+    return T.producer_for(image, "constant")
+
+
+constant = constant_volume(0.5)
 centre = [C, C, C]
 up = [0.0, 1.0, 0.0]
 # name: (volume, isovalues, camera position, focal point)
@@ -50,19 +67,32 @@ SCENES = {
     "fills the frame": (shells, [0.5, 0.8], [C + 12.0, C + 18.0, C + 80.0], centre),
     "inside": (shells, [0.5, 0.8], [C + 4.0, C + 3.0, C + 6.0], [C - 10.0, C - 5.0, C - 40.0]),
     "grazing": (blobs, [0.3, 0.6], [C + 20.0, C + 30.0, C + 120.0], [C + 22.0, C + 18.0, C]),
+    # A constant volume, one isovalue at its value and one above it: no surface to draw (or
+    # one everywhere); nothing may break and the two cameras must agree.
+    "constant": (constant, [0.5, 0.8], [C + 20.0, C + 30.0, C + 170.0], centre),
 }
+EMPTY_OK = {"constant"}
 # Floors: (coverage, PSNR dB, most missed fraction of the pinhole view's pixels), each the worst
-# over k measured on this machine (llvmpipe, loaded) with a margin. Measured worst / before the fix
-# (the old near-depth framing, no gap closing):
-#   framed:          coverage 0.9909 / 0.9683, PSNR 33.47 / 27.50 dB, missed 0.39% / 3.2%
-#   fills the frame: coverage 0.9955 / 0.4504, PSNR 30.42 /  7.76 dB, missed 0.24% / 55%
-#   inside:          coverage 1.0000 / 0.0010, PSNR 52.01 /  4.81 dB, missed 0%    / 99.9%
-#   grazing:         coverage 0.9128 / 0.4055, PSNR 28.62 / 19.39 dB, missed 8.0%  / 59%
+# over k measured on this machine (llvmpipe, loaded) with a margin. Measured worst now (the
+# distortion footprint, the jump triangles drawn, the extended outline) / with the first gap
+# closing (z0 at the farthest depth, CloseDistortionGaps) / before both (the old near-depth
+# framing, no gap closing):
+#   framed:          coverage 0.9906 / 0.9909 / 0.9683, PSNR 33.18 / 33.47 / 27.50 dB,
+#                    missed 0.29% / 0.39% / 3.2%
+#   fills the frame: coverage 0.9989 / 0.9955 / 0.4504, PSNR 35.43 / 30.42 /  7.76 dB,
+#                    missed 0.09% / 0.24% / 55%
+#   inside:          coverage 1.0000 / 1.0000 / 0.0010, PSNR inf / 52.01 / 4.81 dB,
+#                    missed 0% / 0% / 99.9%
+#   grazing:         coverage 0.9388 / 0.9128 / 0.4055, PSNR 30.11 / 28.62 / 19.39 dB,
+#                    missed 4.4% / 8.0% / 59%
+#   constant:        nothing hit by either camera (coverage 1, identical images)
+# Margins: 0.005 coverage, about 0.7 dB, missed about 1.5 times the measured.
 FLOORS = {
-    "framed": (0.985, 32.5, 0.01),
-    "fills the frame": (0.99, 29.5, 0.01),
+    "framed": (0.985, 32.5, 0.006),
+    "fills the frame": (0.995, 34.7, 0.003),
     "inside": (0.995, 45.0, 0.005),
-    "grazing": (0.90, 27.5, 0.10),
+    "grazing": (0.93, 29.4, 0.065),
+    "constant": (0.995, 45.0, 0.005),
 }
 
 view = R.make_view(W, H)
@@ -116,7 +146,8 @@ for name, (volume, iso, pos, fp) in SCENES.items():
     _, a = T.fetch_arrays(pin)
     expected = T.quantize(R.layer_composite(a["Depth"], COLORS, OPACITIES)).astype(np.float64)
     check(T.psnr(truth, expected) >= 45.0, "%s: the pinhole layers are the layer composite" % name)
-    check((truth.max(axis=2) > 0).mean() > 0.05, "%s: the pinhole view shows something" % name)
+    if name not in EMPTY_OK:
+        check((truth.max(axis=2) > 0).mean() > 0.05, "%s: the pinhole view shows something" % name)
     Delete(pin)
     worst_cover, worst_psnr, worst_missed = 1.0, float("inf"), 0.0
     for k in KS:
