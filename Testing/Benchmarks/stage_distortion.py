@@ -9,7 +9,11 @@ layer composite of perspective proxies generated at that camera (the pinhole lay
 PSNR over all pixels, coverage (pixels both images hit over pixels either hits), the fraction of
 the pinhole view's pixels that the shown image misses, generation time, median frame time while
 turning, and proxy bytes (float32 arrays as generated: Depth, Distortion). In full mode the
-same again with the representation's SilhouetteThreshold at 32 instead of 8 (variant "... thr=32").
+same again with the representation's SilhouetteThreshold at 32 instead of 8 (variant "... thr=32";
+distortion proxies draw the triangles it drops at depth jumps in layer synthesis anyway, so for
+them it changes only the gap closing's moves). Measured (MNI152 256^2, 2026-12-17, loaded
+machine): own camera 34.31 / 35.07 / 34.93 dB at k = 0.3 / 1 / 2 (before the distortion footprint,
+the drawn jump triangles and the extended outline: 33.21 / 32.80 / 31.70 dB).
 
 Rows: stage "distortion", synthesis "layers", variant "perspective" or "k=<k>"; depth_corr is
 the coverage here (documented in accuracy_of). Standalone:
@@ -164,8 +168,13 @@ def run(scenes, cfg, rows, out, log):
             "camera (the pinhole layers), over all pixels. Coverage: pixels both hit over pixels either "
             "hits. At 0 degrees perspective proxies are shown exactly (no synthesis). Bytes: the float32 "
             "arrays generated (Depth; Distortion for the distortion camera). `thr=32`: the "
-            "representation's SilhouetteThreshold raised from its default 8 to 32 (fewer triangles "
-            "dropped at depth jumps; full mode only).\n")
+            "representation's SilhouetteThreshold raised from its default 8 to 32 (full mode only; "
+            "for perspective proxies fewer triangles dropped at depth jumps; distortion proxies "
+            "draw their dropped jump triangles in layer synthesis anyway, so for them it only "
+            "changes which vertices the gap closing moves). Distortion meshes: silhouette "
+            "footprint by the distortion rays' own spacing, jump triangles drawn after the kept "
+            "ones, outline vertices moved along the surface's chord extended to the missing ray "
+            "(Rendering/Core/ProxyGeometry, user-guide-representation.md).\n")
     return head + "\n" + "\n".join(lines)
 
 
