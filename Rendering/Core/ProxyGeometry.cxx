@@ -294,6 +294,7 @@ private:
 //   sees it from farther back, past the pinhole camera's contour), the chord turns back in the
 //   pinhole image and the vertex stays; where the silhouette lies beyond the last hit, it moves
 //   out. Without an inner neighbour, OutlineStep of a pinhole pixel (at most a proxy pixel);
+//   then the outline is smoothed (SmoothOutline);
 // - else across a depth jump (a dropped triangle whose three pixels hit), half a proxy pixel,
 //   so that the two sides meet half way, and farther by as much as a nearer neighbour across it
 //   was seen farther out than its ray lies at this depth (the gap the warp opened: there the
@@ -381,6 +382,61 @@ bool ExtendedOutline(const ProxyCamera& cam, int w, int h, int i, int j, const g
   return cam.ProjectPinhole(xa + s * d, end, z) && z > 0.0;
 }
 
+// The outline vertices' pinhole positions (after their moves) averaged with those of the
+// outline vertices within OutlineSmoothing proxy pixels that face the same way (directions
+// within acos(OutlineAgreement)) at about the same camera depth (OutlineDepthSpread): each
+// moves along its direction u by the mean of their offsets along u. The last hits of a
+// straight silhouette form a staircase a proxy pixel high (the silhouette lies anywhere in
+// the pixel beyond them); their mean lies on the silhouette's line. Needs 3 such vertices.
+// Not at k = 0, where the proxy rays are the pinhole rays and the staircase is exact.
+constexpr int OutlineSmoothing = 1;
+constexpr double OutlineAgreement = 0.7;
+constexpr double OutlineDepthSpread = 0.05;
+// Measured (MNI152 at 256^2, Layers at the own camera, k = 0.3 / 1 / 2): radius 0 (none):
+// 34.31 / 35.07 / 34.93 dB; 1: 34.86 / 35.75 / 35.32 dB; 2: 34.51 / 35.08 / 34.70 dB; 3: 33.66 /
+// 34.09 / 33.73 dB. Agreement 0.3 or 0.9 and depth spread 0.02: within 0.2 dB of these.
+void SmoothOutline(const ProxyCamera& cam, int w, int h, const std::vector<double>& depthZ,
+  const std::vector<unsigned char>& onOutline, const std::vector<glm::dvec2>& outlinePos,
+  const std::vector<glm::dvec2>& outlineDir, std::vector<float>& xyz)
+{
+  const size_t ww = static_cast<size_t>(w);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const size_t a = j * ww + i;
+      if (!onOutline[a])
+      {
+        continue;
+      }
+      const glm::dvec2 u = outlineDir[a];
+      double sum = 0.0;
+      int count = 0;
+      for (int nj = std::max(0, j - OutlineSmoothing); nj <= std::min(h - 1, j + OutlineSmoothing); ++nj)
+      {
+        for (int ni = std::max(0, i - OutlineSmoothing); ni <= std::min(w - 1, i + OutlineSmoothing); ++ni)
+        {
+          const size_t n = nj * ww + ni;
+          if (onOutline[n] && glm::dot(outlineDir[n], u) >= OutlineAgreement &&
+            std::abs(depthZ[n] - depthZ[a]) <= OutlineDepthSpread * depthZ[a])
+          {
+            sum += glm::dot(outlinePos[n] - outlinePos[a], u);
+            ++count;
+          }
+        }
+      }
+      if (count < 3)
+      {
+        continue;
+      }
+      const glm::dvec3 x = cam.UnprojectPinhole(outlinePos[a] + (sum / count) * u, depthZ[a]);
+      xyz[3 * a] = static_cast<float>(x.x);
+      xyz[3 * a + 1] = static_cast<float>(x.y);
+      xyz[3 * a + 2] = static_cast<float>(x.z);
+    }
+  }
+}
+
 void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector<float>& t,
   const std::vector<glm::dvec2>& pinhole, const std::vector<double>& depthZ,
   const std::vector<unsigned int>& idx, std::vector<float>& xyz)
@@ -405,6 +461,8 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
     { -1, -1, 1, 225, 270, { { -1, -1 }, { 0, -1 } } },
     { 0, -1, 2, 270, 360, { { 0, -1 }, { 1, 0 } } } };
   const double degree = Pi / 180.0;
+  std::vector<unsigned char> onOutline(ww * h, 0);
+  std::vector<glm::dvec2> outlinePos(ww * h), outlineDir(ww * h);
   for (int j = 0; j < h; ++j)
   {
     for (int i = 0; i < w; ++i)
@@ -508,7 +566,18 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
       xyz[3 * a] = static_cast<float>(x.x);
       xyz[3 * a + 1] = static_cast<float>(x.y);
       xyz[3 * a + 2] = static_cast<float>(x.z);
+      if (outline)
+      {
+        onOutline[a] = 1;
+        outlinePos[a] = pinhole[a] + move;
+        outlineDir[a] = u;
+      }
     }
+  }
+  // At k = 0 the proxy rays are the pinhole camera's: its staircase is the pinhole outline.
+  if (cam.Spec().DistortionStrength > 0.0)
+  {
+    SmoothOutline(cam, w, h, depthZ, onOutline, outlinePos, outlineDir, xyz);
   }
 }
 

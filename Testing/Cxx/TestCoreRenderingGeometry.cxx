@@ -583,7 +583,9 @@ void TestDistortionOutline()
       }
     }
     const LayerSurface s = BuildLayerSurface(set, cam, 0, 1e6);
-    for (int j = 1; j + 1 < h; ++j)
+    // Rows 2-4: the outline smoothing mixes rows 1 and 5 with the image's edge rows, whose
+    // vertices also border the image.
+    for (int j = 2; j + 2 < h; ++j)
     {
       const size_t p = static_cast<size_t>(j) * w + 5;
       glm::dvec2 pe;
@@ -603,6 +605,79 @@ void TestDistortionOutline()
       CHECK_NEAR(pe.y, at.y, 1e-3);
     }
   }
+}
+
+/// The outline of distortion proxies is smoothed (SmoothOutline): a plane facing the camera
+/// (depth 20, k = 0.3, z0 = 20: at that depth the proxy pixels are the pinhole pixels) whose
+/// hits end at a slanted straight line, x > 5.2 + 0.37 y in pixels. The first hit of each row
+/// makes a staircase about that line; the mesh's outline vertices lie on a line to within a
+/// fraction of the staircase's scatter (residual RMS of a straight-line fit, rows 2 to 13).
+void TestDistortionOutlineSmoothing()
+{
+  const int w = 16, h = 16;
+  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+  c.DistortionStrength = 0.3;
+  c.DistortionNearDepth = 20.0;
+  const ProxyCamera cam(c);
+  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+  set.HasDistortion = true;
+  std::vector<int> first(h, -1);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      if (!(i + 0.5 > 5.2 + 0.37 * (j + 0.5)))
+      {
+        continue;
+      }
+      first[j] = first[j] < 0 ? i : first[j];
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+      const double tt = (20.0 - glm::dot(r.Origin - c.Position, cam.Forward())) /
+        glm::dot(r.Direction, cam.Forward());
+      set.Depth[4 * p] = static_cast<float>(tt);
+      set.Distortion[4 * p] = static_cast<float>(
+        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+    }
+  }
+  const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+  // Residual RMS of x = a + b y over rows 2..13, for the hits' own pixels and the mesh's points.
+  auto rms = [&](bool mesh) {
+    std::vector<glm::dvec2> pts;
+    for (int j = 2; j < h - 2; ++j)
+    {
+      const size_t p = static_cast<size_t>(j) * w + first[j];
+      glm::dvec2 q(first[j] + 0.5, j + 0.5);
+      double z;
+      if (mesh)
+      {
+        CHECK(cam.ProjectPinhole(Point(s, p), q, z));
+        CHECK_NEAR(z, 20.0, 1e-3);
+      }
+      pts.push_back(q);
+    }
+    double sy = 0, sx = 0, syy = 0, sxy = 0;
+    for (const auto& q : pts)
+    {
+      sy += q.y;
+      sx += q.x;
+      syy += q.y * q.y;
+      sxy += q.x * q.y;
+    }
+    const double n = double(pts.size());
+    const double b = (n * sxy - sx * sy) / (n * syy - sy * sy), a = (sx - b * sy) / n;
+    double e = 0;
+    for (const auto& q : pts)
+    {
+      e += (q.x - a - b * q.y) * (q.x - a - b * q.y);
+    }
+    return std::sqrt(e / n);
+  };
+  const double staircase = rms(false), outline = rms(true);
+  std::cerr << "  outline smoothing: staircase RMS " << staircase << " px, mesh outline " << outline
+            << " px" << std::endl;
+  CHECK(staircase > 0.2);
+  CHECK(outline < 0.6 * staircase);
 }
 
 void TestHandListed()
@@ -1409,6 +1484,7 @@ int main()
   TestDistortionGapClosing();
   TestDistortionFootprintAndFill();
   TestDistortionOutline();
+  TestDistortionOutlineSmoothing();
   TestHandListed();
   TestThresholdStep();
   TestRandomAgainstBruteForce();

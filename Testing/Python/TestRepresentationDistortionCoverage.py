@@ -74,24 +74,27 @@ SCENES = {
 EMPTY_OK = {"constant"}
 # Floors: (coverage, PSNR dB, most missed fraction of the pinhole view's pixels), each the worst
 # over k measured on this machine (llvmpipe, loaded) with a margin. Measured worst now (the
-# distortion footprint, the jump triangles drawn, the extended outline) / with the first gap
-# closing (z0 at the farthest depth, CloseDistortionGaps) / before both (the old near-depth
-# framing, no gap closing):
-#   framed:          coverage 0.9906 / 0.9909 / 0.9683, PSNR 33.18 / 33.47 / 27.50 dB,
-#                    missed 0.29% / 0.39% / 3.2%
-#   fills the frame: coverage 0.9989 / 0.9955 / 0.4504, PSNR 35.43 / 30.42 /  7.76 dB,
-#                    missed 0.09% / 0.24% / 55%
-#   inside:          coverage 1.0000 / 1.0000 / 0.0010, PSNR inf / 52.01 / 4.81 dB,
-#                    missed 0% / 0% / 99.9%
-#   grazing:         coverage 0.9388 / 0.9128 / 0.4055, PSNR 30.11 / 28.62 / 19.39 dB,
-#                    missed 4.4% / 8.0% / 59%
+# distortion footprint, the drawn jump triangles, the extended and smoothed outline) / without
+# the outline smoothing / with the first gap closing only (z0 at the farthest depth,
+# CloseDistortionGaps) / before both (the old near-depth framing, no gap closing):
+#   framed:          coverage 0.9919 / 0.9906 / 0.9909 / 0.9683,
+#                    PSNR 34.07 / 33.18 / 33.47 / 27.50 dB, missed 0.52% / 0.29% / 0.39% / 3.2%
+#   fills the frame: coverage 0.9987 / 0.9989 / 0.9955 / 0.4504,
+#                    PSNR 34.55 / 35.43 / 30.42 / 7.76 dB, missed 0.11% / 0.09% / 0.24% / 55%
+#   inside:          coverage 1.0000 (all four but the last: 0.0010), PSNR inf / inf / 52.01 /
+#                    4.81 dB, missed 0% / 0% / 0% / 99.9%
+#   grazing:         coverage 0.9323 / 0.9388 / 0.9128 / 0.4055,
+#                    PSNR 29.62 / 30.11 / 28.62 / 19.39 dB, missed 5.1% / 4.4% / 8.0% / 59%
 #   constant:        nothing hit by either camera (coverage 1, identical images)
-# Margins: 0.005 coverage, about 0.7 dB, missed about 1.5 times the measured.
+# (The outline smoothing gains 0.4-0.7 dB on MNI152 at 256^2, the benchmark of the target, and
+# on the framed shells, and costs up to 0.9 dB on the shells filling the frame and 0.5 dB on
+# the grazing blobs: user-guide-representation.md.) Margins: 0.005 to 0.007 coverage, about
+# 0.6 dB, missed about 1.5 times the measured.
 FLOORS = {
-    "framed": (0.985, 32.5, 0.006),
-    "fills the frame": (0.995, 34.7, 0.003),
+    "framed": (0.985, 33.4, 0.008),
+    "fills the frame": (0.992, 33.9, 0.002),
     "inside": (0.995, 45.0, 0.005),
-    "grazing": (0.93, 29.4, 0.065),
+    "grazing": (0.925, 29.0, 0.075),
     "constant": (0.995, 45.0, 0.005),
 }
 
