@@ -12,8 +12,8 @@ turning, and proxy bytes (float32 arrays as generated: Depth, Distortion). In fu
 same again with the representation's SilhouetteThreshold at 32 instead of 8 (variant "... thr=32";
 distortion proxies draw the triangles it drops at depth jumps in layer synthesis anyway, so for
 them it changes only the gap closing's moves). Measured (MNI152 256^2, 2026-12-17, loaded
-machine): own camera 34.31 / 35.07 / 34.93 dB at k = 0.3 / 1 / 2 (before the distortion footprint,
-the drawn jump triangles and the extended outline: 33.21 / 32.80 / 31.70 dB).
+machine): own camera 34.86 / 35.75 / 35.32 dB at k = 0.3 / 1 / 2 (before the distortion footprint,
+the drawn jump triangles and the extended, smoothed outline: 33.21 / 32.80 / 31.70 dB).
 
 Rows: stage "distortion", synthesis "layers", variant "perspective" or "k=<k>"; depth_corr is
 the coverage here (documented in accuracy_of). Standalone:
@@ -173,7 +173,8 @@ def run(scenes, cfg, rows, out, log):
             "draw their dropped jump triangles in layer synthesis anyway, so for them it only "
             "changes which vertices the gap closing moves). Distortion meshes: silhouette "
             "footprint by the distortion rays' own spacing, jump triangles drawn after the kept "
-            "ones, outline vertices moved along the surface's chord extended to the missing ray "
+            "ones, outline vertices moved along the surface's chord extended to the missing ray and "
+            "smoothed along the outline "
             "(Rendering/Core/ProxyGeometry, user-guide-representation.md).\n")
     return head + "\n" + "\n".join(lines)
 
