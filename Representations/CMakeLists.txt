@@ -1,4 +1,5 @@
 set(classes
+  vtkProxyImageCompositingDepth
   vtkProxyImageMapper
   vtkProxyImageRepresentation)
 

@@ -8,10 +8,12 @@
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkProxyImageCompositingDepth.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextActor.h"
@@ -78,6 +80,8 @@ public:
   std::vector<float> OpacityTable;
   int Runs[render::NumberOfPasses] = {};
   std::string LastError;
+  // Depth for IceT's Z-buffer compositing of server ranks (the composite writes colour only).
+  vtkNew<vtkProxyImageCompositingDepth> CompositingDepth;
 
   /// Reads the input into Set when it changed; false when it is not proxies.
   bool Upload(vtkProxyImageMapper* self, vtkDataObject* input);
@@ -347,6 +351,7 @@ void vtkProxyImageMapper::ReleaseGraphicsResources(vtkWindow* win)
   {
     renWin->MakeCurrent();
     this->Internals->Renderer.ReleaseGraphics();
+    this->Internals->CompositingDepth->ReleaseGraphicsResources(win);
   }
   this->Modified();
 }
@@ -447,7 +452,7 @@ void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
   this->Internals->SampleOpacity(s);
 }
 
-void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
+void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor* actor)
 {
   auto& in = *this->Internals;
   this->LastFramePasses = 0;
@@ -472,6 +477,12 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor*)
   if (in.IsSet && !stats.ChosenViews.empty())
   {
     in.Current = &in.Views.Views[stats.ChosenViews.front()];
+  }
+  if (drawn && vtkProxyImageCompositingDepth::Needed(ren))
+  {
+    // Server ranks composited by depth: without depth IceT drops every proxy pixel.
+    in.CompositingDepth->Write(
+      ren, vtkProxyImageCompositingDepth::NearestDepth(ren, actor ? actor->GetBounds() : this->GetBounds()));
   }
   // The rotation warning for the proxies drawn (a set's nearest view): after the frame, which
   // chose that view (the text actor draws after this mapper). Merged segments are not the layer
