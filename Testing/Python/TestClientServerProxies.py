@@ -15,7 +15,10 @@ Asserts:
   are far below the volume's bytes (delivered * 10 < volume), logged;
 - the fetched proxies equal a serial (builtin session) run: |diff| <= 1e-5, depth 1e-4, same hits;
 - the client renders them with the Proxy Image representation: a non-empty picture that matches
-  the builtin session's rendering of the serial proxies (PSNR >= 40 dB).
+  the builtin session's rendering of the serial proxies (PSNR >= 40 dB);
+- the server renders them (RemoteRenderThreshold 0) on 2 ranks (IceT composites the ranks by
+  depth) and on 1 rank (a second pvserver): the view reports server rendering, and the picture
+  the client gets equals the builtin session's (PSNR >= SERVER_FLOOR_DB).
 The server is always stopped: try/finally kills its whole process group (start_new_session),
 and waits for it; ctest gives the test a 300 s timeout and pvserver its own --timeout.
 """
@@ -31,11 +34,14 @@ import proxyimages_testing as pt  # noqa: E402
 import representation_testing as rt  # noqa: E402
 
 from client_server_testing import (free_port, listen_addresses, private_network,  # noqa: E402
-                                   start_server, stop_server)
+                                   render_on, server_rendered, start_server, stop_server)
 
 
 W, H = 64, 56
 CAM = dict(pos=(110.0, -80.0, 150.0), fp=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0), angle=40.0)
+# Server rendering vs the builtin session: measured identical pictures (inf dB) on 2 and 1 server
+# ranks (llvmpipe, 64x56, 2026-12-17); the floor allows a driver's rounding.
+SERVER_FLOOR_DB = 50.0
 
 
 def build(ns):
@@ -74,11 +80,60 @@ def render(gen):
     return view, d, pt.capture_view(view)
 
 
+def connect(port, ns, plugin):
+    """Connects to the pvserver on `port` and loads the plugin on both sides."""
+    from paraview.simple import Connect, LoadPlugin
+
+    # 'localhost' as users type it; a machine without /etc/hosts (a bare chroot) cannot
+    # resolve it, and then the loopback address is used.
+    try:
+        socket.gethostbyname("localhost")
+        host = "localhost"
+    except OSError:
+        host = "127.0.0.1"
+    print("connecting to %s:%d" % (host, port))
+    Connect(host, port)
+    rt.setup(ns)  # local plugin (remote=False) and no first-render camera reset
+    LoadPlugin(plugin, remote=True, ns=ns)
+
+
+def server_picture(gen, label):
+    """The picture of `gen` rendered by the server, as the client gets it."""
+    render_on("server")
+    view, _, image = render(gen)
+    pt.check(server_rendered(view), "%s: the server rendered the view" % label)
+    render_on("client")
+    return image
+
+
+def one_rank_server_picture(ns, plugin):
+    """The server-rendered picture from a pvserver on 1 rank (no IceT compositing)."""
+    from paraview import servermanager
+    from paraview.simple import Disconnect
+
+    port = free_port()
+    log_path = os.path.join(pt.output_dir(), "TestClientServerProxies-pvserver-1rank.log")
+    started = []
+    try:
+        start_server(port, log_path, started, ranks=1)
+        connect(port, ns, plugin)
+        n = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+        pt.check(n == 1, "connected to a pvserver with %d rank" % n)
+        _, gen = build(ns)
+        image = server_picture(gen, "1 server rank")
+        Disconnect()
+        return image
+    finally:
+        for proc in started:
+            stop_server(proc)
+            print("pvserver (1 rank) stopped (exit code %s)" % proc.returncode, flush=True)
+
+
 def main():
     signal.signal(signal.SIGTERM, lambda *a: sys.exit(143))
     private = private_network()
     from paraview import servermanager
-    from paraview.simple import Connect, Disconnect, LoadPlugin, GetSettingsProxy
+    from paraview.simple import Connect, Disconnect
 
     ns = {}
     exec("from paraview.simple import *", ns)
@@ -91,20 +146,10 @@ def main():
         addrs = listen_addresses(port)
         print("pvserver listens on %s (%s network namespace)"
               % (", ".join(addrs) or "?", "private loopback-only" if private else "host"))
-        # 'localhost' as users type it; a machine without /etc/hosts (a bare chroot) cannot
-        # resolve it, and then the loopback address is used.
-        try:
-            socket.gethostbyname("localhost")
-            host = "localhost"
-        except OSError:
-            host = "127.0.0.1"
-        print("connecting to %s:%d" % (host, port))
-        Connect(host, port)
-        rt.setup(ns)  # local plugin (remote=False) and no first-render camera reset
-        LoadPlugin(plugin, remote=True, ns=ns)
+        connect(port, ns, plugin)
         n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()
         pt.check(n_server == 2, "connected to a pvserver with %d ranks" % n_server)
-        GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 100000.0  # render here
+        render_on("client")
         src, gen = build(ns)
         gen.UpdatePipeline()
         info = src.GetDataInformation()
@@ -137,11 +182,13 @@ def main():
         lit = int(np.sum(cs_image.max(axis=2) > 0))
         pt.check(lit > 0.1 * W * H, "the client rendered the delivered proxies (%d of %d pixels lit)"
                  % (lit, W * H))
+        server_images = {"2 server ranks": server_picture(gen, "2 server ranks")}
         Disconnect()
     finally:
         for proc in started:
             stop_server(proc)
             print("pvserver stopped (exit code %s)" % proc.returncode, flush=True)
+    server_images["1 server rank"] = one_rank_server_picture(ns, plugin)
 
     # Serial reference in a builtin session.
     Connect()
@@ -171,6 +218,14 @@ def main():
     _, _, serial_image = render(gen)
     p = pt.psnr(cs_image, serial_image)
     pt.check(p >= 40.0, "client rendering vs serial rendering: PSNR %.1f dB >= 40" % p)
+    for label in sorted(server_images):
+        image = server_images[label]
+        lit = int(np.sum(image.max(axis=2) > 0))
+        p = pt.psnr(image, serial_image)
+        print("server rendering, %s: %d pixels lit, vs builtin %.2f dB" % (label, lit, p))
+        pt.check(lit > 0.1 * W * H, "%s: the server drew the proxies (%d pixels lit)" % (label, lit))
+        pt.check(p >= SERVER_FLOOR_DB, "%s: server rendering equals builtin, %.2f dB >= %.0f"
+                 % (label, p, SERVER_FLOOR_DB))
     print("OK")
 
 

@@ -1,6 +1,7 @@
 """Helpers of the client-server tests (TestClientServer*.py): a loopback-only network namespace,
-a free port, a pvserver on 2 ranks started and always stopped (see TestClientServerProxies.py's
-docstring for why the namespace)."""
+a free port, a pvserver (2 ranks unless told) started and always stopped (see
+TestClientServerProxies.py's docstring for why the namespace), and the render settings that make
+the client or the server render."""
 import ctypes
 import os
 import re
@@ -48,10 +49,10 @@ def which(name):
     raise RuntimeError("%s not found on PATH" % name)
 
 
-def start_server(port, log_path, started):
-    """Starts pvserver; `started` (a list) gets the process at once, so that the caller stops it
-    even when waiting for it fails."""
-    cmd = [which("mpiexec"), "--allow-run-as-root", "--oversubscribe", "-np", "2",
+def start_server(port, log_path, started, ranks=2):
+    """Starts pvserver on `ranks` MPI ranks; `started` (a list) gets the process at once, so that
+    the caller stops it even when waiting for it fails."""
+    cmd = [which("mpiexec"), "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
            which("pvserver"), "--server-port=%d" % port, "--force-offscreen-rendering",
            "--timeout=5"]
     print("starting:", " ".join(cmd), flush=True)
@@ -92,3 +93,21 @@ def stop_server(proc):
 def listen_addresses(port):
     r = subprocess.run(["ss", "-ltnH", "sport = :%d" % port], capture_output=True, text=True)
     return sorted(set(line.split()[3] for line in r.stdout.splitlines() if line.strip()))
+
+
+def render_on(where):
+    """Makes the next renders of new views happen on the client ('client': the data travel to
+    it) or on the server ('server': RemoteRenderThreshold 0, the server's ranks render, IceT
+    composites them when there are several, and the client gets the picture)."""
+    from paraview.simple import GetSettingsProxy
+
+    if where not in ("client", "server"):
+        raise ValueError("render_on: 'client' or 'server', not %r" % (where,))
+    GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = (
+        0.0 if where == "server" else 100000.0)
+
+
+def server_rendered(view):
+    """Whether the view's last render was done by the server (vtkPVRenderView's
+    GetUseDistributedRenderingForRender on the client's object)."""
+    return bool(view.GetClientSideObject().GetUseDistributedRenderingForRender())
