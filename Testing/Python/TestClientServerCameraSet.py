@@ -12,6 +12,9 @@ Asserts:
   synthesis) and in Layers colouring (set layers), and at a stored camera, equal the builtin
   session's of the serial set: PSNR >= the floor (measured values printed), and the display
   chose the same views (LastNearestView, LastNumberOfChosenViews);
+- the same cases rendered by the server (RemoteRenderThreshold 0; 2 ranks, composited by IceT
+  by depth): the view reports server rendering and the pictures equal the builtin session's
+  (PSNR >= FLOOR_DB).
 The server is always stopped (try/finally on its process group).
 """
 import os
@@ -25,7 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import proxyimages_testing as pt  # noqa: E402
 import representation_testing as rt  # noqa: E402
 from client_server_testing import (free_port, listen_addresses, private_network,  # noqa: E402
-                                   start_server, stop_server)
+                                   render_on, server_rendered, start_server, stop_server)
 
 W, H = 64, 56
 CAM = dict(pos=(110.0, -80.0, 150.0), fp=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0), angle=40.0)
@@ -34,12 +37,9 @@ VIEWS = 4
 CASES = [("reference halfway", 45.0, {"ProxyColoring": "Reference", "SegmentSteps": 96}),
          ("reference at view 1", 90.0, {"ProxyColoring": "Reference", "SegmentSteps": 96}),
          ("layers 30 deg", 30.0, {"ProxyColoring": "Layers", "LayerOpacities": [0.6, 1.0]})]
-# Floor: measured (llvmpipe, 64x56, 2026-12-17) identical pixels in every case (inf dB); the
-# floor allows a driver's rounding.
+# Floor: measured (llvmpipe, 64x56, 2026-12-17) identical pixels in every case (inf dB), the
+# client's and the server's rendering alike; the floor allows a driver's rounding.
 FLOOR_DB = 50.0
-# Client rendering only: with the server rendering (RemoteRenderThreshold 0) the Proxy Image
-# representation draws nothing, a single proxy image as well (measured 2026-12-17: 0 pixels lit,
-# with and without this change); not this test's subject.
 
 
 def build(ns):
@@ -78,10 +78,13 @@ def view_arrays(data):
     return out
 
 
-def render_cases(gen):
-    """The pictures of CASES and the views the display chose in each."""
+def render_cases(gen, server=False):
+    """The pictures of CASES and the views the display chose in each; `server`: rendered by the
+    server (checked), the client gets the pictures."""
     from paraview.simple import Render
 
+    if server:
+        render_on("server")
     view = rt.make_view(W, H)
     d = rt.show_proxy(gen, view)
     d.RotationErrorThreshold = 1.0  # no warning text in the picture
@@ -93,10 +96,14 @@ def render_cases(gen):
         rt.set_camera(view, pos, CAM["fp"], CAM["up"], angle=CAM["angle"])
         Render(view)
         img = pt.capture_view(view)
+        if server:
+            pt.check(server_rendered(view), "%s: the server rendered the view" % label)
         d.UpdatePropertyInformation()
         chosen = (int(d.GetPropertyValue("LastNearestView")),
                   int(d.GetPropertyValue("LastNumberOfChosenViews")))
         out[label] = (img, chosen)
+    if server:
+        render_on("client")
     return out
 
 
@@ -131,7 +138,7 @@ def main():
     signal.signal(signal.SIGTERM, lambda *a: sys.exit(143))
     private = private_network()
     from paraview import servermanager
-    from paraview.simple import Connect, Disconnect, LoadPlugin, GetSettingsProxy
+    from paraview.simple import Connect, Disconnect, LoadPlugin
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     ns = {}
@@ -155,7 +162,7 @@ def main():
         LoadPlugin(plugin, remote=True, ns=ns)
         n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()
         pt.check(n_server == 2, "connected to a pvserver with %d ranks" % n_server)
-        GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 100000.0  # render here
+        render_on("client")
         _, gen = build(ns)
         gen.UpdatePipeline()
         fetched = servermanager.Fetch(gen)
@@ -166,6 +173,7 @@ def main():
                      "view %d was generated on both server ranks (pixels per rank %s)"
                      % (b, pieces.tolist()))
         cs_pictures = render_cases(gen)
+        server_pictures = render_cases(gen, server=True)
         Disconnect()
     finally:
         for proc in started:
@@ -203,6 +211,15 @@ def main():
         pt.check(lit > 0.1 * W * H, "%s: the client drew the set (%d pixels lit)" % (label, lit))
         pt.check(chosen == ref_chosen, "%s: the same views chosen (%s, %s)" % (label, chosen, ref_chosen))
         pt.check(p >= FLOOR_DB, "%s: client-server equals builtin, %.2f dB >= %.0f" % (label, p, FLOOR_DB))
+    for label, _, _ in CASES:
+        img, chosen = server_pictures[label]
+        lit = int(np.sum(img.max(axis=2) > 0))
+        p = pt.psnr(img, serial_pictures[label][0])
+        print("%-22s server rendering (2 ranks) vs builtin: %6.2f dB, %d pixels lit"
+              % (label, p, lit))
+        pt.check(lit > 0.1 * W * H, "%s: the server drew the set (%d pixels lit)" % (label, lit))
+        pt.check(p >= FLOOR_DB, "%s: server rendering equals builtin, %.2f dB >= %.0f"
+                 % (label, p, FLOOR_DB))
     pt.check(cs_pictures["reference halfway"][1][1] == 2 and cs_pictures["reference at view 1"][1] == (1, 1),
              "halfway both views are merged, at view 1 it alone is drawn")
     print("OK")
