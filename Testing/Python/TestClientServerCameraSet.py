@@ -12,9 +12,9 @@ Asserts:
   synthesis) and in Layers colouring (set layers), and at a stored camera, equal the builtin
   session's of the serial set: PSNR >= the floor (measured values printed), and the display
   chose the same views (LastNearestView, LastNumberOfChosenViews);
-- the same cases rendered by the server (RemoteRenderThreshold 0; 2 ranks, composited by IceT
-  by depth): the view reports server rendering and the pictures equal the builtin session's
-  (PSNR >= FLOOR_DB).
+- the same cases rendered by the server (RemoteRenderThreshold 0) on 2 ranks (composited by IceT
+  by depth) and on 1 rank (a second pvserver, no IceT): the view reports server rendering and
+  the pictures equal the builtin session's (PSNR >= FLOOR_DB).
 The server is always stopped (try/finally on its process group).
 """
 import os
@@ -134,11 +134,47 @@ def check_set(data, label):
     return views
 
 
+def connect(port, ns, plugin):
+    from paraview.simple import Connect, LoadPlugin
+
+    try:
+        socket.gethostbyname("localhost")
+        host = "localhost"
+    except OSError:
+        host = "127.0.0.1"
+    Connect(host, port)
+    rt.setup(ns)
+    LoadPlugin(plugin, remote=True, ns=ns)
+
+
+def one_rank_server_pictures(ns, plugin):
+    """CASES rendered by a pvserver on 1 rank."""
+    from paraview import servermanager
+    from paraview.simple import Disconnect
+
+    port = free_port()
+    log_path = os.path.join(pt.output_dir(), "TestClientServerCameraSet-pvserver-1rank.log")
+    started = []
+    try:
+        start_server(port, log_path, started, ranks=1)
+        connect(port, ns, plugin)
+        n = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+        pt.check(n == 1, "connected to a pvserver with %d rank" % n)
+        _, gen = build(ns)
+        pictures = render_cases(gen, server=True)
+        Disconnect()
+        return pictures
+    finally:
+        for proc in started:
+            stop_server(proc)
+            print("pvserver (1 rank) stopped (exit code %s)" % proc.returncode, flush=True)
+
+
 def main():
     signal.signal(signal.SIGTERM, lambda *a: sys.exit(143))
     private = private_network()
     from paraview import servermanager
-    from paraview.simple import Connect, Disconnect, LoadPlugin
+    from paraview.simple import Connect, Disconnect
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     ns = {}
@@ -152,14 +188,7 @@ def main():
         print("pvserver listens on %s (%s network namespace)"
               % (", ".join(listen_addresses(port)) or "?",
                  "private loopback-only" if private else "host"))
-        try:
-            socket.gethostbyname("localhost")
-            host = "localhost"
-        except OSError:
-            host = "127.0.0.1"
-        Connect(host, port)
-        rt.setup(ns)
-        LoadPlugin(plugin, remote=True, ns=ns)
+        connect(port, ns, plugin)
         n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()
         pt.check(n_server == 2, "connected to a pvserver with %d ranks" % n_server)
         render_on("client")
@@ -173,12 +202,13 @@ def main():
                      "view %d was generated on both server ranks (pixels per rank %s)"
                      % (b, pieces.tolist()))
         cs_pictures = render_cases(gen)
-        server_pictures = render_cases(gen, server=True)
+        server_pictures = {"2 ranks": render_cases(gen, server=True)}
         Disconnect()
     finally:
         for proc in started:
             stop_server(proc)
             print("pvserver stopped (exit code %s)" % proc.returncode, flush=True)
+    server_pictures["1 rank"] = one_rank_server_pictures(ns, plugin)
 
     # The serial reference in a builtin session.
     Connect()
@@ -211,15 +241,17 @@ def main():
         pt.check(lit > 0.1 * W * H, "%s: the client drew the set (%d pixels lit)" % (label, lit))
         pt.check(chosen == ref_chosen, "%s: the same views chosen (%s, %s)" % (label, chosen, ref_chosen))
         pt.check(p >= FLOOR_DB, "%s: client-server equals builtin, %.2f dB >= %.0f" % (label, p, FLOOR_DB))
-    for label, _, _ in CASES:
-        img, chosen = server_pictures[label]
-        lit = int(np.sum(img.max(axis=2) > 0))
-        p = pt.psnr(img, serial_pictures[label][0])
-        print("%-22s server rendering (2 ranks) vs builtin: %6.2f dB, %d pixels lit"
-              % (label, p, lit))
-        pt.check(lit > 0.1 * W * H, "%s: the server drew the set (%d pixels lit)" % (label, lit))
-        pt.check(p >= FLOOR_DB, "%s: server rendering equals builtin, %.2f dB >= %.0f"
-                 % (label, p, FLOOR_DB))
+    for ranks in sorted(server_pictures):
+        for label, _, _ in CASES:
+            img, _ = server_pictures[ranks][label]
+            lit = int(np.sum(img.max(axis=2) > 0))
+            p = pt.psnr(img, serial_pictures[label][0])
+            print("%-22s server rendering (%s) vs builtin: %6.2f dB, %d pixels lit"
+                  % (label, ranks, p, lit))
+            pt.check(lit > 0.1 * W * H, "%s, %s: the server drew the set (%d pixels lit)"
+                     % (label, ranks, lit))
+            pt.check(p >= FLOOR_DB, "%s, %s: server rendering equals builtin, %.2f dB >= %.0f"
+                     % (label, ranks, p, FLOOR_DB))
     pt.check(cs_pictures["reference halfway"][1][1] == 2 and cs_pictures["reference at view 1"][1] == (1, 1),
              "halfway both views are merged, at view 1 it alone is drawn")
     print("OK")
