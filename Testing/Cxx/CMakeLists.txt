@@ -43,6 +43,10 @@ foreach (src IN LISTS test_sources)
     target_compile_definitions(${name} PRIVATE
       PROXYIMAGES_CONTRACT_DIR="${PROJECT_SOURCE_DIR}/Contract")
   endif ()
+  # TestRepresentationCompositingDepth: the representation module's IceT depth helper (no GL).
+  if (name STREQUAL "TestRepresentationCompositingDepth" AND TARGET ProxyImages::Representations)
+    target_link_libraries(${name} PRIVATE ProxyImages::Representations VTK::RenderingOpenGL2)
+  endif ()
   # TestGeneratorAdaptiveIntervals: PSNR of the interval-centre rebuild (ImageMetrics.h).
   if (name STREQUAL "TestGeneratorAdaptiveIntervals")
     target_link_libraries(${name} PRIVATE PkgConfig::OIIO)
