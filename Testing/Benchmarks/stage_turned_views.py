@@ -40,8 +40,11 @@ SETS = [("1 view", "single"), ("2 views 30 deg apart", "pair"), ("ring of 4", 4)
         ("ring of 12", 12), ("26 views (sphere)", "sphere")]
 QUICK = dict(size=48, angles=[0.0, 7.5, 15.0, 30.0, 45.0], frames=2, slots=[8], steps=128,
              sets=["1 view", "2 views 30 deg apart", "ring of 6", "ring of 12"])
-FULL = dict(size=256, angles=[0.0, 7.5, 15.0, 22.5, 30.0, 45.0, 90.0], frames=2,
-            slots=[8, 16], steps=256, sets=[s for s, _ in SETS])
+# The report's full run: 128 px (the merged frame costs seconds on llvmpipe at 256 px; the
+# user guide has 256 px runs), every set on the closed-form scene, the sets that matter on MNI152.
+FULL = dict(size=128, angles=[0.0, 7.5, 15.0, 22.5, 30.0, 45.0, 90.0], frames=2,
+            slots=[16], steps=256, sets=[s for s, _ in SETS],
+            generator_sets=["1 view", "2 views 30 deg apart", "ring of 6", "ring of 12"])
 
 
 def set_cameras(kind, degrees_of_ring):
@@ -447,7 +450,7 @@ def run(scenes, cfg, rows, out, log, images_dir=None, overrides=None):
         # The report's scene through the generator (each view generated at its camera).
         gs = GeneratorScene(scenes["MNI152"], c["size"])
         for label, kind in SETS:
-            if label not in c["sets"]:
+            if label not in c.get("generator_sets", c["sets"]):
                 continue
             for segments in (True, False):
                 for slots in (c["slots"] if segments else [c["slots"][0]]):
