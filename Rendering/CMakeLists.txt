@@ -42,6 +42,7 @@ add_library(ProxyImagesRendering STATIC
   Core/ProxyRenderer.cxx
   Core/ViewSelection.cxx
   Core/SegmentOccupancy.cxx
+  Core/SegmentSlots.cxx
   ${pass_sources})
 target_include_directories(ProxyImagesRendering
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Core"

@@ -138,5 +138,40 @@ std::vector<unsigned char> SegmentOccupancy(
   Dilate(g);
   return g.Cells;
 }
+
+std::vector<unsigned char> OccupancyDistance(const std::vector<unsigned char>& cells, int n, int cap)
+{
+  const size_t total = static_cast<size_t>(n) * n * n;
+  cap = std::max(0, std::min(255, cap));
+  std::vector<unsigned char> dist(total, static_cast<unsigned char>(cap));
+  if (n <= 0 || cells.size() < total)
+  {
+    return dist;
+  }
+  // Grown one cell (a 3 x 3 x 3 cube, as three separable passes) per distance.
+  std::vector<unsigned char> reached(cells.begin(), cells.begin() + total), next(total);
+  const size_t stride[3] = { 1, static_cast<size_t>(n), static_cast<size_t>(n) * n };
+  for (int r = 0; r < cap; ++r)
+  {
+    for (size_t i = 0; i < total; ++i)
+    {
+      if (reached[i] && dist[i] > r)
+      {
+        dist[i] = static_cast<unsigned char>(r);
+      }
+    }
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (size_t i = 0; i < total; ++i)
+      {
+        const int c = static_cast<int>((i / stride[axis]) % n);
+        next[i] = reached[i] | (c > 0 ? reached[i - stride[axis]] : 0) |
+          (c + 1 < n ? reached[i + stride[axis]] : 0);
+      }
+      reached.swap(next);
+    }
+  }
+  return dist;
+}
 } // namespace render
 } // namespace proxyimages

@@ -20,6 +20,11 @@ namespace render
 /// matter is in a marked cell; the march skips the others.
 std::vector<unsigned char> SegmentOccupancy(
   const std::vector<const ProxySet*>& views, const double bounds[6], int n);
+/// The Chebyshev distance, in cells, from each cell of an n^3 grid (x fastest) to the nearest
+/// marked cell, at most `cap` (also where nothing is marked). The march leaps over the samples
+/// that lie within (distance - 1) cells of an empty cell's point: none of them can be in a
+/// marked cell, so the result is the same as stepping through them.
+std::vector<unsigned char> OccupancyDistance(const std::vector<unsigned char>& cells, int n, int cap);
 } // namespace render
 } // namespace proxyimages
 

@@ -71,7 +71,8 @@ NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
 # (rows: points.csv rows it adds, with the `variant` column naming its setting; `cfg` is QUICK or
 # FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
 EXTRA_STAGES = ["stage_sampling", "stage_intervals", "stage_colour_model_variants", "stage_segments",
-                "stage_camera_sets", "stage_turned_views", "stage_distortion", "stage_synthesis_speed"]
+                "stage_camera_sets", "stage_turned_views", "stage_distortion", "stage_synthesis_speed",
+                "stage_set_speed"]
 
 
 def parse_args():

@@ -11,6 +11,7 @@
 
 #include "ProxyCamera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -111,6 +112,38 @@ int main()
     const std::vector<unsigned char> g = SegmentOccupancy({ &p }, bounds, n);
     CHECK(Cell(g, n, bounds, glm::dvec3(-9.5, -9.5, 0.0)) == 0);
     CHECK(marked < 40);
+  }
+  {
+    // The leap distances: the Chebyshev distance to the nearest marked cell (brute force),
+    // capped; nothing marked: the cap everywhere.
+    const int m = 9, cap = 5;
+    std::vector<unsigned char> cells(static_cast<size_t>(m) * m * m, 0);
+    const int marks[3][3] = { { 1, 2, 3 }, { 7, 7, 7 }, { 4, 0, 8 } };
+    for (const auto& c : marks)
+    {
+      cells[(static_cast<size_t>(c[2]) * m + c[1]) * m + c[0]] = 1;
+    }
+    const std::vector<unsigned char> dist = OccupancyDistance(cells, m, cap);
+    int wrong = 0;
+    for (int k = 0; k < m; ++k)
+    {
+      for (int j = 0; j < m; ++j)
+      {
+        for (int i = 0; i < m; ++i)
+        {
+          int best = cap;
+          for (const auto& c : marks)
+          {
+            best = std::min(best, std::max({ std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2]) }));
+          }
+          wrong += dist[(static_cast<size_t>(k) * m + j) * m + i] == best ? 0 : 1;
+        }
+      }
+    }
+    CHECK(wrong == 0);
+    const std::vector<unsigned char> none =
+      OccupancyDistance(std::vector<unsigned char>(cells.size(), 0), m, cap);
+    CHECK(*std::min_element(none.begin(), none.end()) == cap);
   }
   return testing::Finish("TestCoreRenderingSegmentOccupancy");
 }

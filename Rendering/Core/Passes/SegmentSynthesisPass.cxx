@@ -22,7 +22,8 @@ std::vector<double> SegmentSynthesisPass::Key(const FrameContext& ctx) const
 bool SegmentSynthesisPass::Run(FrameContext& ctx)
 {
   const ShaderConstants constants = { { "PROXY_CAMERAS", 1 }, { "uPModel", 0 },
-    { "uVModel", static_cast<int>(ctx.View.Camera.Model) }, { "PROXY_CONFIDENCE", 0 } };
+    { "uVModel", static_cast<int>(ctx.View.Camera.Model) }, { "PROXY_CONFIDENCE", 0 },
+    { "PROXY_VIEWS", std::max(1, std::min<int>(MaxSegmentViews, static_cast<int>(ctx.SegmentViews.size()))) } };
   gl::Program* prog =
     ctx.Shaders.Get("ProxyQuad_vs.glsl", "ProxySegmentSynthesis_fs.glsl", constants);
   if (!prog)

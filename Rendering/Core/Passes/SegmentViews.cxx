@@ -3,6 +3,7 @@
 #include "FrameContext.h"
 #include "ProxyGeometry.h"
 #include "SegmentOccupancy.h"
+#include "SegmentSlots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,35 +15,14 @@ namespace render
 {
 namespace
 {
-// Re-lays one view's per-pixel segment arrays into the three textures' layouts.
+// Lays one view's segments out into its three textures (SegmentSlots.h): Depths holds the slot
+// layers and the far-end layers, Colors the emission, Info the per-pixel summary.
 void UploadSegments(const ProxySet& p, SegmentTextures& t)
 {
-  const int w = p.Width, h = p.Height, s = std::max(1, p.NumSegments);
-  const size_t n = static_cast<size_t>(w) * h;
-  const int pairs = (s + 1) / 2;
-  std::vector<float> colors(4 * n * s, 0.0f), depths(4 * n * pairs, -1.0f), info(4 * n, 0.0f);
-  for (size_t i = 0; i < n; ++i)
-  {
-    const int count = std::min(s, std::max(0, static_cast<int>(p.SegmentCount[i] + 0.5f)));
-    float transmit = 1.0f, first = -1.0f, last = -1.0f;
-    for (int k = 0; k < count; ++k)
-    {
-      const float* c = &p.SegmentColor[(i * s + k) * 4];
-      const float* d = &p.SegmentDepth[(i * s + k) * 2];
-      std::copy(c, c + 4, &colors[(k * n + i) * 4]);
-      std::copy(d, d + 2, &depths[((k / 2) * n + i) * 4 + 2 * (k & 1)]);
-      first = k == 0 ? d[0] : first;
-      last = d[1];
-      transmit *= 1.0f - std::min(1.0f, std::max(0.0f, c[3]));
-    }
-    info[4 * i] = static_cast<float>(count);
-    info[4 * i + 1] = first;
-    info[4 * i + 2] = last;
-    info[4 * i + 3] = transmit;
-  }
-  t.Colors.Allocate3D(w, h, s, colors.data());
-  t.Depths.Allocate3D(w, h, pairs, depths.data());
-  t.Info.Allocate2D(w, h, info.data(), false);
+  const SegmentSlotArrays a = PackSegmentSlots(p);
+  t.Depths.Allocate3D(a.Width, a.Height, a.Slots + a.Groups, a.Slots4.data());
+  t.Colors.Allocate3D(a.Width, a.Height, a.Slots, a.Emission.data());
+  t.Info.Allocate2D(a.Width, a.Height, a.Info.data(), false);
   t.Version = p.Version;
 }
 
@@ -62,10 +42,12 @@ void EnsureOccupancy(FrameContext& ctx)
   }
   const std::vector<unsigned char> cells =
     SegmentOccupancy(ctx.SegmentViews, ctx.MarchBounds, OccupancyCells);
+  const std::vector<unsigned char> dist = OccupancyDistance(cells, OccupancyCells, 16);
   std::vector<float> texels(4 * cells.size(), 0.0f);
   for (size_t i = 0; i < cells.size(); ++i)
   {
     texels[4 * i] = cells[i] ? 1.0f : 0.0f;
+    texels[4 * i + 1] = static_cast<float>(dist[i]); // the empty-space leap (SegmentOccupancy.h)
   }
   r.Occupancy.Allocate3D(OccupancyCells, OccupancyCells, OccupancyCells, texels.data());
   r.OccupancyKey = key;
@@ -117,10 +99,10 @@ void SetView(gl::Program& prog, int v, const ProxySet& p)
   prog.Set2(name("uSPole").c_str(), pole);
   const float size[2] = { float(p.Width), float(p.Height) };
   prog.Set2(name("uSSize").c_str(), size);
-  prog.Set(name("uSSlots").c_str(), p.NumSegments);
-  // The generator's segments span exactly the ray extent their matter came from (pre-integrated
-  // segments between ray points, Filters/Core/DepthSegments.h): no padding.
-  prog.Set(name("uSPad").c_str(), 0.0f);
+  // The slot layers before the far-end layers (SegmentSlots.h). The generator's segments span
+  // exactly the ray extent their matter came from (pre-integrated segments between ray points,
+  // Filters/Core/DepthSegments.h): no padding.
+  prog.Set(name("uSSlots").c_str(), p.HasSegments ? std::max(1, p.NumSegments) : 1);
 }
 } // namespace
 
@@ -168,7 +150,7 @@ void BindSegmentViews(FrameContext& ctx, gl::Program& prog)
     t.Info.Bind(3 * v + 2);
     const std::string k = std::to_string(v);
     prog.Set(("uColor" + k).c_str(), 3 * v);
-    prog.Set(("uDepths" + k).c_str(), 3 * v + 1);
+    prog.Set(("uSlots" + k).c_str(), 3 * v + 1);
     prog.Set(("uInfo" + k).c_str(), 3 * v + 2);
     SetView(prog, v, p);
   }

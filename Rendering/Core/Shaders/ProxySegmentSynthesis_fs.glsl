@@ -4,7 +4,7 @@
 // stored views (one proxy image, or the nearest views of a camera set), merged per sample.
 //
 // Each view's segments define, along its own rays, a piecewise-constant medium: segment k of a
-// pixel spans [near - pad, far + pad] with optical depth tau = -ln(1 - a_k) spread evenly over
+// pixel spans [near, far] with optical depth tau = -ln(1 - a_k) spread evenly over
 // it, and emission rgb_k / a_k (the segment's premultiplied colour composited alone). The view
 // ray is marched through the volume bounds in uSteps steps over the bounds' diagonal; at each
 // sample x every view that has x in its frame gives its extinction and emission at x (bilinear
@@ -36,6 +36,12 @@
 
 in vec2 texCoord;
 
+// The most views merged (1..4): the synthesis compiles one variant per number of chosen views
+// (on a CPU rasterizer a view that is not used still costs its code); the confidence pass
+// leaves it at 4. uNumViews says how many are used.
+#ifndef PROXY_VIEWS
+#define PROXY_VIEWS 4
+#endif
 #ifndef PROXY_CONFIDENCE
 #define PROXY_CONFIDENCE 0
 #endif
@@ -49,7 +55,7 @@ uniform int uSteps;
 uniform float uFloorAngle; // a0, radians
 uniform int uNumViews;     // 1..4
 
-// The stored views: camera, size, slots, padding of each segment's extent.
+// The stored views: camera, size, slot layers (before the far-end layers).
 uniform int uSModel[4];
 uniform vec3 uSPos[4];
 uniform vec3 uSRight[4];
@@ -59,18 +65,19 @@ uniform float uSScale[4];
 uniform vec2 uSPole[4];
 uniform vec2 uSSize[4];
 uniform int uSSlots[4];
-uniform float uSPad[4];
 
-// Per view: slot k's colour at depth k (RGBA), slot pairs' (near, far, near, far) at depth k/2,
-// and (count, first near, last far, transmittance after the last segment) per pixel.
+// Per view (SegmentSlots.h): slot k's (near, far of slot k - 1, transmittance in front of it,
+// extinction) at layer k and the slots' far ends, four a texel, at layers uSSlots[v] + k / 4;
+// slot k's emission colour at layer k; and (count, first near, last far, transmittance behind
+// every slot) per pixel.
 uniform sampler3D uColor0;
 uniform sampler3D uColor1;
 uniform sampler3D uColor2;
 uniform sampler3D uColor3;
-uniform sampler3D uDepths0;
-uniform sampler3D uDepths1;
-uniform sampler3D uDepths2;
-uniform sampler3D uDepths3;
+uniform sampler3D uSlots0;
+uniform sampler3D uSlots1;
+uniform sampler3D uSlots2;
+uniform sampler3D uSlots3;
 uniform sampler2D uInfo0;
 uniform sampler2D uInfo1;
 uniform sampler2D uInfo2;
@@ -88,59 +95,88 @@ struct ViewSample
   float Square; // 1 - D_v(x): 1 where the view's four pixels agree about matter at x
 };
 
-// The medium of source pixel ip of view v at ray distance d: extinction, emission colour, and
-// the view's transmittance from its eye to d (what it saw of that point).
-void lookupPixel(sampler3D colors, sampler3D depths, sampler2D info, int v, ivec2 ip, float d,
-  out float sigma, out vec3 emit, out float vis)
+// What a view's four corner pixels looked up last, kept across the march's steps: the medium of
+// pixel Ip is one closed form over a depth range, so a step whose depth stays in that range (and
+// whose corner is the same pixel) fetches nothing. The march is monotone in each source view's
+// depth for views within 90 degrees, so a corner is looked up again only where its pixel's ray
+// enters another segment or gap, or the corner moves to another pixel.
+struct ViewCache
 {
-  sigma = 0.0;
-  emit = vec3(0.0);
-  vis = 1.0;
-  vec4 pix = texelFetch(info, ip, 0);
-  float pad = uSPad[v];
-  if (pix.x < 0.5 || d < pix.y - pad)
+  ivec2 Ip[4];
+  vec4 Range[4]; // (from, to, near, sigma): at d in [from, to], T = T0 exp(-sigma (d - near))
+  vec4 Emit[4];  // (emission rgb, T0)
+};
+
+ViewCache emptyCache()
+{
+  ViewCache c;
+  for (int k = 0; k < 4; ++k)
   {
-    return; // in front of the first segment (or none): seen, empty
+    c.Ip[k] = ivec2(-1);
+    c.Range[k] = vec4(1.0, 0.0, 0.0, 0.0);
+    c.Emit[k] = vec4(0.0);
   }
-  if (d > pix.z + pad)
+  return c;
+}
+
+// The medium of source pixel ip of view v about ray distance d, as the range of d it holds over
+// (see ViewCache). A binary search over the far ends of the pixel's slots, four a texel.
+void lookupPixel(sampler3D colors, sampler3D slots, sampler2D info, int v, ivec2 ip, float d,
+  out vec4 range, out vec4 emit)
+{
+  const float big = 3.0e38;
+  vec4 pix = texelFetch(info, ip, 0);
+  int count = int(pix.x + 0.5);
+  if (count == 0 || d < pix.y)
   {
-    vis = pix.w; // behind the last segment: empty, seen through all of them
+    // In front of the first segment (or none): seen, empty.
+    range = vec4(-big, count == 0 ? big : pix.y, 0.0, 0.0);
+    emit = vec4(0.0, 0.0, 0.0, 1.0);
     return;
   }
-  int count = int(pix.x + 0.5);
-  for (int k = 0; k < 64; ++k)
+  if (d > pix.z)
   {
-    if (k >= count)
+    range = vec4(pix.z, big, 0.0, 0.0); // behind the last: seen through all of them
+    emit = vec4(0.0, 0.0, 0.0, pix.w);
+    return;
+  }
+  int s = uSSlots[v];
+  int lo = 0, hi = (count + 3) / 4 - 1;
+  for (int i = 0; i < 5 && lo < hi; ++i)
+  {
+    int mid = (lo + hi) / 2;
+    if (texelFetch(slots, ivec3(ip, s + mid), 0).w >= d)
     {
-      break;
+      hi = mid;
     }
-    vec4 nf = texelFetch(depths, ivec3(ip, k / 2), 0);
-    vec2 e = (k & 1) == 0 ? nf.xy : nf.zw;
-    float lo = e.x - pad, hi = e.y + pad;
-    if (d < lo)
+    else
     {
-      break; // in the gap before slot k
+      lo = mid + 1;
     }
-    vec4 c = texelFetch(colors, ivec3(ip, k), 0);
-    float a = clamp(c.a, 0.0, 1.0 - 1e-6);
-    if (d <= hi)
-    {
-      float len = max(hi - lo, 1e-6 * max(1.0, abs(hi)));
-      sigma = -log(1.0 - a) / len;
-      emit = a > 1e-8 ? c.rgb / a : vec3(0.0);
-      vis *= exp(-sigma * (d - lo));
-      return;
-    }
-    vis *= 1.0 - a;
+  }
+  vec4 fars = texelFetch(slots, ivec3(ip, s + lo), 0);
+  int j = (fars.x < d ? 1 : 0) + (fars.y < d ? 1 : 0) + (fars.z < d ? 1 : 0);
+  int k = 4 * lo + j;
+  vec4 slot = texelFetch(slots, ivec3(ip, k), 0);
+  if (d >= slot.x)
+  {
+    range = vec4(slot.x, fars[j], slot.x, slot.w); // in slot k
+    emit = vec4(texelFetch(colors, ivec3(ip, k), 0).rgb, slot.z);
+  }
+  else
+  {
+    range = vec4(slot.y, slot.x, 0.0, 0.0); // in the gap before slot k
+    emit = vec4(0.0, 0.0, 0.0, slot.z);
   }
 }
 
 // View v's medium at x, for the view ray direction `dir`: bilinear over the four source pixels
-// about x's projection (each looked up at x's distance along its ray). Where those pixels
-// disagree (some in matter, some empty: x is within a pixel of a silhouette of this view, whose
-// rays may graze the surface there for a long way), the view's weight falls to a twentieth, so
-// a view that sees the point squarely decides.
-ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v, vec3 x, vec3 dir)
+// about x's projection (each looked up at x's distance along its ray, through the cache).
+// Where those pixels disagree (some in matter, some empty: x is within a pixel of a silhouette
+// of this view, whose rays may graze the surface there for a long way), the view's weight falls
+// to a twentieth, so a view that sees the point squarely decides.
+ViewSample sampleView(sampler3D colors, sampler3D slots, sampler2D info, int v, vec3 x, vec3 dir,
+  inout ViewCache cache)
 {
   ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
   vec3 rel = x - uSPos[v];
@@ -174,25 +210,48 @@ ViewSample sampleView(sampler3D colors, sampler3D depths, sampler2D info, int v,
   vec2 f = fract(g);
   ivec2 base = ivec2(floor(g));
   ivec2 hiPix = ivec2(uSSize[v]) - 1;
-  float sig[4];
-  vec3 em[4];
-  float vi[4];
-  float lo = 1e30, hi = 0.0;
-  for (int k = 0; k < 4; ++k)
-  {
-    ivec2 ip = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), hiPix);
-    lookupPixel(colors, depths, info, v, ip, d, sig[k], em[k], vi[k]);
-    lo = min(lo, sig[k]);
-    hi = max(hi, sig[k]);
-  }
   float w[4] = float[4]((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
-  float vis = 0.0;
+  float lo = 1e30, hi = 0.0, vis = 0.0;
   vec3 we = vec3(0.0);
+  // The corners whose cached medium does not hold at d are looked up again, one at a time: a
+  // loop that ends when no pixel has any left costs one lookup where the others need none (a
+  // CPU rasterizer runs both sides of a branch, but leaves a loop when every pixel is done).
+  ivec2 ips[4];
+  int stale = 0;
   for (int k = 0; k < 4; ++k)
   {
-    s.Sigma += w[k] * sig[k];
-    we += w[k] * sig[k] * em[k];
-    vis += w[k] * vi[k];
+    ips[k] = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), hiPix);
+    bool holds = ips[k] == cache.Ip[k] && d >= cache.Range[k].x && d <= cache.Range[k].y;
+    stale |= holds ? 0 : (1 << k);
+  }
+  for (int i = 0; i < 4 && stale != 0; ++i)
+  {
+    int k = (stale & 1) != 0 ? 0 : ((stale & 2) != 0 ? 1 : ((stale & 4) != 0 ? 2 : 3));
+    stale &= stale - 1;
+    // Constant indices only (an index that differs between pixels is slow on a CPU).
+    ivec2 ip = ips[0];
+    for (int j = 1; j < 4; ++j)
+    {
+      ip = k == j ? ips[j] : ip;
+    }
+    vec4 range, emit;
+    lookupPixel(colors, slots, info, v, ip, d, range, emit);
+    for (int j = 0; j < 4; ++j)
+    {
+      cache.Ip[j] = k == j ? ip : cache.Ip[j];
+      cache.Range[j] = k == j ? range : cache.Range[j];
+      cache.Emit[j] = k == j ? emit : cache.Emit[j];
+    }
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    float sig = cache.Range[k].w;
+    float vi = cache.Emit[k].w * exp(-sig * (d - cache.Range[k].z));
+    lo = min(lo, sig);
+    hi = max(hi, sig);
+    s.Sigma += w[k] * sig;
+    we += w[k] * sig * cache.Emit[k].rgb;
+    vis += w[k] * vi;
   }
   s.Emit = s.Sigma > 0.0 ? we / s.Sigma : vec3(0.0);
   s.Vis = vis;
@@ -246,6 +305,12 @@ void main()
   // view's transmittance to the point (0 outside every frame).
   float unseenSum = 0.0, visibleSum = 0.0;
   int unseen = 0;
+  // The occupancy cell of a point (nearest texel, as texture() with nearest filtering).
+  ivec3 cellMax = textureSize(uOccupancy, 0) - 1;
+  vec3 cellScale = vec3(textureSize(uOccupancy, 0)) / (uBoundsMax - uBoundsMin);
+  float cellMin = 1.0 / max(max(cellScale.x, cellScale.y), cellScale.z);
+  ViewCache cache0 = emptyCache(), cache1 = emptyCache(), cache2 = emptyCache(),
+            cache3 = emptyCache();
   for (int i = 0; i < n; ++i)
   {
     float ta = t0 + float(i) * h;
@@ -254,16 +319,39 @@ void main()
     vec3 x = o + t * dir;
 #if PROXY_CONFIDENCE == 0
     // No view has matter in this cell: nothing to sample (the confidence map samples it all).
-    if (texture(uOccupancy, (x - uBoundsMin) / (uBoundsMax - uBoundsMin)).r < 0.5)
+    vec4 cell = texelFetch(uOccupancy, clamp(ivec3(floor((x - uBoundsMin) * cellScale)), ivec3(0), cellMax), 0);
+    if (cell.r < 0.5)
     {
+      // ... nor in any cell within (distance - 1) cells of this one: the samples that close
+      // are skipped too (a loop that ends sooner is what saves time on a CPU rasterizer).
+      i += max(0, int(0.999 * (cell.g - 1.0) * cellMin / h));
       continue;
     }
 #endif
     ViewSample s[4];
-    s[0] = sampleView(uColor0, uDepths0, uInfo0, 0, x, dir);
-    s[1] = uNumViews > 1 ? sampleView(uColor1, uDepths1, uInfo1, 1, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
-    s[2] = uNumViews > 2 ? sampleView(uColor2, uDepths2, uInfo2, 2, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
-    s[3] = uNumViews > 3 ? sampleView(uColor3, uDepths3, uInfo3, 3, x, dir) : ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
+    for (int v = 0; v < 4; ++v)
+    {
+      s[v] = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
+    }
+    s[0] = sampleView(uColor0, uSlots0, uInfo0, 0, x, dir, cache0);
+#if PROXY_VIEWS > 1
+    if (uNumViews > 1)
+    {
+      s[1] = sampleView(uColor1, uSlots1, uInfo1, 1, x, dir, cache1);
+    }
+#endif
+#if PROXY_VIEWS > 2
+    if (uNumViews > 2)
+    {
+      s[2] = sampleView(uColor2, uSlots2, uInfo2, 2, x, dir, cache2);
+    }
+#endif
+#if PROXY_VIEWS > 3
+    if (uNumViews > 3)
+    {
+      s[3] = sampleView(uColor3, uSlots3, uInfo3, 3, x, dir, cache3);
+    }
+#endif
     float w = 0.0, ws = 0.0, seen = 0.0, nearest = 10.0, best = 0.0;
     vec3 we = vec3(0.0);
     for (int v = 0; v < 4; ++v)

@@ -1,0 +1,195 @@
+#include "SegmentSlots.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace proxyimages
+{
+namespace render
+{
+namespace
+{
+float Finite(float v)
+{
+  return std::isfinite(v) ? v : 0.0f;
+}
+
+// The opacity a slot's extinction is made of (saturated opacity stays finite).
+float SlotAlpha(float a)
+{
+  return std::min(std::max(Finite(a), 0.0f), 1.0f - 1e-6f);
+}
+
+float SlotSigma(float a, float lo, float hi)
+{
+  const float len = std::max(hi - lo, 1e-6f * std::max(1.0f, std::abs(hi)));
+  return -std::log(1.0f - a) / len;
+}
+
+// One pixel's slots into the layers.
+void PackPixel(const ProxySet& p, size_t i, SegmentSlotArrays& t)
+{
+  const int s = t.Slots;
+  const size_t n = static_cast<size_t>(t.Width) * t.Height;
+  const float rawCount = Finite(p.SegmentCount[i]);
+  int count = std::min(s, std::max(0, static_cast<int>(rawCount + 0.5f)));
+  for (int k = 0; k < count; ++k)
+  {
+    const float* d = &p.SegmentDepth[(i * s + k) * 2];
+    if (!std::isfinite(d[0]) || !std::isfinite(d[1]))
+    {
+      count = k;
+    }
+  }
+  float transmit = 1.0f, after = 1.0f, prevFar = -SegmentSlotArrays::Big, first = -1.0f;
+  for (int k = 0; k < count; ++k)
+  {
+    const float* c = &p.SegmentColor[(i * s + k) * 4];
+    const float* d = &p.SegmentDepth[(i * s + k) * 2];
+    const float lo = k == 0 ? d[0] : std::max(d[0], prevFar);
+    const float hi = std::max(d[1], lo);
+    const float a = SlotAlpha(c[3]);
+    float* slot = &t.Slots4[(k * n + i) * 4];
+    slot[0] = lo;
+    slot[1] = prevFar;
+    slot[2] = transmit;
+    slot[3] = SlotSigma(a, lo, hi);
+    float* e = &t.Emission[(k * n + i) * 4];
+    for (int j = 0; j < 3; ++j)
+    {
+      e[j] = a > 1e-8f ? Finite(c[j]) / a : 0.0f;
+    }
+    e[3] = a;
+    t.Slots4[((s + k / 4) * n + i) * 4 + (k & 3)] = hi;
+    first = k == 0 ? lo : first;
+    prevFar = hi;
+    transmit *= 1.0f - a;
+    after *= 1.0f - std::min(1.0f, std::max(0.0f, Finite(c[3])));
+  }
+  float* info = &t.Info[4 * i];
+  info[0] = static_cast<float>(count);
+  info[1] = first;
+  info[2] = count > 0 ? prevFar : -1.0f;
+  info[3] = after;
+}
+} // namespace
+
+SegmentSlotArrays PackSegmentSlots(const ProxySet& p)
+{
+  SegmentSlotArrays t;
+  t.Width = p.Width;
+  t.Height = p.Height;
+  const size_t n = static_cast<size_t>(p.Width) * p.Height;
+  const bool any = p.HasSegments && p.NumSegments > 0 && p.SegmentCount.size() >= n &&
+    p.SegmentColor.size() >= n * p.NumSegments * 4 && p.SegmentDepth.size() >= n * p.NumSegments * 2;
+  t.Slots = any ? p.NumSegments : 1;
+  t.Groups = (t.Slots + 3) / 4;
+  t.Slots4.assign(4 * n * (t.Slots + t.Groups), 0.0f);
+  std::fill(t.Slots4.begin() + 4 * n * t.Slots, t.Slots4.end(), SegmentSlotArrays::Big);
+  t.Emission.assign(4 * n * t.Slots, 0.0f);
+  t.Info.assign(4 * n, 0.0f);
+  for (size_t i = 0; any && i < n; ++i)
+  {
+    PackPixel(p, i, t);
+  }
+  return t;
+}
+
+SegmentMedium LookupSegmentSlots(const SegmentSlotArrays& t, int x, int y, float d, int* fetches)
+{
+  const size_t n = static_cast<size_t>(t.Width) * t.Height, i = static_cast<size_t>(y) * t.Width + x;
+  int fetched = 0;
+  auto layer = [&](int k) {
+    ++fetched;
+    return &t.Slots4[(k * n + i) * 4];
+  };
+  SegmentMedium m;
+  const float* info = &t.Info[4 * i];
+  ++fetched;
+  const int count = static_cast<int>(info[0] + 0.5f);
+  if (count == 0 || d < info[1])
+  {
+    // In front of the first segment (or none): seen, empty.
+  }
+  else if (d > info[2])
+  {
+    m.Vis = info[3]; // behind the last: seen through all of them
+  }
+  else
+  {
+    // The first group of four whose last far end is at or beyond d, then the slot in it.
+    int lo = 0, hi = (count + 3) / 4 - 1;
+    while (lo < hi)
+    {
+      const int mid = (lo + hi) / 2;
+      if (layer(t.Slots + mid)[3] >= d)
+      {
+        hi = mid;
+      }
+      else
+      {
+        lo = mid + 1;
+      }
+    }
+    const float* fars = layer(t.Slots + lo);
+    const int k = 4 * lo + (fars[0] < d) + (fars[1] < d) + (fars[2] < d);
+    const float* slot = layer(k);
+    m.Vis = slot[2];
+    if (d >= slot[0])
+    {
+      const float* e = &t.Emission[(k * n + i) * 4];
+      ++fetched;
+      m.Sigma = slot[3];
+      std::copy(e, e + 3, m.Emit);
+      m.Vis *= std::exp(-m.Sigma * (d - slot[0]));
+    }
+  }
+  if (fetches)
+  {
+    *fetches += fetched;
+  }
+  return m;
+}
+
+SegmentMedium WalkSegments(const ProxySet& p, int x, int y, float d)
+{
+  SegmentMedium m;
+  const int s = std::max(1, p.NumSegments);
+  const size_t i = static_cast<size_t>(y) * p.Width + x;
+  const int count = std::min(s, std::max(0, static_cast<int>(p.SegmentCount[i] + 0.5f)));
+  if (count == 0 || d < p.SegmentDepth[i * s * 2])
+  {
+    return m;
+  }
+  for (int k = 0; k < count; ++k)
+  {
+    const float* c = &p.SegmentColor[(i * s + k) * 4];
+    const float lo = p.SegmentDepth[(i * s + k) * 2], hi = p.SegmentDepth[(i * s + k) * 2 + 1];
+    if (d < lo)
+    {
+      return m; // in the gap before slot k
+    }
+    const float a = std::min(std::max(c[3], 0.0f), 1.0f - 1e-6f);
+    if (d <= hi)
+    {
+      m.Sigma = SlotSigma(a, lo, hi);
+      for (int j = 0; j < 3; ++j)
+      {
+        m.Emit[j] = a > 1e-8f ? c[j] / a : 0.0f;
+      }
+      m.Vis *= std::exp(-m.Sigma * (d - lo));
+      return m;
+    }
+    m.Vis *= 1.0f - a;
+  }
+  // Behind the last segment (the former shader took the product of the unclamped opacities).
+  float after = 1.0f;
+  for (int k = 0; k < count; ++k)
+  {
+    after *= 1.0f - std::min(1.0f, std::max(0.0f, p.SegmentColor[(i * s + k) * 4 + 3]));
+  }
+  m.Vis = after;
+  return m;
+}
+} // namespace render
+} // namespace proxyimages

@@ -1,0 +1,188 @@
+"""Report stage "set speed" (issue 11 item 6 and its target): the frame of a 12-view ring with
+depth segments ('Interval Runs', MaximumSegments 16, two isovalues), Reference colouring with
+relighting (of the Reference too), AO and enhancement, the camera turning from 7 degrees, per pass
+and in total, beside ParaView's volume rendering of the same view in the same run
+(bench_generator.time_volume_rendering), at 384^2 and 512^2 (quick: cfg["view_size"]), for each
+speed setting (SegmentSteps, the march's accuracy/time knob), with:
+- the set's bytes at Float/None and Half/ZIP (its bundle written once), and its generation time;
+- the PSNR of the shown Reference colouring (effects off: they change the colours) against the
+  truth (the generator's Reference at the turned camera) at 0, 7.5 and 15 degrees from the ring's
+  first view (15: halfway between two views).
+
+Registered in accuracy_vs_time.EXTRA_STAGES (run(scenes, cfg, rows, out, log) -> markdown). Rows:
+stage "set speed", synthesis "merged segments", variant "steps <n>", frame_ms the median turning
+frame with every effect, psnr_db against the truth at angle_deg, proxy_bytes the Half/ZIP set,
+generation_s. Standalone (same arguments as accuracy_vs_time.py, e.g. --quick):
+
+    scripts/xvfb-exec.sh pvpython --force-offscreen-rendering \\
+        Testing/Benchmarks/stage_set_speed.py --plugin build/lib/ProxyImages/ProxyImages.so
+"""
+import os
+import sys
+import time
+
+import numpy as np
+
+# The speed settings measured (SegmentSteps; 256 is the default).
+STEPS = [256, 128, 64]
+ANGLES = [0.0, 7.5, 15.0]
+VIEWS = 12
+SEGMENTS = 16
+STORAGE = [("Float", "None"), ("Half", "ZIP")]
+# PassTimes order (the renderer's stable pass indices).
+PASS_NAMES = ["layer synthesis", "normals", "AO", "lighting", "enhancement", "composite",
+              "volume synthesis", "prediction", "segment synthesis", "confidence", "set layers"]
+
+
+def helpers():
+    """accuracy_vs_time's helpers: the running main module, or imported when standalone."""
+    main = sys.modules.get("__main__")
+    if main is not None and hasattr(main, "point") and hasattr(main, "make_gen"):
+        return main
+    import accuracy_vs_time
+    return accuracy_vs_time
+
+
+def make_set(H, scene, size, iso, pos=None, ring=True):
+    gen = H.make_gen(scene, size, iso=iso, pos=pos)
+    if ring:
+        gen.CameraSet = "Ring"
+        gen.NumberOfViews = VIEWS
+        gen.DepthSegments = "Interval Runs"
+        gen.MaximumSegments = SEGMENTS
+    return gen
+
+
+def set_bytes(H, gen, out, size):
+    """The set's bundle bytes per storage setting (written once, then removed)."""
+    from paraview.simple import SaveData
+    sizes = {}
+    for prec, comp in STORAGE:
+        path = os.path.join(out, "bundles", "set_speed_%d_%s_%s.pxi.exr" % (size, prec, comp))
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        SaveData(path, proxy=gen, Precision=prec, Compression=comp)
+        sizes[(prec, comp)] = float(os.path.getsize(path))
+        os.remove(path)
+    return sizes
+
+
+def set_effects(d, on):
+    for name in ("Relighting", "RelightReference", "AmbientOcclusion", "Enhancement"):
+        setattr(d, name, 1 if on else 0)
+
+
+def capture_at(H, view, scene, angle):
+    R = H.R
+    R.set_camera(view, R.rotate_about(scene.pos, scene.fp, scene.up, angle), scene.fp, scene.up,
+                 scene.angle)
+    return H.T.capture_view(view) / 255.0
+
+
+def pass_times(H, view, d, scene, frames):
+    d.TimePasses = 1
+    step = H.turning(view, scene, 7.0)
+    per = []
+    for i in range(-1, frames):
+        step(i)
+        H.Render(view)
+        d.UpdatePropertyInformation()
+        if i >= 0:
+            per.append(list(d.GetPropertyValue("PassTimes")))
+    d.TimePasses = 0
+    return np.median(np.asarray(per, np.float64), axis=0)
+
+
+def measure_size(H, scene, cfg, size, out, log):
+    import stage_synthesis_speed as SS
+    iso = list(scene.iso) + [SS.second_isovalue(scene)]
+    vr_s, _, drawn, _ = H.BG.time_volume_rendering(scene.src, scene.cam, size, cfg["vr_frames"],
+                                                   scene.lut, scene.pwf, scene.array)
+    vr_ms = 1e3 * vr_s
+    log("  %s %d: ParaView VR %.1f ms (%d frames drawn)" % (scene.name, size, vr_ms, drawn))
+    truth = {}
+    for a in ANGLES:
+        g = make_set(H, scene, size, iso, pos=H.R.rotate_about(scene.pos, scene.fp, scene.up, a),
+                     ring=False)
+        _, arrays = H.T.fetch_arrays(g)
+        truth[a] = arrays["Reference"][..., :3]
+        H.Delete(g)
+    gen = make_set(H, scene, size, iso)
+    t0 = time.perf_counter()
+    gen.UpdatePipeline()
+    gen_s = time.perf_counter() - t0
+    nbytes = set_bytes(H, gen, out, size)
+    view, d = H.proxy_view(scene, gen, size)
+    results = []
+    for steps in STEPS:
+        d.SegmentSteps = steps
+        set_effects(d, True)
+        frame = H.R.median_frame_ms(view, cfg["frames"], H.turning(view, scene, 7.0))
+        passes = pass_times(H, view, d, scene, cfg["frames"])
+        set_effects(d, False)
+        psnr = {a: H.colour_metrics(capture_at(H, view, scene, a), truth[a])[0] for a in ANGLES}
+        results.append(dict(steps=steps, frame=frame, passes=passes, psnr=psnr))
+        log("    steps %4d: frame %7.1f ms (segment synthesis %7.1f), VR / frame %.2fx, PSNR %s" % (
+            steps, frame, passes[8], vr_ms / max(frame, 1e-9),
+            " / ".join("%.2f" % psnr[a] for a in ANGLES)))
+    H.Delete(d)
+    H.Delete(view)
+    H.Delete(gen)
+    return dict(size=size, vr_ms=vr_ms, gen_s=gen_s, bytes=nbytes, results=results)
+
+
+def run(scenes, cfg, rows, out, log):
+    H = helpers()
+    scene = scenes.get("MNI152") or next(iter(scenes.values()))
+    quick = cfg["view_size"] < 128
+    sizes = [cfg["view_size"]] if quick else [384, 512]
+    measured = []
+    for size in sizes:
+        m = measure_size(H, scene, cfg, size, out, log)
+        measured.append(m)
+        for r in m["results"]:
+            for a in ANGLES:
+                rows.append(H.point(
+                    scene, "set speed", size, angle_deg=a, synthesis="merged segments",
+                    precision="Half", compression="ZIP", effects="all",
+                    variant="steps %d" % r["steps"], frame_ms=r["frame"], psnr_db=r["psnr"][a],
+                    generation_s=m["gen_s"], proxy_bytes=m["bytes"][("Half", "ZIP")],
+                    accuracy_of="shown Reference colouring (effects off) of a %d-view ring with "
+                                "segments vs the generator at the turned camera; frame with every "
+                                "effect; VR %.1f ms" % (VIEWS, m["vr_ms"])))
+    return report(scene, measured)
+
+
+def report(scene, measured):
+    load = os.getloadavg()[0]
+    md = ["## Merged synthesis speed (issue 11 item 6: a 12-view ring)", "",
+          "%s, a ring of %d views with depth segments ('Interval Runs', MaximumSegments %d, two "
+          "isovalues), Reference colouring with relighting (of the Reference too), AO and "
+          "enhancement, the camera turning from 7 degrees (median frame); per pass: median "
+          "`PassTimes`; ParaView's volume rendering of the same view and size in the same run. "
+          "Speed setting: SegmentSteps (the march's steps over the bounds' diagonal). PSNR (dB) of "
+          "the Reference colouring (effects off) against the generator at the turned camera, at "
+          "%s degrees from the first view. Load average at the end: %.1f." % (
+              scene.name, VIEWS, SEGMENTS, " / ".join("%g" % a for a in ANGLES), load), "",
+          "| size | steps | segment synthesis ms | frame ms | ParaView VR ms | VR / frame | PSNR dB | "
+          "generation s | set MiB Float | set MiB Half/ZIP | set / volume (Half/ZIP) |",
+          "|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|"]
+    for m in measured:
+        for r in m["results"]:
+            md.append("| %d² | %d | %.1f | %.1f | %.0f | %.2fx | %s | %.1f | %.1f | %.1f | %.2f |" % (
+                m["size"], r["steps"], r["passes"][8], r["frame"], m["vr_ms"],
+                m["vr_ms"] / max(r["frame"], 1e-9), " / ".join("%.2f" % r["psnr"][a] for a in ANGLES),
+                m["gen_s"], m["bytes"][("Float", "None")] / 2 ** 20,
+                m["bytes"][("Half", "ZIP")] / 2 ** 20,
+                m["bytes"][("Half", "ZIP")] / float(scene.volume_bytes)))
+    md.append("")
+    return "\n".join(md)
+
+
+if __name__ == "__main__":
+    H = helpers()
+    args = H.ARGS
+    sc = {n: H.make_scene(n, args.cfg["analytic_dims"]) for n in args.cfg["datasets"]}
+    section = run(sc, args.cfg, [], args.out, H.log)
+    print(section)
+    sys.stdout.flush()
+    os._exit(0)
