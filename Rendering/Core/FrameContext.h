@@ -55,7 +55,7 @@ struct SegmentTextures
 {
   double Version = -1.0;
   long long LastUse = -1;
-  gl::Texture Colors, Depths, Info;
+  gl::Texture Segments; ///< SegmentSlots.h's texel runs: Texels() x Width x Height
 };
 
 /// The layer meshes of another view of a camera set (SetLayersPass), per view version.

@@ -30,7 +30,6 @@ float SlotSigma(float a, float lo, float hi)
 void PackPixel(const ProxySet& p, size_t i, SegmentSlotArrays& t)
 {
   const int s = t.Slots;
-  const size_t n = static_cast<size_t>(t.Width) * t.Height;
   const float rawCount = Finite(p.SegmentCount[i]);
   int count = std::min(s, std::max(0, static_cast<int>(rawCount + 0.5f)));
   for (int k = 0; k < count; ++k)
@@ -49,24 +48,24 @@ void PackPixel(const ProxySet& p, size_t i, SegmentSlotArrays& t)
     const float lo = k == 0 ? d[0] : std::max(d[0], prevFar);
     const float hi = std::max(d[1], lo);
     const float a = SlotAlpha(c[3]);
-    float* slot = &t.Slots4[(k * n + i) * 4];
+    float* slot = t.At(i, t.SlotTexel(k));
     slot[0] = lo;
     slot[1] = prevFar;
     slot[2] = transmit;
     slot[3] = SlotSigma(a, lo, hi);
-    float* e = &t.Emission[(k * n + i) * 4];
+    float* e = t.At(i, t.EmissionTexel(k));
     for (int j = 0; j < 3; ++j)
     {
       e[j] = a > 1e-8f ? Finite(c[j]) / a : 0.0f;
     }
     e[3] = a;
-    t.Slots4[((s + k / 4) * n + i) * 4 + (k & 3)] = hi;
+    t.At(i, t.FarTexel(k / 4))[k & 3] = hi;
     first = k == 0 ? lo : first;
     prevFar = hi;
     transmit *= 1.0f - a;
     after *= 1.0f - std::min(1.0f, std::max(0.0f, Finite(c[3])));
   }
-  float* info = &t.Info[4 * i];
+  float* info = t.At(i, 0);
   info[0] = static_cast<float>(count);
   info[1] = first;
   info[2] = count > 0 ? prevFar : -1.0f;
@@ -84,28 +83,28 @@ SegmentSlotArrays PackSegmentSlots(const ProxySet& p)
     p.SegmentColor.size() >= n * p.NumSegments * 4 && p.SegmentDepth.size() >= n * p.NumSegments * 2;
   t.Slots = any ? p.NumSegments : 1;
   t.Groups = (t.Slots + 3) / 4;
-  t.Slots4.assign(4 * n * (t.Slots + t.Groups), 0.0f);
-  std::fill(t.Slots4.begin() + 4 * n * t.Slots, t.Slots4.end(), SegmentSlotArrays::Big);
-  t.Emission.assign(4 * n * t.Slots, 0.0f);
-  t.Info.assign(4 * n, 0.0f);
-  for (size_t i = 0; any && i < n; ++i)
+  t.Data.assign(4 * n * t.Texels(), 0.0f);
+  for (size_t i = 0; i < n; ++i)
   {
-    PackPixel(p, i, t);
+    std::fill(t.At(i, t.FarTexel(0)), t.At(i, t.FarTexel(0)) + 4 * t.Groups, SegmentSlotArrays::Big);
+    if (any)
+    {
+      PackPixel(p, i, t);
+    }
   }
   return t;
 }
 
 SegmentMedium LookupSegmentSlots(const SegmentSlotArrays& t, int x, int y, float d, int* fetches)
 {
-  const size_t n = static_cast<size_t>(t.Width) * t.Height, i = static_cast<size_t>(y) * t.Width + x;
+  const size_t i = static_cast<size_t>(y) * t.Width + x;
   int fetched = 0;
-  auto layer = [&](int k) {
+  auto fetch = [&](int texel) {
     ++fetched;
-    return &t.Slots4[(k * n + i) * 4];
+    return t.At(i, texel);
   };
   SegmentMedium m;
-  const float* info = &t.Info[4 * i];
-  ++fetched;
+  const float* info = fetch(0);
   const int count = static_cast<int>(info[0] + 0.5f);
   if (count == 0 || d < info[1])
   {
@@ -122,7 +121,7 @@ SegmentMedium LookupSegmentSlots(const SegmentSlotArrays& t, int x, int y, float
     while (lo < hi)
     {
       const int mid = (lo + hi) / 2;
-      if (layer(t.Slots + mid)[3] >= d)
+      if (fetch(t.FarTexel(mid))[3] >= d)
       {
         hi = mid;
       }
@@ -131,14 +130,13 @@ SegmentMedium LookupSegmentSlots(const SegmentSlotArrays& t, int x, int y, float
         lo = mid + 1;
       }
     }
-    const float* fars = layer(t.Slots + lo);
+    const float* fars = fetch(t.FarTexel(lo));
     const int k = 4 * lo + (fars[0] < d) + (fars[1] < d) + (fars[2] < d);
-    const float* slot = layer(k);
+    const float* slot = fetch(t.SlotTexel(k));
     m.Vis = slot[2];
     if (d >= slot[0])
     {
-      const float* e = &t.Emission[(k * n + i) * 4];
-      ++fetched;
+      const float* e = fetch(t.EmissionTexel(k));
       m.Sigma = slot[3];
       std::copy(e, e + 3, m.Emit);
       m.Vis *= std::exp(-m.Sigma * (d - slot[0]));

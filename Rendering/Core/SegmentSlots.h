@@ -8,12 +8,13 @@
  * rgb_k / a_k. The medium at ray distance d is found by a binary search over the slots' far
  * ends instead of a walk over the slots, so everything the walk accumulated is precomputed
  * here: per slot the transmittance in front of it (the prefix product of 1 - a) and its
- * extinction. The layout (all RGBA float, pixel i = y * Width + x fastest, then the layer):
- * - Slots, Slots + Groups layers: layer k < Slots holds slot k's (near, far of slot k - 1
- *   (-Big for k = 0), transmittance in front of it, extinction); layer Slots + g holds the far
- *   ends of slots 4g .. 4g + 3 (Big past the pixel's count);
- * - Emission, Slots layers: slot k's emission colour rgb / a (0 where a <= 1e-8), and a;
- * - Info, 1 layer: (count, first near, last far, transmittance behind every slot).
+ * extinction. The layout: one RGBA float texel run per pixel (pixel i = y * Width + x), so a
+ * lookup reads neighbouring memory (a 3D texture of Texels() x Width x Height):
+ * - texel 0: (count, first near, last far, transmittance behind every slot);
+ * - texels 1 .. Groups: the far ends of slots 4g .. 4g + 3 (Big past the pixel's count);
+ * - texel 1 + Groups + k: slot k's (near, far of slot k - 1 (-Big for k = 0), transmittance in
+ *   front of it, extinction);
+ * - texel 1 + Groups + Slots + k: slot k's emission colour rgb / a (0 where a <= 1e-8), and a.
  * Slots are made monotone (near_k >= far_(k-1), far_k >= near_k: the generator's are already),
  * slots from the first non-finite depth on are dropped, non-finite colours count as empty.
  */
@@ -33,8 +34,17 @@ struct SegmentSlotArrays
   static constexpr float Big = 3.0e38f;
   int Width = 0, Height = 0;
   int Slots = 1;  ///< slot layers (MaximumSegments, at least 1)
-  int Groups = 1; ///< far-end layers: ceil(Slots / 4)
-  std::vector<float> Slots4, Emission, Info;
+  int Groups = 1; ///< far-end texels: ceil(Slots / 4)
+  std::vector<float> Data; ///< 4 * Texels() per pixel
+  int Texels() const { return 1 + this->Groups + 2 * this->Slots; }
+  int FarTexel(int g) const { return 1 + g; }
+  int SlotTexel(int k) const { return 1 + this->Groups + k; }
+  int EmissionTexel(int k) const { return 1 + this->Groups + this->Slots + k; }
+  float* At(size_t pixel, int texel) { return &this->Data[(pixel * this->Texels() + texel) * 4]; }
+  const float* At(size_t pixel, int texel) const
+  {
+    return &this->Data[(pixel * this->Texels() + texel) * 4];
+  }
 };
 
 /// The medium at one point of a pixel's ray: extinction per unit length, emission colour, and

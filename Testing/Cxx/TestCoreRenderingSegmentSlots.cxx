@@ -176,7 +176,7 @@ int main()
     p.SegmentColor[2 * 12] = inf;      // ... and an infinite colour
     p.SegmentCount[1] = nan;           // pixel 1: a NaN count
     const SegmentSlotArrays t = PackSegmentSlots(p);
-    CHECK(t.Info[0] == 1.0f && t.Info[4] == 0.0f);
+    CHECK(t.At(0, 0)[0] == 1.0f && t.At(1, 0)[0] == 0.0f);
     int bad = 0;
     for (int x = 0; x < 3; ++x)
     {
@@ -193,7 +193,7 @@ int main()
     ProxySet p = View(2, 2, 4);
     p.HasSegments = false;
     const SegmentSlotArrays t = PackSegmentSlots(p);
-    CHECK(t.Slots == 1 && t.Groups == 1 && t.Info.size() == 16u);
+    CHECK(t.Slots == 1 && t.Groups == 1 && t.Data.size() == 4u * 4u * 4u);
     CHECK(LookupSegmentSlots(t, 1, 1, 3.0f).Vis == 1.0f);
   }
   return testing::Finish("TestCoreRenderingSegmentSlots");

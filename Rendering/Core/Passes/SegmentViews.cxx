@@ -15,14 +15,12 @@ namespace render
 {
 namespace
 {
-// Lays one view's segments out into its three textures (SegmentSlots.h): Depths holds the slot
-// layers and the far-end layers, Colors the emission, Info the per-pixel summary.
+// Lays one view's segments out into its texture (SegmentSlots.h): one texel run per pixel, the
+// run along x, the pixel's column along y and its row along z.
 void UploadSegments(const ProxySet& p, SegmentTextures& t)
 {
   const SegmentSlotArrays a = PackSegmentSlots(p);
-  t.Depths.Allocate3D(a.Width, a.Height, a.Slots + a.Groups, a.Slots4.data());
-  t.Colors.Allocate3D(a.Width, a.Height, a.Slots, a.Emission.data());
-  t.Info.Allocate2D(a.Width, a.Height, a.Info.data(), false);
+  t.Segments.Allocate3D(a.Texels(), a.Width, a.Height, a.Data.data());
   t.Version = p.Version;
 }
 
@@ -58,7 +56,7 @@ SegmentTextures& Ensure(FrameResources& r, const ProxySet& p)
   auto& cache = r.SegmentViews;
   for (SegmentTextures& t : cache)
   {
-    if (t.Version == p.Version && t.Colors)
+    if (t.Version == p.Version && t.Segments)
     {
       t.LastUse = r.FrameNumber;
       return t;
@@ -138,20 +136,15 @@ void BindSegmentViews(FrameContext& ctx, gl::Program& prog)
     textures[v] = &Ensure(r, *ctx.SegmentViews[v]);
   }
   EnsureOccupancy(ctx);
-  r.Occupancy.Bind(3 * MaxSegmentViews);
-  prog.Set("uOccupancy", 3 * MaxSegmentViews);
+  r.Occupancy.Bind(MaxSegmentViews);
+  prog.Set("uOccupancy", MaxSegmentViews);
   for (int v = 0; v < MaxSegmentViews; ++v)
   {
     // Unused slots repeat view 0 (every sampler must name a texture of its type).
     const ProxySet& p = *ctx.SegmentViews[v < views ? v : 0];
     const SegmentTextures& t = *textures[v < views ? v : 0];
-    t.Colors.Bind(3 * v);
-    t.Depths.Bind(3 * v + 1);
-    t.Info.Bind(3 * v + 2);
-    const std::string k = std::to_string(v);
-    prog.Set(("uColor" + k).c_str(), 3 * v);
-    prog.Set(("uSlots" + k).c_str(), 3 * v + 1);
-    prog.Set(("uInfo" + k).c_str(), 3 * v + 2);
+    t.Segments.Bind(v);
+    prog.Set(("uSeg" + std::to_string(v)).c_str(), v);
     SetView(prog, v, p);
   }
   prog.Set("uNumViews", views);

@@ -19,7 +19,7 @@ namespace render
 {
 struct FrameContext;
 
-/// At most this many views are merged at once (three samplers each).
+/// At most this many views are merged at once (one sampler each).
 constexpr int MaxSegmentViews = 4;
 
 /// The key of the inputs: the chosen views (their versions, in order), the view camera, the

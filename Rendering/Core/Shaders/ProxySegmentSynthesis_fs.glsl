@@ -66,22 +66,14 @@ uniform vec2 uSPole[4];
 uniform vec2 uSSize[4];
 uniform int uSSlots[4];
 
-// Per view (SegmentSlots.h): slot k's (near, far of slot k - 1, transmittance in front of it,
-// extinction) at layer k and the slots' far ends, four a texel, at layers uSSlots[v] + k / 4;
-// slot k's emission colour at layer k; and (count, first near, last far, transmittance behind
-// every slot) per pixel.
-uniform sampler3D uColor0;
-uniform sampler3D uColor1;
-uniform sampler3D uColor2;
-uniform sampler3D uColor3;
-uniform sampler3D uSlots0;
-uniform sampler3D uSlots1;
-uniform sampler3D uSlots2;
-uniform sampler3D uSlots3;
-uniform sampler2D uInfo0;
-uniform sampler2D uInfo1;
-uniform sampler2D uInfo2;
-uniform sampler2D uInfo3;
+// Per view (SegmentSlots.h), one texel run per pixel (texelFetch(uSeg, ivec3(texel, x, y))):
+// texel 0 (count, first near, last far, transmittance behind every slot); texels 1 .. G the
+// slots' far ends, four a texel (G = ceil(uSSlots / 4)); texel 1 + G + k slot k's (near, far of
+// slot k - 1, transmittance in front of it, extinction); texel 1 + G + uSSlots + k its emission.
+uniform sampler3D uSeg0;
+uniform sampler3D uSeg1;
+uniform sampler3D uSeg2;
+uniform sampler3D uSeg3;
 // Empty-space skipping: 1 in the cells of the bounds where some chosen view's segment may lie.
 uniform sampler3D uOccupancy;
 
@@ -121,11 +113,11 @@ ViewCache emptyCache()
 
 // The medium of source pixel ip of view v about ray distance d, as the range of d it holds over
 // (see ViewCache). A binary search over the far ends of the pixel's slots, four a texel.
-void lookupPixel(sampler3D colors, sampler3D slots, sampler2D info, int v, ivec2 ip, float d,
+void lookupPixel(sampler3D segs, int v, ivec2 ip, float d,
   out vec4 range, out vec4 emit)
 {
   const float big = 3.0e38;
-  vec4 pix = texelFetch(info, ip, 0);
+  vec4 pix = texelFetch(segs, ivec3(0, ip), 0);
   int count = int(pix.x + 0.5);
   if (count == 0 || d < pix.y)
   {
@@ -141,11 +133,12 @@ void lookupPixel(sampler3D colors, sampler3D slots, sampler2D info, int v, ivec2
     return;
   }
   int s = uSSlots[v];
+  int groups = (s + 3) / 4;
   int lo = 0, hi = (count + 3) / 4 - 1;
   for (int i = 0; i < 5 && lo < hi; ++i)
   {
     int mid = (lo + hi) / 2;
-    if (texelFetch(slots, ivec3(ip, s + mid), 0).w >= d)
+    if (texelFetch(segs, ivec3(1 + mid, ip), 0).w >= d)
     {
       hi = mid;
     }
@@ -154,14 +147,14 @@ void lookupPixel(sampler3D colors, sampler3D slots, sampler2D info, int v, ivec2
       lo = mid + 1;
     }
   }
-  vec4 fars = texelFetch(slots, ivec3(ip, s + lo), 0);
+  vec4 fars = texelFetch(segs, ivec3(1 + lo, ip), 0);
   int j = (fars.x < d ? 1 : 0) + (fars.y < d ? 1 : 0) + (fars.z < d ? 1 : 0);
   int k = 4 * lo + j;
-  vec4 slot = texelFetch(slots, ivec3(ip, k), 0);
+  vec4 slot = texelFetch(segs, ivec3(1 + groups + k, ip), 0);
   if (d >= slot.x)
   {
     range = vec4(slot.x, fars[j], slot.x, slot.w); // in slot k
-    emit = vec4(texelFetch(colors, ivec3(ip, k), 0).rgb, slot.z);
+    emit = vec4(texelFetch(segs, ivec3(1 + groups + s + k, ip), 0).rgb, slot.z);
   }
   else
   {
@@ -175,7 +168,7 @@ void lookupPixel(sampler3D colors, sampler3D slots, sampler2D info, int v, ivec2
 // Where those pixels disagree (some in matter, some empty: x is within a pixel of a silhouette
 // of this view, whose rays may graze the surface there for a long way), the view's weight falls
 // to a twentieth, so a view that sees the point squarely decides.
-ViewSample sampleView(sampler3D colors, sampler3D slots, sampler2D info, int v, vec3 x, vec3 dir,
+ViewSample sampleView(sampler3D segs, int v, vec3 x, vec3 dir,
   inout ViewCache cache)
 {
   ViewSample s = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
@@ -235,7 +228,7 @@ ViewSample sampleView(sampler3D colors, sampler3D slots, sampler2D info, int v, 
       ip = k == j ? ips[j] : ip;
     }
     vec4 range, emit;
-    lookupPixel(colors, slots, info, v, ip, d, range, emit);
+    lookupPixel(segs, v, ip, d, range, emit);
     for (int j = 0; j < 4; ++j)
     {
       cache.Ip[j] = k == j ? ip : cache.Ip[j];
@@ -333,23 +326,23 @@ void main()
     {
       s[v] = ViewSample(0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
     }
-    s[0] = sampleView(uColor0, uSlots0, uInfo0, 0, x, dir, cache0);
+    s[0] = sampleView(uSeg0, 0, x, dir, cache0);
 #if PROXY_VIEWS > 1
     if (uNumViews > 1)
     {
-      s[1] = sampleView(uColor1, uSlots1, uInfo1, 1, x, dir, cache1);
+      s[1] = sampleView(uSeg1, 1, x, dir, cache1);
     }
 #endif
 #if PROXY_VIEWS > 2
     if (uNumViews > 2)
     {
-      s[2] = sampleView(uColor2, uSlots2, uInfo2, 2, x, dir, cache2);
+      s[2] = sampleView(uSeg2, 2, x, dir, cache2);
     }
 #endif
 #if PROXY_VIEWS > 3
     if (uNumViews > 3)
     {
-      s[3] = sampleView(uColor3, uSlots3, uInfo3, 3, x, dir, cache3);
+      s[3] = sampleView(uSeg3, 3, x, dir, cache3);
     }
 #endif
     float w = 0.0, ws = 0.0, seen = 0.0, nearest = 10.0, best = 0.0;
