@@ -134,7 +134,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="SegmentSteps" command="SetSegmentSteps" number_of_elements="1" default_values="256">
         <IntRangeDomain name="range" min="8" max="4096" />
-        <Documentation>Segment synthesis (depth segments, Reference colouring): steps of the view ray's march across the volume bounds' diagonal. Each step samples the stored views' segments, whose optical depths are averaged across the views that saw the point.</Documentation>
+        <Documentation>Segment synthesis (depth segments, Reference colouring): steps of the view ray's march across the volume bounds' diagonal. Each step samples the stored views' segments, whose optical depths are averaged across the views that saw the point. The accuracy/time knob of the merged synthesis: on MNI152 with a 12-view ring, 256 gave about 51 dB against the truth, 128 about 46 dB and 64 about 40 dB, for fewer steps' time (Documentation/performance.md).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxMergedViews" command="SetMaxMergedViews" number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="1" max="4" />
