@@ -72,7 +72,7 @@ NA = -1.0  # "not applicable" in numeric columns (CSV cells hold no NaN)
 # FULL, `scenes` the datasets made above). A stage that raises is reported and fails the run.
 EXTRA_STAGES = ["stage_sampling", "stage_intervals", "stage_colour_model_variants", "stage_segments",
                 "stage_camera_sets", "stage_turned_views", "stage_distortion", "stage_synthesis_speed",
-                "stage_set_layers"]
+                "stage_set_layers", "stage_set_speed"]
 
 
 def parse_args():
