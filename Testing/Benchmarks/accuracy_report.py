@@ -64,6 +64,26 @@ PLOT_PSNR_CAP = 60.0  # plots clip PSNR here: exact points (99 dB in the tables)
 PSNR_CAP = 99.0  # identical images: PSNR is infinite; tables store this cap so that CSVs hold no inf
 
 
+# A points.csv row's defaults ("-1" in a numeric column: not applicable).
+ROW_DEFAULTS = dict(dataset="", stage="", image_size=0, intervals=0, spacing="-", clusters=0,
+                    training_images=0, angle_deg=0.0, synthesis="none", precision="Float",
+                    compression="None", effects="none", variant="", generation_s=0.0, fit_s=0.0,
+                    frame_ms=0.0, io_s=0.0, proxy_bytes=0.0, psnr_db=0.0, ssd=0.0, depth_corr=-1.0,
+                    psnr_vs_paraview_db=-1.0, accuracy_of="")
+
+
+def point_row(**kw):
+    """A points.csv row: ROW_DEFAULTS updated by kw, the numeric columns as floats; ValueError
+    for a non-finite one (CSV cells hold no NaN or inf)."""
+    r = dict(ROW_DEFAULTS)
+    r.update(kw)
+    for k in NUMERIC_COLUMNS:
+        r[k] = float(r[k])
+        if not math.isfinite(r[k]):
+            raise ValueError("%s %s: %s is %r" % (r["dataset"], r["stage"], k, r[k]))
+    return r
+
+
 def fmt(v, digits=4):
     if isinstance(v, float):
         if math.isnan(v) or math.isinf(v):

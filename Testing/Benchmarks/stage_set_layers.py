@@ -15,7 +15,6 @@ Rows go to points.csv with stage 'set layers', `variant` naming the views and th
     scripts/xvfb-exec.sh pvpython --force-offscreen-rendering Testing/Benchmarks/stage_set_layers.py \\
         --plugin build/lib/ProxyImages/ProxyImages.so [--quick]
 """
-import math
 import os
 import sys
 
@@ -30,7 +29,6 @@ for p in (HERE, os.path.join(SOURCE, "Testing", "Python")):
 import accuracy_report as AR  # noqa: E402
 
 STAGE = "set layers"
-NA = -1.0
 DATASET = "Shells, slab, hidden ball (closed form)"
 QUICK = dict(sizes=[96], frames=3)
 FULL = dict(sizes=[96, 192, 384], frames=5)
@@ -38,17 +36,8 @@ DEPTH_LO, DEPTH_HI = 10.0, 120.0
 
 
 def row(size, **kw):
-    r = dict(dataset=DATASET, stage=STAGE, image_size=size, intervals=0, spacing="-", clusters=0,
-             training_images=0, angle_deg=0.0, synthesis="layers", precision="Float",
-             compression="None", effects="none", variant="", generation_s=0.0, fit_s=0.0,
-             frame_ms=0.0, io_s=0.0, proxy_bytes=0.0, psnr_db=0.0, ssd=0.0, depth_corr=NA,
-             psnr_vs_paraview_db=NA, accuracy_of="front depth, layers at C")
-    r.update(kw)
-    for k in AR.NUMERIC_COLUMNS:
-        r[k] = float(r[k])
-        if not math.isfinite(r[k]):
-            raise ValueError("%s: %s is %r" % (STAGE, k, r[k]))
-    return r
+    return AR.point_row(**dict(dict(dataset=DATASET, stage=STAGE, image_size=size, synthesis="layers",
+                                    accuracy_of="front depth, layers at C"), **kw))
 
 
 def measure(size, frames, log):

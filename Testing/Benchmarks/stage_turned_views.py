@@ -80,17 +80,8 @@ def pearson(a, b):
 
 
 def row(dataset, size, stage=STAGE, **kw):
-    r = dict(dataset=dataset, stage=stage, image_size=size, intervals=0, spacing="-", clusters=0,
-             training_images=0, angle_deg=0.0, synthesis="segments", precision="Float",
-             compression="None", effects="none", variant="", generation_s=0.0, fit_s=0.0,
-             frame_ms=0.0, io_s=0.0, proxy_bytes=0.0, psnr_db=0.0, ssd=0.0, depth_corr=NA,
-             psnr_vs_paraview_db=NA, accuracy_of="")
-    r.update(kw)
-    for k in AR.NUMERIC_COLUMNS:
-        r[k] = float(r[k])
-        if not math.isfinite(r[k]):
-            raise ValueError("%s: %s is %r" % (STAGE, k, r[k]))
-    return r
+    return AR.point_row(**dict(dict(dataset=dataset, stage=stage, image_size=size,
+                                    synthesis="segments"), **kw))
 
 
 class AnalyticScene:
