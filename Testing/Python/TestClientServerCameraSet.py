@@ -27,7 +27,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import proxyimages_testing as pt  # noqa: E402
 import representation_testing as rt  # noqa: E402
-from client_server_testing import (free_port, listen_addresses, private_network,  # noqa: E402
+from client_server_testing import (connect, free_port, listen_addresses, one_rank_session,  # noqa: E402
+                                   private_network,
                                    render_on, server_rendered, start_server, stop_server)
 
 W, H = 64, 56
@@ -134,40 +135,11 @@ def check_set(data, label):
     return views
 
 
-def connect(port, ns, plugin):
-    from paraview.simple import Connect, LoadPlugin
-
-    try:
-        socket.gethostbyname("localhost")
-        host = "localhost"
-    except OSError:
-        host = "127.0.0.1"
-    Connect(host, port)
-    rt.setup(ns)
-    LoadPlugin(plugin, remote=True, ns=ns)
-
-
 def one_rank_server_pictures(ns, plugin):
     """CASES rendered by a pvserver on 1 rank."""
-    from paraview import servermanager
-    from paraview.simple import Disconnect
-
-    port = free_port()
     log_path = os.path.join(pt.output_dir(), "TestClientServerCameraSet-pvserver-1rank.log")
-    started = []
-    try:
-        start_server(port, log_path, started, ranks=1)
-        connect(port, ns, plugin)
-        n = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-        pt.check(n == 1, "connected to a pvserver with %d rank" % n)
-        _, gen = build(ns)
-        pictures = render_cases(gen, server=True)
-        Disconnect()
-        return pictures
-    finally:
-        for proc in started:
-            stop_server(proc)
-            print("pvserver (1 rank) stopped (exit code %s)" % proc.returncode, flush=True)
+    return one_rank_session(log_path, ns, plugin, rt.setup,
+                            lambda: render_cases(build(ns)[1], server=True), pt.check)
 
 
 def main():
@@ -188,7 +160,7 @@ def main():
         print("pvserver listens on %s (%s network namespace)"
               % (", ".join(listen_addresses(port)) or "?",
                  "private loopback-only" if private else "host"))
-        connect(port, ns, plugin)
+        connect(port, ns, plugin, rt.setup)
         n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()
         pt.check(n_server == 2, "connected to a pvserver with %d ranks" % n_server)
         render_on("client")

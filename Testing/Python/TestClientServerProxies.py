@@ -33,7 +33,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import proxyimages_testing as pt  # noqa: E402
 import representation_testing as rt  # noqa: E402
 
-from client_server_testing import (free_port, listen_addresses, private_network,  # noqa: E402
+from client_server_testing import (connect, free_port, listen_addresses, one_rank_session,  # noqa: E402
+                                   private_network,
                                    render_on, server_rendered, start_server, stop_server)
 
 
@@ -80,23 +81,6 @@ def render(gen):
     return view, d, pt.capture_view(view)
 
 
-def connect(port, ns, plugin):
-    """Connects to the pvserver on `port` and loads the plugin on both sides."""
-    from paraview.simple import Connect, LoadPlugin
-
-    # 'localhost' as users type it; a machine without /etc/hosts (a bare chroot) cannot
-    # resolve it, and then the loopback address is used.
-    try:
-        socket.gethostbyname("localhost")
-        host = "localhost"
-    except OSError:
-        host = "127.0.0.1"
-    print("connecting to %s:%d" % (host, port))
-    Connect(host, port)
-    rt.setup(ns)  # local plugin (remote=False) and no first-render camera reset
-    LoadPlugin(plugin, remote=True, ns=ns)
-
-
 def server_picture(gen, label):
     """The picture of `gen` rendered by the server, as the client gets it."""
     render_on("server")
@@ -108,25 +92,9 @@ def server_picture(gen, label):
 
 def one_rank_server_picture(ns, plugin):
     """The server-rendered picture from a pvserver on 1 rank (no IceT compositing)."""
-    from paraview import servermanager
-    from paraview.simple import Disconnect
-
-    port = free_port()
     log_path = os.path.join(pt.output_dir(), "TestClientServerProxies-pvserver-1rank.log")
-    started = []
-    try:
-        start_server(port, log_path, started, ranks=1)
-        connect(port, ns, plugin)
-        n = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-        pt.check(n == 1, "connected to a pvserver with %d rank" % n)
-        _, gen = build(ns)
-        image = server_picture(gen, "1 server rank")
-        Disconnect()
-        return image
-    finally:
-        for proc in started:
-            stop_server(proc)
-            print("pvserver (1 rank) stopped (exit code %s)" % proc.returncode, flush=True)
+    return one_rank_session(log_path, ns, plugin, rt.setup,
+                            lambda: server_picture(build(ns)[1], "1 server rank"), pt.check)
 
 
 def main():
@@ -146,7 +114,7 @@ def main():
         addrs = listen_addresses(port)
         print("pvserver listens on %s (%s network namespace)"
               % (", ".join(addrs) or "?", "private loopback-only" if private else "host"))
-        connect(port, ns, plugin)
+        connect(port, ns, plugin, rt.setup)
         n_server = servermanager.ActiveConnection.GetNumberOfDataPartitions()
         pt.check(n_server == 2, "connected to a pvserver with %d ranks" % n_server)
         render_on("client")

@@ -111,3 +111,43 @@ def server_rendered(view):
     """Whether the view's last render was done by the server (vtkPVRenderView's
     GetUseDistributedRenderingForRender on the client's object)."""
     return bool(view.GetClientSideObject().GetUseDistributedRenderingForRender())
+
+
+def connect(port, ns, plugin, setup):
+    """Connects to the pvserver on `port`, runs `setup(ns)` (the local plugin, no first-render
+    camera reset) and loads the plugin on the server too."""
+    from paraview.simple import Connect, LoadPlugin
+
+    # 'localhost' as users type it; a machine without /etc/hosts (a bare chroot) cannot
+    # resolve it, and then the loopback address is used.
+    try:
+        socket.gethostbyname("localhost")
+        host = "localhost"
+    except OSError:
+        host = "127.0.0.1"
+    print("connecting to %s:%d" % (host, port))
+    Connect(host, port)
+    setup(ns)
+    LoadPlugin(plugin, remote=True, ns=ns)
+
+
+def one_rank_session(log_path, ns, plugin, setup, work, check):
+    """Starts a pvserver on 1 rank, connects, returns `work()`'s result, disconnects and always
+    stops the server; `check(ok, message)` records that it has one rank."""
+    from paraview import servermanager
+    from paraview.simple import Disconnect
+
+    port = free_port()
+    started = []
+    try:
+        start_server(port, log_path, started, ranks=1)
+        connect(port, ns, plugin, setup)
+        n = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+        check(n == 1, "connected to a pvserver with %d rank" % n)
+        result = work()
+        Disconnect()
+        return result
+    finally:
+        for proc in started:
+            stop_server(proc)
+            print("pvserver (1 rank) stopped (exit code %s)" % proc.returncode, flush=True)
