@@ -382,19 +382,28 @@ bool ExtendedOutline(const ProxyCamera& cam, int w, int h, int i, int j, const g
   return cam.ProjectPinhole(xa + s * d, end, z) && z > 0.0;
 }
 
-// The outline vertices' pinhole positions (after their moves) averaged with those of the
+// The outline vertices' pinhole positions (after their moves) refitted with those of the
 // outline vertices within OutlineSmoothing proxy pixels that face the same way (directions
 // within acos(OutlineAgreement)) at about the same camera depth (OutlineDepthSpread): each
-// moves along its direction u by the mean of their offsets along u. The last hits of a
-// straight silhouette form a staircase a proxy pixel high (the silhouette lies anywhere in
-// the pixel beyond them); their mean lies on the silhouette's line. Needs 3 such vertices.
-// Not at k = 0, where the proxy rays are the pinhole rays and the staircase is exact.
+// moves along its direction u to the least-squares line through their positions (offset along
+// u against position along the outline, the tangent perp(u)), evaluated at the vertex, and
+// clamped to the range of their offsets. The last hits of a straight silhouette form a
+// staircase a proxy pixel high (the silhouette lies anywhere in the pixel beyond them); the
+// line through them is the silhouette's line. The mean offset (before: the same neighbours)
+// is that line only where the neighbours lie symmetrically about the vertex; at the corners
+// of the staircase and where the outline bends (one neighbour on a side, or a slanted run) it
+// pulled the vertex off the line. Needs 3 such vertices (the mean where they all lie on one
+// tangent position). Not at k = 0, where the proxy rays are the pinhole rays and the staircase
+// is exact.
 constexpr int OutlineSmoothing = 1;
 constexpr double OutlineAgreement = 0.7;
 constexpr double OutlineDepthSpread = 0.05;
-// Measured (MNI152 at 256^2, Layers at the own camera, k = 0.3 / 1 / 2): radius 0 (none):
-// 34.31 / 35.07 / 34.93 dB; 1: 34.86 / 35.75 / 35.32 dB; 2: 34.51 / 35.08 / 34.70 dB; 3: 33.66 /
-// 34.09 / 33.73 dB. Agreement 0.3 or 0.9 and depth spread 0.02: within 0.2 dB of these.
+// Measured (MNI152 at 256^2, Layers at the own camera, k = 0.3 / 1 / 2), the mean offset:
+// radius 0 (none): 34.31 / 35.07 / 34.93 dB; 1: 34.86 / 35.75 / 35.32 dB; 2: 34.51 / 35.08 /
+// 34.70 dB; 3: 33.66 / 34.09 / 33.73 dB. The line fit, radius 1: 35.01 / 36.04 / 35.51 dB
+// (radius 2: 34.93 / 35.71 / 35.16; a quadratic over radius 2: 35.09 / 35.85 / 35.32; 2026-12-17),
+// better than the mean on all of 12 MNI152 cases (k = 0.3 / 1 / 2, the camera 0.75 / 1 / 1.2
+// times as far at 256^2 / 200^2 / 320^2 and the benchmark), by 0.07 to 0.35 dB.
 void SmoothOutline(const ProxyCamera& cam, int w, int h, const std::vector<double>& depthZ,
   const std::vector<unsigned char>& onOutline, const std::vector<glm::dvec2>& outlinePos,
   const std::vector<glm::dvec2>& outlineDir, std::vector<float>& xyz)
@@ -410,7 +419,9 @@ void SmoothOutline(const ProxyCamera& cam, int w, int h, const std::vector<doubl
         continue;
       }
       const glm::dvec2 u = outlineDir[a];
-      double sum = 0.0;
+      const glm::dvec2 along(-u.y, u.x);
+      // Sums of the least-squares line y = c0 + c1 x (x along the outline, y along u).
+      double sx = 0.0, sxx = 0.0, sy = 0.0, sxy = 0.0, lo = 0.0, hi = 0.0;
       int count = 0;
       for (int nj = std::max(0, j - OutlineSmoothing); nj <= std::min(h - 1, j + OutlineSmoothing); ++nj)
       {
@@ -420,7 +431,14 @@ void SmoothOutline(const ProxyCamera& cam, int w, int h, const std::vector<doubl
           if (onOutline[n] && glm::dot(outlineDir[n], u) >= OutlineAgreement &&
             std::abs(depthZ[n] - depthZ[a]) <= OutlineDepthSpread * depthZ[a])
           {
-            sum += glm::dot(outlinePos[n] - outlinePos[a], u);
+            const glm::dvec2 d = outlinePos[n] - outlinePos[a];
+            const double x = glm::dot(d, along), y = glm::dot(d, u);
+            sx += x;
+            sxx += x * x;
+            sy += y;
+            sxy += x * y;
+            lo = std::min(lo, y);
+            hi = std::max(hi, y);
             ++count;
           }
         }
@@ -429,7 +447,20 @@ void SmoothOutline(const ProxyCamera& cam, int w, int h, const std::vector<doubl
       {
         continue;
       }
-      const glm::dvec3 x = cam.UnprojectPinhole(outlinePos[a] + (sum / count) * u, depthZ[a]);
+      // The vertex itself is one of them (x = y = 0). All on one tangent position (det 0, up
+      // to rounding): the mean.
+      const double det = count * sxx - sx * sx;
+      double offset = sy / count;
+      if (det > 1e-6 * count * sxx)
+      {
+        offset = (sxx * sy - sx * sxy) / det;
+      }
+      offset = std::max(lo, std::min(hi, offset));
+      if (!std::isfinite(offset))
+      {
+        continue;
+      }
+      const glm::dvec3 x = cam.UnprojectPinhole(outlinePos[a] + offset * u, depthZ[a]);
       xyz[3 * a] = static_cast<float>(x.x);
       xyz[3 * a + 1] = static_cast<float>(x.y);
       xyz[3 * a + 2] = static_cast<float>(x.z);

@@ -680,6 +680,87 @@ void TestDistortionOutlineSmoothing()
   CHECK(outline < 0.6 * staircase);
 }
 
+/// A curved outline (SmoothOutline's line fit): the same plane (depth 20 = z0, k = 0.3) hit
+/// inside a disc of radius 9.3 pixels about (16.2, 15.7), off the pole. Each outline vertex,
+/// moved and smoothed, is compared with the circle along the radius: the mean of the signed
+/// distances (outwards positive) and their RMS. Measured (2026-12-17): the staircase (the last
+/// hits' pixel centres) mean -0.450 px, RMS 0.530 px; the mesh outline mean -0.171 px, RMS 0.257
+/// px (with the mean offset of the neighbours instead of the line fit: -0.176 px, 0.270 px).
+/// The mesh stays inside by about 0.17 px: the outline step is 0.35 of the way to the missing
+/// ray (OutlineExtension, chosen on MNI152), not the middle. Floors: the measured values with
+/// a margin of about 0.03 px.
+void TestDistortionOutlineCurved()
+{
+  const int w = 32, h = 32;
+  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+  c.DistortionStrength = 0.3;
+  c.DistortionNearDepth = 20.0;
+  const ProxyCamera cam(c);
+  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+  set.HasDistortion = true;
+  const glm::dvec2 centre(16.2, 15.7);
+  const double radius = 9.3;
+  auto inside = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < w && j < h &&
+      glm::length(glm::dvec2(i + 0.5, j + 0.5) - centre) < radius;
+  };
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      if (!inside(i, j))
+      {
+        continue;
+      }
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+      const double tt = (20.0 - glm::dot(r.Origin - c.Position, cam.Forward())) /
+        glm::dot(r.Direction, cam.Forward());
+      set.Depth[4 * p] = static_cast<float>(tt);
+      set.Distortion[4 * p] = static_cast<float>(
+        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+    }
+  }
+  const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+  double stairSum = 0.0, stairSq = 0.0, meshSum = 0.0, meshSq = 0.0;
+  int n = 0;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      // The outline: hits with a 4-neighbour without one.
+      if (!inside(i, j) ||
+        (inside(i - 1, j) && inside(i + 1, j) && inside(i, j - 1) && inside(i, j + 1)))
+      {
+        continue;
+      }
+      const size_t p = static_cast<size_t>(j) * w + i;
+      glm::dvec2 q;
+      double z;
+      CHECK(cam.ProjectPinhole(Point(s, p), q, z));
+      CHECK_NEAR(z, 20.0, 1e-3);
+      const double stair = glm::length(glm::dvec2(i + 0.5, j + 0.5) - centre) - radius;
+      const double mesh = glm::length(q - centre) - radius;
+      CHECK(std::isfinite(mesh));
+      stairSum += stair;
+      stairSq += stair * stair;
+      meshSum += mesh;
+      meshSq += mesh * mesh;
+      ++n;
+    }
+  }
+  CHECK(n > 40);
+  const double stairMean = stairSum / n, stairRms = std::sqrt(stairSq / n);
+  const double meshMean = meshSum / n, meshRms = std::sqrt(meshSq / n);
+  std::cerr << "  curved outline: staircase mean " << stairMean << " px, RMS " << stairRms
+            << " px; mesh outline mean " << meshMean << " px, RMS " << meshRms << " px ("
+            << n << " vertices)" << std::endl;
+  CHECK(stairMean < -0.4);
+  CHECK(meshMean > -0.2 && meshMean < 0.0);
+  CHECK(meshRms < 0.29);
+  CHECK(meshRms < 0.6 * stairRms);
+}
+
 void TestHandListed()
 {
   const int w = 4, h = 3;
@@ -1485,6 +1566,7 @@ int main()
   TestDistortionFootprintAndFill();
   TestDistortionOutline();
   TestDistortionOutlineSmoothing();
+  TestDistortionOutlineCurved();
   TestHandListed();
   TestThresholdStep();
   TestRandomAgainstBruteForce();
