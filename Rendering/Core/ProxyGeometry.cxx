@@ -640,6 +640,42 @@ void AppendJumpTriangles(int w, int h, const std::vector<float>& t,
     }
   }
 }
+// Appends the outline triangles: for every 2x2 block with exactly three hits whose missing
+// pixel is an end of the blocks' diagonal (a or a+w+1), the triangle of its three hits over
+// the other diagonal, (a, a+1, a+w) or (a+1, a+w+1, a+w). Both of the block's own triangles
+// hold the missing pixel, so without it the mesh has a notch of half a pixel there: along an
+// outline whose outside faces the diagonal's ends (north-east or south-west in pixels) every
+// step of the staircase left one, and those outlines showed 3-15 times as many pinhole pixels
+// missed as shown beyond (MNI152 at 256^2, k = 0.3: 15 / 0 north-east and 4 / 0 south-west
+// on the outer layer, against 4 / 4 north-west and 5 / 4 south-east). The block's missing pixel
+// stays outside: the triangle spans the hits' (moved) points only. Its depth range is not
+// tested: like the jump triangles, it lies between points of the same layer that the pinhole
+// camera sees.
+void AppendOutlineTriangles(int w, int h, const std::vector<float>& t, std::vector<unsigned int>& idx)
+{
+  const unsigned int ww = static_cast<unsigned int>(w);
+  auto hit = [&](unsigned int v) { return t[v] >= 0.0f; };
+  for (int j = 0; j + 1 < h; ++j)
+  {
+    for (int i = 0; i + 1 < w; ++i)
+    {
+      const unsigned int a = static_cast<unsigned int>(j * w + i);
+      const unsigned int b = a + 1, c = a + ww, d = a + ww + 1;
+      if (!hit(b) || !hit(c) || hit(a) == hit(d))
+      {
+        continue;
+      }
+      if (hit(a))
+      {
+        idx.insert(idx.end(), { a, b, c });
+      }
+      else
+      {
+        idx.insert(idx.end(), { b, d, c });
+      }
+    }
+  }
+}
 } // namespace
 
 LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int layer,
@@ -696,6 +732,7 @@ LayerSurface BuildLayerSurface(const ProxySet& s, const ProxyCamera& cam, int la
   if (distortion && fillJumps)
   {
     AppendJumpTriangles(w, h, out.T, fine, out.Indices);
+    AppendOutlineTriangles(w, h, out.T, out.Indices);
   }
   out.Lo = glm::dvec3(std::numeric_limits<double>::max());
   out.Hi = glm::dvec3(-std::numeric_limits<double>::max());

@@ -49,7 +49,12 @@ struct LayerSurface
 /// two sides of a depth jump the pinhole camera sees the same layer (the near side going on,
 /// or the far one under it), so drawing them fills the holes through which an inner layer
 /// showed (layer synthesis; MNI152 at 256^2, Layers at the own camera: +0.5 to +1 dB, and +2
-/// to +5 dB turned by 15 and 30 degrees).
+/// to +5 dB turned by 15 and 30 degrees). Then, also with `fillJumps`, the outline triangles:
+/// per 2x2 block with three hits whose missing pixel is an end of the diagonal (both block
+/// triangles hold it), the triangle of the three hits over the other diagonal (a, a+1, a+w)
+/// or (a+1, a+w+1, a+w), so that the outline has no half-pixel notch at each step of its
+/// staircase (MNI152 256^2 at the own camera: +0.13 to +0.23 dB). Only layer synthesis draws
+/// these lists; they are not the two-triangles-per-block layout the other users decode.
 LayerSurface BuildLayerSurface(const ProxySet& proxies, const ProxyCamera& proxyCamera, int layer,
   double threshold, double mergeTolerance = 0.0, int mergeLevels = 1, bool fillJumps = false);
 

@@ -548,6 +548,80 @@ void TestDistortionFootprintAndFill()
   }
 }
 
+/// The outline triangles of distortion meshes with fillJumps (AppendOutlineTriangles): a 3x3
+/// plane of hits at one depth. Without the top-right pixel (8, the end a+w+1 of block (1,1)'s
+/// diagonal) both triangles of that block hold it and are dropped; the triangle (4, 5, 7) of
+/// its three hits over the other diagonal is appended. Without the bottom-left pixel (0, the
+/// end a of block (0,0)'s diagonal) the triangle (1, 4, 3) is. Without the bottom-right pixel
+/// (2, not on the diagonal) block (1,0) keeps its triangle (1, 5, 4) and nothing is appended.
+/// Never without fillJumps, never for perspective proxies, never a pixel without a hit, and at
+/// every k (0 to 50) every point finite.
+void TestDistortionOutlineTriangles()
+{
+  const int w = 3, h = 3;
+  auto sorted = [](Tri t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  auto has = [&](const LayerSurface& s, Tri t) {
+    const std::vector<Tri> all = Triangles(s);
+    for (const Tri& x : all)
+    {
+      if (sorted(x) == sorted(t))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  struct Case
+  {
+    int Missing;
+    bool Appended;
+    Tri Triangle;
+  };
+  for (double k : { 0.0, 0.3, 2.0, 50.0 })
+  {
+    CameraSpec c = Generic(CameraModelType::VolumeDistortion, w, h, 1.0);
+    c.DistortionStrength = k;
+    c.DistortionNearDepth = 0.9;
+    const ProxyCamera cam(c);
+    for (const Case& cs : { Case{ 8, true, { 4, 5, 7 } }, Case{ 0, true, { 1, 4, 3 } },
+           Case{ 2, false, { 1, 5, 4 } } })
+    {
+      std::vector<float> t(9, 0.5f);
+      t[cs.Missing] = -1.0f;
+      ProxySet set = MakeSet(c, { t });
+      set.HasDistortion = true;
+      const LayerSurface plain = BuildLayerSurface(set, cam, 0, 8.0);
+      const LayerSurface filled = BuildLayerSurface(set, cam, 0, 8.0, 0.0, 1, true);
+      // Four blocks, one of them holding the missing pixel: 6 kept triangles, or 7 when the
+      // missing pixel was off the block's diagonal.
+      CHECK(plain.Indices.size() / 3 == (cs.Appended ? 6u : 7u));
+      CHECK(filled.Indices.size() / 3 == 7u);
+      CHECK(has(filled, cs.Triangle));
+      CHECK(has(plain, cs.Triangle) == !cs.Appended);
+      CHECK(std::equal(plain.Indices.begin(), plain.Indices.end(), filled.Indices.begin()));
+      for (unsigned int v : filled.Indices)
+      {
+        CHECK(v != static_cast<unsigned int>(cs.Missing));
+      }
+      for (float x : filled.Xyz)
+      {
+        CHECK(std::isfinite(x));
+      }
+    }
+  }
+  for (CameraModelType model : { CameraModelType::Perspective, CameraModelType::Orthographic })
+  {
+    const CameraSpec c = Generic(model, w, h, 1.0);
+    std::vector<float> t(9, 0.5f);
+    t[8] = -1.0f;
+    const ProxySet set = MakeSet(c, { t });
+    CHECK(BuildLayerSurface(set, ProxyCamera(c), 0, 8.0, 0.0, 1, true).Indices.size() / 3 == 6u);
+  }
+}
+
 /// Outline vertices of distortion proxies (CloseDistortionGaps): a plane facing the camera that
 /// ends at column 4 of 9 (no hits beyond): the chord along the plane reaches the missing ray
 /// at the plane's depth, so the edge moves OutlineExtension (0.35) of that proxy pixel outwards
@@ -1564,6 +1638,7 @@ int main()
   TestVolumeDistortionPoints(7, 5);
   TestDistortionGapClosing();
   TestDistortionFootprintAndFill();
+  TestDistortionOutlineTriangles();
   TestDistortionOutline();
   TestDistortionOutlineSmoothing();
   TestDistortionOutlineCurved();

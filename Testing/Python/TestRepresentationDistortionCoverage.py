@@ -73,28 +73,34 @@ SCENES = {
 }
 EMPTY_OK = {"constant"}
 # Floors: (coverage, PSNR dB, most missed fraction of the pinhole view's pixels), each the worst
-# over k measured on this machine (llvmpipe, loaded) with a margin. Measured worst now (the
-# distortion footprint, the drawn jump triangles, the extended and smoothed outline) / without
-# the outline smoothing / with the first gap closing only (z0 at the farthest depth,
-# CloseDistortionGaps) / before both (the old near-depth framing, no gap closing):
-#   framed:          coverage 0.9919 / 0.9906 / 0.9909 / 0.9683,
-#                    PSNR 34.07 / 33.18 / 33.47 / 27.50 dB, missed 0.52% / 0.29% / 0.39% / 3.2%
-#   fills the frame: coverage 0.9987 / 0.9989 / 0.9955 / 0.4504,
-#                    PSNR 34.55 / 35.43 / 30.42 / 7.76 dB, missed 0.11% / 0.09% / 0.24% / 55%
-#   inside:          coverage 1.0000 (all four but the last: 0.0010), PSNR inf / inf / 52.01 /
-#                    4.81 dB, missed 0% / 0% / 0% / 99.9%
-#   grazing:         coverage 0.9323 / 0.9388 / 0.9128 / 0.4055,
-#                    PSNR 29.62 / 30.11 / 28.62 / 19.39 dB, missed 5.1% / 4.4% / 8.0% / 59%
+# over k measured on this machine (llvmpipe) with a margin. Measured worst now (2026-12-17: the
+# outline smoothed by a line fit through the neighbours, and the outline triangles of blocks
+# with three hits) / with the mean-offset smoothing / without the outline smoothing / with the
+# first gap closing only (z0 at the farthest depth, CloseDistortionGaps) / before both (the old
+# near-depth framing, no gap closing):
+#   framed:          coverage 0.9937 / 0.9919 / 0.9906 / 0.9909 / 0.9683,
+#                    PSNR 34.86 / 34.07 / 33.18 / 33.47 / 27.50 dB,
+#                    missed 0.29% / 0.52% / 0.29% / 0.39% / 3.2%
+#   fills the frame: coverage 0.9986 / 0.9987 / 0.9989 / 0.9955 / 0.4504,
+#                    PSNR 34.48 / 34.55 / 35.43 / 30.42 / 7.76 dB,
+#                    missed 0.12% / 0.11% / 0.09% / 0.24% / 55%
+#   inside:          coverage 1.0000 (all but the last: 0.0010), PSNR inf / inf / inf / 52.01 /
+#                    4.81 dB, missed 0% / 0% / 0% / 0% / 99.9%
+#   grazing:         coverage 0.9369 / 0.9323 / 0.9388 / 0.9128 / 0.4055,
+#                    PSNR 29.92 / 29.62 / 30.11 / 28.62 / 19.39 dB,
+#                    missed 4.6% / 5.1% / 4.4% / 8.0% / 59%
 #   constant:        nothing hit by either camera (coverage 1, identical images)
-# (The outline smoothing gains 0.4-0.7 dB on MNI152 at 256^2, the benchmark of the target, and
-# on the framed shells, and costs up to 0.9 dB on the shells filling the frame and 0.5 dB on
-# the grazing blobs: user-guide-representation.md.) Margins: 0.005 to 0.007 coverage, about
-# 0.6 dB, missed about 1.5 times the measured.
+# (The worst is k = 50 framed and grazing, k = 2 filling the frame; k = 0.3 / 1 / 2 now give
+# 35.59 / 36.52 / 36.21 dB framed and 36.94 / 36.00 / 34.48 dB filling the frame. The outline
+# smoothing gains 0.6-1.0 dB on MNI152 at 256^2, the benchmark of the target, and 1.7 dB on
+# the framed shells, and costs up to 0.9 dB on the shells filling the frame and 0.2 dB on the
+# grazing blobs: user-guide-representation.md.) Margins: about 0.006 coverage, 0.6 dB, missed
+# about 1.5 times the measured.
 FLOORS = {
-    "framed": (0.985, 33.4, 0.008),
+    "framed": (0.988, 34.2, 0.0045),
     "fills the frame": (0.992, 33.9, 0.002),
     "inside": (0.995, 45.0, 0.005),
-    "grazing": (0.925, 29.0, 0.075),
+    "grazing": (0.930, 29.3, 0.07),
     "constant": (0.995, 45.0, 0.005),
 }
 
