@@ -504,6 +504,7 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
         continue;
       }
       glm::dvec2 open(0.0); // the integral of the direction over the dropped sectors
+      glm::dvec2 openOutline(0.0); // over those dropped for a pixel without a hit
       int dropped = 0;
       for (const Sector& sc : sectors)
       {
@@ -511,13 +512,31 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
         const bool in = bi >= 0 && bj >= 0 && bi + 1 < w && bj + 1 < h;
         if (!in || !(kept[bj * ww + bi] & sc.Bit))
         {
-          open += glm::dvec2(std::sin(sc.To * degree) - std::sin(sc.From * degree),
+          const glm::dvec2 dir(std::sin(sc.To * degree) - std::sin(sc.From * degree),
             std::cos(sc.From * degree) - std::cos(sc.To * degree));
+          open += dir;
           ++dropped;
+          if (in && (t[(j + sc.N[0][1]) * ww + (i + sc.N[0][0])] < 0.0f ||
+                      t[(j + sc.N[1][1]) * ww + (i + sc.N[1][0])] < 0.0f))
+          {
+            openOutline += dir;
+          }
         }
       }
-      const double len = glm::length(open);
-      if (dropped == 0 || dropped == 6 || !(len > 1e-9))
+      double len = glm::length(open);
+      // A last hit whose every triangle was dropped, towards the outside for missing hits and
+      // inwards at depth jumps (a grazing rim: the depth steps faster than the threshold near
+      // the silhouette), is on the outline all the same: layer synthesis draws its jump
+      // triangles (fillJumps). It takes the outline move along its outline sectors (before, it
+      // stayed on its hit and the outline there lay a third of a pixel or more inside), but
+      // does not join the smoothing (SmoothOutline): it lies off the outline's other vertices.
+      const bool rim = glm::length(openOutline) > 1e-9 && (dropped == 6 || !(len > 1e-9));
+      if (rim)
+      {
+        open = openOutline;
+        len = glm::length(open);
+      }
+      else if (dropped == 0 || dropped == 6 || !(len > 1e-9))
       {
         continue; // inside the mesh, or drawn by no triangle
       }
@@ -597,7 +616,7 @@ void CloseDistortionGaps(const ProxyCamera& cam, int w, int h, const std::vector
       xyz[3 * a] = static_cast<float>(x.x);
       xyz[3 * a + 1] = static_cast<float>(x.y);
       xyz[3 * a + 2] = static_cast<float>(x.z);
-      if (outline)
+      if (outline && !rim)
       {
         onOutline[a] = 1;
         outlinePos[a] = pinhole[a] + move;

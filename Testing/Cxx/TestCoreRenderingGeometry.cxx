@@ -681,6 +681,72 @@ void TestDistortionOutline()
   }
 }
 
+/// A grazing rim (CloseDistortionGaps' rim vertices): the plane of TestDistortionOutline
+/// (columns 5-8 hit, k = 2, z0 = 60) with its edge column 5 at depth 30 instead of 20, a jump
+/// beyond the threshold (2 footprints of (20 + k z0) / ((1 + k) scale), about 3.6 here): every
+/// triangle about an edge vertex is dropped, towards
+/// column 6 at the jump and towards column 4 for the missing hits. The vertex is on the outline
+/// all the same (layer synthesis draws its jump triangles): it moves outwards (to smaller x,
+/// towards the missing column; along the chord from column 6, which off the pole's row also
+/// has a vertical part), by at most a proxy pixel in the pinhole image, at its own camera depth.
+/// Before, it stayed on its hit (the outline a third of a pixel or more inside on MNI152's
+/// grazing rims).
+void TestDistortionRim()
+{
+  const int w = 9, h = 7;
+  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+  c.DistortionStrength = 2.0;
+  c.DistortionNearDepth = 60.0;
+  const ProxyCamera cam(c);
+  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+  set.HasDistortion = true;
+  std::vector<double> depth(static_cast<size_t>(w) * h, -1.0);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 5; i < w; ++i)
+    {
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const double z = i == 5 ? 30.0 : 20.0;
+      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+      const double tt = (z - glm::dot(r.Origin - c.Position, cam.Forward())) /
+        glm::dot(r.Direction, cam.Forward());
+      depth[p] = z;
+      set.Depth[4 * p] = static_cast<float>(tt);
+      set.Distortion[4 * p] = static_cast<float>(
+        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+    }
+  }
+  const LayerSurface s = BuildLayerSurface(set, cam, 0, 2.0, 0.0, 1, true);
+  // No kept triangle holds column 5; the drawn (jump) triangles do.
+  const LayerSurface kept = BuildLayerSurface(set, cam, 0, 2.0);
+  for (unsigned int v : kept.Indices)
+  {
+    CHECK(static_cast<int>(v) % w != 5);
+  }
+  bool drawn = false;
+  for (unsigned int v : s.Indices)
+  {
+    drawn = drawn || static_cast<int>(v) % w == 5;
+  }
+  CHECK(drawn);
+  for (int j = 1; j + 1 < h; ++j)
+  {
+    const size_t p = static_cast<size_t>(j) * w + 5;
+    glm::dvec2 pe;
+    double z;
+    CHECK(cam.ProjectPinhole(Point(s, p), pe, z));
+    CHECK_NEAR(z, depth[p], 1e-3);
+    const glm::dvec2 at = cam.PinholeAtDepth(glm::dvec2(5.5, j + 0.5), depth[p]);
+    const glm::dvec2 miss = cam.PinholeAtDepth(glm::dvec2(4.5, j + 0.5), depth[p]);
+    CHECK(pe.x < at.x - 0.05);
+    CHECK(glm::length(pe - at) <= glm::length(miss - at) + 1e-6);
+    if (j == 3) // the pole's row: the chord runs along it
+    {
+      CHECK_NEAR(pe.y, at.y, 1e-3);
+    }
+  }
+}
+
 /// The outline of distortion proxies is smoothed (SmoothOutline): a plane facing the camera
 /// (depth 20, k = 0.3, z0 = 20: at that depth the proxy pixels are the pinhole pixels) whose
 /// hits end at a slanted straight line, x > 5.2 + 0.37 y in pixels. The first hit of each row
@@ -1640,6 +1706,7 @@ int main()
   TestDistortionFootprintAndFill();
   TestDistortionOutlineTriangles();
   TestDistortionOutline();
+  TestDistortionRim();
   TestDistortionOutlineSmoothing();
   TestDistortionOutlineCurved();
   TestHandListed();

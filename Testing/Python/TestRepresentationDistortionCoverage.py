@@ -74,8 +74,8 @@ SCENES = {
 EMPTY_OK = {"constant"}
 # Floors: (coverage, PSNR dB, most missed fraction of the pinhole view's pixels), each the worst
 # over k measured on this machine (llvmpipe) with a margin. Measured worst now (2026-12-17: the
-# outline smoothed by a line fit through the neighbours, and the outline triangles of blocks
-# with three hits) / with the mean-offset smoothing / without the outline smoothing / with the
+# outline smoothed by a line fit through the neighbours, the outline triangles of blocks with
+# three hits, and the outline move of grazing rim vertices) / with the mean-offset smoothing / without the outline smoothing / with the
 # first gap closing only (z0 at the farthest depth, CloseDistortionGaps) / before both (the old
 # near-depth framing, no gap closing):
 #   framed:          coverage 0.9937 / 0.9919 / 0.9906 / 0.9909 / 0.9683,
@@ -91,7 +91,9 @@ EMPTY_OK = {"constant"}
 #                    missed 4.6% / 5.1% / 4.4% / 8.0% / 59%
 #   constant:        nothing hit by either camera (coverage 1, identical images)
 # (The worst is k = 50 framed and grazing, k = 2 filling the frame; k = 0.3 / 1 / 2 now give
-# 35.59 / 36.52 / 36.21 dB framed and 36.94 / 36.00 / 34.48 dB filling the frame. The outline
+# 35.65 / 36.27 / 36.21 dB framed and 36.82 / 36.00 / 34.48 dB filling the frame, k = 0 exact
+# framed and 43.54 dB filling the frame (before the grazing rim's outline move: 50.33 and 37.59
+# dB; the worst values did not change with it). The outline
 # smoothing gains 0.6-1.0 dB on MNI152 at 256^2, the benchmark of the target, and 1.7 dB on
 # the framed shells, and costs up to 0.9 dB on the shells filling the frame and 0.2 dB on the
 # grazing blobs: user-guide-representation.md.) Margins: about 0.006 coverage, 0.6 dB, missed
