@@ -11,12 +11,12 @@ the pinhole view's pixels that the shown image misses, generation time, median f
 turning, and proxy bytes (float32 arrays as generated: Depth, Distortion). In full mode the
 same again with the representation's SilhouetteThreshold at 32 instead of 8 (variant "... thr=32";
 distortion proxies draw the triangles it drops at depth jumps in layer synthesis anyway, so for
-them it changes only the gap closing's moves). Measured (MNI152 256^2, 2026-12-17 16:33 UTC,
-load average 2.4 on 2 cores): own camera 35.24 / 36.17 / 35.65 dB at k = 0.3 / 1 / 2, turned
-15 deg 26.33 / 28.01 / 29.44 dB, 30 deg 20.56 / 21.59 / 22.51 dB (before the line-fit outline
-smoothing and the outline triangles: 34.86 / 35.75 / 35.32, 26.00 / 27.61 / 29.03 and 20.35 /
-21.36 / 22.23 dB; before the distortion footprint, the drawn jump triangles and the extended,
-smoothed outline: 33.21 / 32.80 / 31.70 dB at the own camera). The stage takes about 20 s.
+them it changes only the gap closing's moves). Measured (MNI152 256^2, 2026-12-17 16:42 UTC,
+load average 1.9 on 2 cores): own camera 35.50 / 36.24 / 35.68 dB at k = 0.3 / 1 / 2, turned
+15 deg 26.47 / 28.05 / 29.44 dB, 30 deg 20.60 / 21.61 / 22.51 dB (before the line-fit outline
+smoothing, the outline triangles and the grazing rims' outline move: 34.86 / 35.75 / 35.32,
+26.00 / 27.61 / 29.03 and 20.35 / 21.36 / 22.23 dB; before the distortion footprint, the drawn
+jump triangles and the extended, smoothed outline: 33.21 / 32.80 / 31.70 dB at the own camera). The stage takes about 20 s.
 
 Rows: stage "distortion", synthesis "layers", variant "perspective" or "k=<k>"; depth_corr is
 the coverage here (documented in accuracy_of). Standalone:
@@ -178,7 +178,7 @@ def run(scenes, cfg, rows, out, log):
             "footprint by the distortion rays' own spacing, jump triangles drawn after the kept "
             "ones, outline vertices moved along the surface's chord extended to the missing ray and "
             "smoothed along the outline (a local line fit), outline triangles over the other "
-            "diagonal of blocks with three hits "
+            "diagonal of blocks with three hits, grazing rim vertices moved like the outline "
             "(Rendering/Core/ProxyGeometry, user-guide-representation.md).\n")
     return head + "\n" + "\n".join(lines)
 
