@@ -548,6 +548,80 @@ void TestDistortionFootprintAndFill()
   }
 }
 
+/// The outline triangles of distortion meshes with fillJumps (AppendOutlineTriangles): a 3x3
+/// plane of hits at one depth. Without the top-right pixel (8, the end a+w+1 of block (1,1)'s
+/// diagonal) both triangles of that block hold it and are dropped; the triangle (4, 5, 7) of
+/// its three hits over the other diagonal is appended. Without the bottom-left pixel (0, the
+/// end a of block (0,0)'s diagonal) the triangle (1, 4, 3) is. Without the bottom-right pixel
+/// (2, not on the diagonal) block (1,0) keeps its triangle (1, 5, 4) and nothing is appended.
+/// Never without fillJumps, never for perspective proxies, never a pixel without a hit, and at
+/// every k (0 to 50) every point finite.
+void TestDistortionOutlineTriangles()
+{
+  const int w = 3, h = 3;
+  auto sorted = [](Tri t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  auto has = [&](const LayerSurface& s, Tri t) {
+    const std::vector<Tri> all = Triangles(s);
+    for (const Tri& x : all)
+    {
+      if (sorted(x) == sorted(t))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  struct Case
+  {
+    int Missing;
+    bool Appended;
+    Tri Triangle;
+  };
+  for (double k : { 0.0, 0.3, 2.0, 50.0 })
+  {
+    CameraSpec c = Generic(CameraModelType::VolumeDistortion, w, h, 1.0);
+    c.DistortionStrength = k;
+    c.DistortionNearDepth = 0.9;
+    const ProxyCamera cam(c);
+    for (const Case& cs : { Case{ 8, true, { 4, 5, 7 } }, Case{ 0, true, { 1, 4, 3 } },
+           Case{ 2, false, { 1, 5, 4 } } })
+    {
+      std::vector<float> t(9, 0.5f);
+      t[cs.Missing] = -1.0f;
+      ProxySet set = MakeSet(c, { t });
+      set.HasDistortion = true;
+      const LayerSurface plain = BuildLayerSurface(set, cam, 0, 8.0);
+      const LayerSurface filled = BuildLayerSurface(set, cam, 0, 8.0, 0.0, 1, true);
+      // Four blocks, one of them holding the missing pixel: 6 kept triangles, or 7 when the
+      // missing pixel was off the block's diagonal.
+      CHECK(plain.Indices.size() / 3 == (cs.Appended ? 6u : 7u));
+      CHECK(filled.Indices.size() / 3 == 7u);
+      CHECK(has(filled, cs.Triangle));
+      CHECK(has(plain, cs.Triangle) == !cs.Appended);
+      CHECK(std::equal(plain.Indices.begin(), plain.Indices.end(), filled.Indices.begin()));
+      for (unsigned int v : filled.Indices)
+      {
+        CHECK(v != static_cast<unsigned int>(cs.Missing));
+      }
+      for (float x : filled.Xyz)
+      {
+        CHECK(std::isfinite(x));
+      }
+    }
+  }
+  for (CameraModelType model : { CameraModelType::Perspective, CameraModelType::Orthographic })
+  {
+    const CameraSpec c = Generic(model, w, h, 1.0);
+    std::vector<float> t(9, 0.5f);
+    t[8] = -1.0f;
+    const ProxySet set = MakeSet(c, { t });
+    CHECK(BuildLayerSurface(set, ProxyCamera(c), 0, 8.0, 0.0, 1, true).Indices.size() / 3 == 6u);
+  }
+}
+
 /// Outline vertices of distortion proxies (CloseDistortionGaps): a plane facing the camera that
 /// ends at column 4 of 9 (no hits beyond): the chord along the plane reaches the missing ray
 /// at the plane's depth, so the edge moves OutlineExtension (0.35) of that proxy pixel outwards
@@ -602,6 +676,72 @@ void TestDistortionOutline()
       {
         CHECK_NEAR(pe.x, at.x, 1e-3);
       }
+      CHECK_NEAR(pe.y, at.y, 1e-3);
+    }
+  }
+}
+
+/// A grazing rim (CloseDistortionGaps' rim vertices): the plane of TestDistortionOutline
+/// (columns 5-8 hit, k = 2, z0 = 60) with its edge column 5 at depth 30 instead of 20, a jump
+/// beyond the threshold (2 footprints of (20 + k z0) / ((1 + k) scale), about 3.6 here): every
+/// triangle about an edge vertex is dropped, towards
+/// column 6 at the jump and towards column 4 for the missing hits. The vertex is on the outline
+/// all the same (layer synthesis draws its jump triangles): it moves outwards (to smaller x,
+/// towards the missing column; along the chord from column 6, which off the pole's row also
+/// has a vertical part), by at most a proxy pixel in the pinhole image, at its own camera depth.
+/// Before, it stayed on its hit (the outline a third of a pixel or more inside on MNI152's
+/// grazing rims).
+void TestDistortionRim()
+{
+  const int w = 9, h = 7;
+  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+  c.DistortionStrength = 2.0;
+  c.DistortionNearDepth = 60.0;
+  const ProxyCamera cam(c);
+  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+  set.HasDistortion = true;
+  std::vector<double> depth(static_cast<size_t>(w) * h, -1.0);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 5; i < w; ++i)
+    {
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const double z = i == 5 ? 30.0 : 20.0;
+      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+      const double tt = (z - glm::dot(r.Origin - c.Position, cam.Forward())) /
+        glm::dot(r.Direction, cam.Forward());
+      depth[p] = z;
+      set.Depth[4 * p] = static_cast<float>(tt);
+      set.Distortion[4 * p] = static_cast<float>(
+        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+    }
+  }
+  const LayerSurface s = BuildLayerSurface(set, cam, 0, 2.0, 0.0, 1, true);
+  // No kept triangle holds column 5; the drawn (jump) triangles do.
+  const LayerSurface kept = BuildLayerSurface(set, cam, 0, 2.0);
+  for (unsigned int v : kept.Indices)
+  {
+    CHECK(static_cast<int>(v) % w != 5);
+  }
+  bool drawn = false;
+  for (unsigned int v : s.Indices)
+  {
+    drawn = drawn || static_cast<int>(v) % w == 5;
+  }
+  CHECK(drawn);
+  for (int j = 1; j + 1 < h; ++j)
+  {
+    const size_t p = static_cast<size_t>(j) * w + 5;
+    glm::dvec2 pe;
+    double z;
+    CHECK(cam.ProjectPinhole(Point(s, p), pe, z));
+    CHECK_NEAR(z, depth[p], 1e-3);
+    const glm::dvec2 at = cam.PinholeAtDepth(glm::dvec2(5.5, j + 0.5), depth[p]);
+    const glm::dvec2 miss = cam.PinholeAtDepth(glm::dvec2(4.5, j + 0.5), depth[p]);
+    CHECK(pe.x < at.x - 0.05);
+    CHECK(glm::length(pe - at) <= glm::length(miss - at) + 1e-6);
+    if (j == 3) // the pole's row: the chord runs along it
+    {
       CHECK_NEAR(pe.y, at.y, 1e-3);
     }
   }
@@ -678,6 +818,87 @@ void TestDistortionOutlineSmoothing()
             << " px" << std::endl;
   CHECK(staircase > 0.2);
   CHECK(outline < 0.6 * staircase);
+}
+
+/// A curved outline (SmoothOutline's line fit): the same plane (depth 20 = z0, k = 0.3) hit
+/// inside a disc of radius 9.3 pixels about (16.2, 15.7), off the pole. Each outline vertex,
+/// moved and smoothed, is compared with the circle along the radius: the mean of the signed
+/// distances (outwards positive) and their RMS. Measured (2026-12-17): the staircase (the last
+/// hits' pixel centres) mean -0.450 px, RMS 0.530 px; the mesh outline mean -0.171 px, RMS 0.257
+/// px (with the mean offset of the neighbours instead of the line fit: -0.176 px, 0.270 px).
+/// The mesh stays inside by about 0.17 px: the outline step is 0.35 of the way to the missing
+/// ray (OutlineExtension, chosen on MNI152), not the middle. Floors: the measured values with
+/// a margin of about 0.03 px.
+void TestDistortionOutlineCurved()
+{
+  const int w = 32, h = 32;
+  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+  c.DistortionStrength = 0.3;
+  c.DistortionNearDepth = 20.0;
+  const ProxyCamera cam(c);
+  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+  set.HasDistortion = true;
+  const glm::dvec2 centre(16.2, 15.7);
+  const double radius = 9.3;
+  auto inside = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < w && j < h &&
+      glm::length(glm::dvec2(i + 0.5, j + 0.5) - centre) < radius;
+  };
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      if (!inside(i, j))
+      {
+        continue;
+      }
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+      const double tt = (20.0 - glm::dot(r.Origin - c.Position, cam.Forward())) /
+        glm::dot(r.Direction, cam.Forward());
+      set.Depth[4 * p] = static_cast<float>(tt);
+      set.Distortion[4 * p] = static_cast<float>(
+        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+    }
+  }
+  const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
+  double stairSum = 0.0, stairSq = 0.0, meshSum = 0.0, meshSq = 0.0;
+  int n = 0;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      // The outline: hits with a 4-neighbour without one.
+      if (!inside(i, j) ||
+        (inside(i - 1, j) && inside(i + 1, j) && inside(i, j - 1) && inside(i, j + 1)))
+      {
+        continue;
+      }
+      const size_t p = static_cast<size_t>(j) * w + i;
+      glm::dvec2 q;
+      double z;
+      CHECK(cam.ProjectPinhole(Point(s, p), q, z));
+      CHECK_NEAR(z, 20.0, 1e-3);
+      const double stair = glm::length(glm::dvec2(i + 0.5, j + 0.5) - centre) - radius;
+      const double mesh = glm::length(q - centre) - radius;
+      CHECK(std::isfinite(mesh));
+      stairSum += stair;
+      stairSq += stair * stair;
+      meshSum += mesh;
+      meshSq += mesh * mesh;
+      ++n;
+    }
+  }
+  CHECK(n > 40);
+  const double stairMean = stairSum / n, stairRms = std::sqrt(stairSq / n);
+  const double meshMean = meshSum / n, meshRms = std::sqrt(meshSq / n);
+  std::cerr << "  curved outline: staircase mean " << stairMean << " px, RMS " << stairRms
+            << " px; mesh outline mean " << meshMean << " px, RMS " << meshRms << " px ("
+            << n << " vertices)" << std::endl;
+  CHECK(stairMean < -0.4);
+  CHECK(meshMean > -0.2 && meshMean < 0.0);
+  CHECK(meshRms < 0.29);
+  CHECK(meshRms < 0.6 * stairRms);
 }
 
 void TestHandListed()
@@ -1483,8 +1704,11 @@ int main()
   TestVolumeDistortionPoints(7, 5);
   TestDistortionGapClosing();
   TestDistortionFootprintAndFill();
+  TestDistortionOutlineTriangles();
   TestDistortionOutline();
+  TestDistortionRim();
   TestDistortionOutlineSmoothing();
+  TestDistortionOutlineCurved();
   TestHandListed();
   TestThresholdStep();
   TestRandomAgainstBruteForce();
