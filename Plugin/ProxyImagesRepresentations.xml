@@ -132,9 +132,13 @@
         <BooleanDomain name="bool" />
         <Documentation>Draws the confidence map over the view, half opaque: green where the matter along the pixel's ray was seen by a stored view along a nearby ray, through yellow to red where the nearest stored ray is 45 degrees or more away or no stored view had the matter in its frame. Per pixel it holds the number of views that saw the matter, the angle to the nearest stored ray, the spread of the matter's depth and the unseen fraction of the ray. Proxies with depth segments only (a single proxy image or a camera set); computed only while shown (its own pass).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SegmentSteps" command="SetSegmentSteps" number_of_elements="1" default_values="256">
+      <IntVectorProperty name="SegmentSteps" command="SetSegmentSteps" number_of_elements="1" default_values="64">
         <IntRangeDomain name="range" min="8" max="4096" />
-        <Documentation>Segment synthesis (depth segments, Reference colouring): steps of the view ray's march across the volume bounds' diagonal. Each step samples the stored views' segments, whose optical depths are averaged across the views that saw the point. The accuracy/time knob of the merged synthesis: on MNI152 with a 12-view ring, 256 gave about 51 dB against the truth, 128 about 46 dB and 64 about 40 dB, for fewer steps' time (Documentation/performance.md).</Documentation>
+        <Documentation>Segment synthesis (depth segments, Reference colouring): steps of the view ray's march across the volume bounds' diagonal. Each step integrates exactly what the stored views' rays hold between its ends (their optical depths averaged across the views that saw it), so at a stored camera any number of steps gives the stored image, and turned views lose little with few steps. The accuracy/time knob of the merged synthesis together with SegmentReduction (measured on MNI152 with a 12-view ring: Documentation/performance.md).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SegmentReduction" command="SetSegmentReduction" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="8" />
+        <Documentation>Segment synthesis: march one ray per f x f block of pixels (1: one per pixel), and upsample that image bilinearly to the view. The march's time falls with the square of f; edges blur over f pixels (measured on MNI152 with a 12-view ring: Documentation/performance.md).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxMergedViews" command="SetMaxMergedViews" number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="1" max="4" />
@@ -328,6 +332,7 @@
             <Property name="RotationErrorThreshold" />
             <Property name="ShowConfidence" />
             <Property name="SegmentSteps" />
+            <Property name="SegmentReduction" />
             <Property name="MaxMergedViews" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

@@ -447,6 +447,7 @@ void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
   s.TimePasses = this->TimePasses;
   s.ShowConfidence = this->ShowConfidence;
   s.SegmentSteps = this->SegmentSteps;
+  s.SegmentReduction = this->SegmentReduction;
   s.MaxMergedViews = this->MaxMergedViews;
   this->ResolveLayerAppearance(s.LayerColors, s.LayerOpacities);
   this->Internals->SampleOpacity(s);
@@ -537,6 +538,7 @@ void vtkProxyImageMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->MeshMergeLevels << ")\n";
   os << indent << "ShowConfidence: " << this->ShowConfidence << "\n";
   os << indent << "SegmentSteps: " << this->SegmentSteps << "\n";
+  os << indent << "SegmentReduction: " << this->SegmentReduction << "\n";
   os << indent << "MaxMergedViews: " << this->MaxMergedViews << "\n";
   os << indent << "PassesRun: " << this->GetPassesRun() << "\n";
   os << indent << "ShadersCompiled: " << this->ShadersCompiled << "\n";

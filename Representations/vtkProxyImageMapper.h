@@ -262,10 +262,12 @@ public:
   /// and GetPassTimes() gives the last frame's milliseconds per pass (0 for a pass that did not
   /// run). Off by default: the glFinish calls serialise the frame.
   /// Camera sets and depth segments (issue 11): the confidence map over the view, the segment
-  /// synthesis's march steps, at most how many nearest views are merged (1..4).
+  /// synthesis's march steps and its resolution reduction (1: every pixel; f: 1/f of the view's
+  /// resolution each way, upsampled), at most how many nearest views are merged (1..4).
   vtkSetMacro(ShowConfidence, bool);
   vtkGetMacro(ShowConfidence, bool);
   vtkSetClampMacro(SegmentSteps, int, 8, 4096);
+  vtkSetClampMacro(SegmentReduction, int, 1, 8);
   vtkSetClampMacro(MaxMergedViews, int, 1, 4);
   int GetLastNumberOfChosenViews() const { return this->LastNumberOfChosenViews; }
   int GetLastNearestView() const { return this->LastNearestView; }
@@ -330,7 +332,8 @@ protected:
   int ShadersCompiled = 0;
   bool TimePasses = false;
   bool ShowConfidence = false;
-  int SegmentSteps = 256;
+  int SegmentSteps = 64;
+  int SegmentReduction = 1;
   int MaxMergedViews = 4;
   int LastNumberOfChosenViews = 0;
   int LastNearestView = -1;

@@ -426,6 +426,7 @@ int vtkProxyImageRepresentation::GetTargetChecks() { return this->Mapper->GetTar
 void vtkProxyImageRepresentation::SetTimePasses(int v) { this->Mapper->SetTimePasses(v != 0); }
 void vtkProxyImageRepresentation::SetShowConfidence(int v) { this->Mapper->SetShowConfidence(v != 0); }
 void vtkProxyImageRepresentation::SetSegmentSteps(int v) { this->Mapper->SetSegmentSteps(v); }
+void vtkProxyImageRepresentation::SetSegmentReduction(int v) { this->Mapper->SetSegmentReduction(v); }
 void vtkProxyImageRepresentation::SetMaxMergedViews(int v) { this->Mapper->SetMaxMergedViews(v); }
 int vtkProxyImageRepresentation::GetSegmentSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SegmentSynthesisPass); }
 int vtkProxyImageRepresentation::GetConfidencePassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::ConfidencePass); }

@@ -75,9 +75,11 @@ public:
   void SetScalarOpacityFunction(vtkPiecewiseFunction* f);
   void SetColorPrediction(int v);
   /// Camera sets and depth segments (issue 11): the confidence map drawn over the view, the
-  /// segment synthesis's steps, and at most how many nearest views are merged.
+  /// segment synthesis's steps and resolution reduction, and at most how many nearest views are
+  /// merged.
   void SetShowConfidence(int v);
   void SetSegmentSteps(int v);
+  void SetSegmentReduction(int v);
   void SetMaxMergedViews(int v);
   int GetSegmentSynthesisPassRuns();
   int GetConfidencePassRuns();

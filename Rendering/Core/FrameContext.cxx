@@ -11,7 +11,8 @@ void FrameResources::ReleaseViewTargets()
   this->ViewDepth.Reset();
   for (gl::Texture* t :
     { &this->SynthDepth, &this->SynthSource, &this->SynthIndex, &this->Diffuse, &this->Specular,
-      &this->VolumeColor, &this->MergedColor, &this->Confidence, &this->SetLayerDepth })
+      &this->VolumeColor, &this->MergedColor, &this->Confidence, &this->SetLayerDepth,
+      &this->MergedReduced })
   {
     t->Reset();
   }

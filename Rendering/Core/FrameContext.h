@@ -89,6 +89,7 @@ struct FrameResources
   std::vector<SegmentTextures> SegmentViews;
   long long FrameNumber = 0;
   gl::Texture MergedColor, Confidence;
+  gl::Texture MergedReduced; // the march at SegmentReduction, before its upsampling
   // The chosen views' occupancy grid (empty-space skipping), per views and bounds.
   gl::Texture Occupancy;
   std::vector<double> OccupancyKey;

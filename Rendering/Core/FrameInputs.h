@@ -97,7 +97,10 @@ struct FrameSettings
   /// ray's march over the volume bounds' diagonal; and for a camera set, at most this many
   /// nearest views, a further one joining while its share of the angular weights is at least
   /// MergeMinShare (ViewSelection.h).
-  int SegmentSteps = 256;
+  int SegmentSteps = 64;
+  /// The march at 1 / SegmentReduction of the view's resolution each way (1: every pixel), its
+  /// image upsampled bilinearly (the march's cost falls with the square).
+  int SegmentReduction = 1;
   int MaxMergedViews = 4;
   double MergeMinShare = 0.1;
   /// Draws the confidence map (views that saw the pixel, angle to the nearest stored ray,

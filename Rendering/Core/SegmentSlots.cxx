@@ -41,8 +41,15 @@ void PackPixel(const ProxySet& p, size_t i, SegmentSlotArrays& t)
     }
   }
   float transmit = 1.0f, after = 1.0f, prevFar = -SegmentSlotArrays::Big, first = -1.0f;
+  float tau = 0.0f, composite[3] = { 0.0f, 0.0f, 0.0f };
+  auto setPrefix = [&](int k) {
+    float* q = t.At(i, t.PrefixTexel(k));
+    std::copy(composite, composite + 3, q);
+    q[3] = tau;
+  };
   for (int k = 0; k < count; ++k)
   {
+    setPrefix(k);
     const float* c = &p.SegmentColor[(i * s + k) * 4];
     const float* d = &p.SegmentDepth[(i * s + k) * 2];
     const float lo = k == 0 ? d[0] : std::max(d[0], prevFar);
@@ -59,12 +66,18 @@ void PackPixel(const ProxySet& p, size_t i, SegmentSlotArrays& t)
       e[j] = a > 1e-8f ? Finite(c[j]) / a : 0.0f;
     }
     e[3] = a;
+    for (int j = 0; j < 3; ++j)
+    {
+      composite[j] += transmit * a * e[j];
+    }
+    tau -= std::log(1.0f - a);
     t.At(i, t.FarTexel(k / 4))[k & 3] = hi;
     first = k == 0 ? lo : first;
     prevFar = hi;
     transmit *= 1.0f - a;
     after *= 1.0f - std::min(1.0f, std::max(0.0f, Finite(c[3])));
   }
+  setPrefix(t.Slots);
   float* info = t.At(i, 0);
   info[0] = static_cast<float>(count);
   info[1] = first;
@@ -113,6 +126,9 @@ SegmentMedium LookupSegmentSlots(const SegmentSlotArrays& t, int x, int y, float
   else if (d > info[2])
   {
     m.Vis = info[3]; // behind the last: seen through all of them
+    const float* q = fetch(t.PrefixTexel(t.Slots));
+    std::copy(q, q + 3, m.Composite);
+    m.Tau = q[3];
   }
   else
   {
@@ -133,13 +149,23 @@ SegmentMedium LookupSegmentSlots(const SegmentSlotArrays& t, int x, int y, float
     const float* fars = fetch(t.FarTexel(lo));
     const int k = 4 * lo + (fars[0] < d) + (fars[1] < d) + (fars[2] < d);
     const float* slot = fetch(t.SlotTexel(k));
+    const float* q = fetch(t.PrefixTexel(k));
     m.Vis = slot[2];
+    std::copy(q, q + 3, m.Composite);
+    m.Tau = q[3];
     if (d >= slot[0])
     {
       const float* e = fetch(t.EmissionTexel(k));
       m.Sigma = slot[3];
       std::copy(e, e + 3, m.Emit);
-      m.Vis *= std::exp(-m.Sigma * (d - slot[0]));
+      const float inside = m.Sigma * (d - slot[0]);
+      const float vis = m.Vis * std::exp(-inside);
+      for (int j = 0; j < 3; ++j)
+      {
+        m.Composite[j] += (m.Vis - vis) * m.Emit[j];
+      }
+      m.Tau += inside;
+      m.Vis = vis;
     }
   }
   if (fetches)
@@ -168,16 +194,29 @@ SegmentMedium WalkSegments(const ProxySet& p, int x, int y, float d)
       return m; // in the gap before slot k
     }
     const float a = std::min(std::max(c[3], 0.0f), 1.0f - 1e-6f);
+    float emit[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      emit[j] = a > 1e-8f ? c[j] / a : 0.0f;
+    }
     if (d <= hi)
     {
       m.Sigma = SlotSigma(a, lo, hi);
+      std::copy(emit, emit + 3, m.Emit);
+      const float vis = m.Vis * std::exp(-m.Sigma * (d - lo));
       for (int j = 0; j < 3; ++j)
       {
-        m.Emit[j] = a > 1e-8f ? c[j] / a : 0.0f;
+        m.Composite[j] += (m.Vis - vis) * emit[j];
       }
-      m.Vis *= std::exp(-m.Sigma * (d - lo));
+      m.Tau += m.Sigma * (d - lo);
+      m.Vis = vis;
       return m;
     }
+    for (int j = 0; j < 3; ++j)
+    {
+      m.Composite[j] += m.Vis * a * emit[j];
+    }
+    m.Tau -= std::log(1.0f - a);
     m.Vis *= 1.0f - a;
   }
   // Behind the last segment (the former shader took the product of the unclamped opacities).

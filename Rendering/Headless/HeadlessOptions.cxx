@@ -276,6 +276,9 @@ void AddDisplayOptions(OptionTable& t, Options& o)
   t.Valued["--segment-steps"] = [&s](const std::string& v) {
     return Integer(v, s.SegmentSteps) && s.SegmentSteps >= 8 && s.SegmentSteps <= 4096;
   };
+  t.Valued["--segment-reduction"] = [&s](const std::string& v) {
+    return Integer(v, s.SegmentReduction) && s.SegmentReduction >= 1 && s.SegmentReduction <= 8;
+  };
   t.Valued["--max-merged-views"] = [&s](const std::string& v) {
     return Integer(v, s.MaxMergedViews) && s.MaxMergedViews >= 1 && s.MaxMergedViews <= 4;
   };
@@ -490,7 +493,8 @@ Display (as the Proxy Image representation's properties):
 
 Camera sets and depth segments (a bundle of a set draws from the views nearest the camera):
   --segment-steps N          segment synthesis: steps of the view ray's march over the volume
-                             bounds' diagonal (8..4096, default 256)
+                             bounds' diagonal (8..4096, default 64)
+  --segment-reduction F      march one ray per F x F pixels, upsampled (1..8, default 1)
   --max-merged-views N       at most N nearest views of a set are merged (1..4, default 4)
   --show-confidence          draw the confidence map over the view (depth segments only)
 

@@ -65,13 +65,17 @@ bool Same(const SegmentMedium& a, const SegmentMedium& b)
 {
   auto close = [](float x, float y) { return std::abs(x - y) <= 1e-5f * std::max(1.0f, std::abs(y)); };
   return close(a.Sigma, b.Sigma) && close(a.Vis, b.Vis) && close(a.Emit[0], b.Emit[0]) &&
-    close(a.Emit[1], b.Emit[1]) && close(a.Emit[2], b.Emit[2]);
+    close(a.Emit[1], b.Emit[1]) && close(a.Emit[2], b.Emit[2]) && close(a.Tau, b.Tau) &&
+    close(a.Composite[0], b.Composite[0]) && close(a.Composite[1], b.Composite[1]) &&
+    close(a.Composite[2], b.Composite[2]);
 }
 
 bool Finite(const SegmentMedium& m)
 {
   return std::isfinite(m.Sigma) && std::isfinite(m.Vis) && std::isfinite(m.Emit[0]) &&
-    std::isfinite(m.Emit[1]) && std::isfinite(m.Emit[2]) && m.Vis >= 0.0f && m.Vis <= 1.0f;
+    std::isfinite(m.Emit[1]) && std::isfinite(m.Emit[2]) && m.Vis >= 0.0f && m.Vis <= 1.0f &&
+    std::isfinite(m.Tau) && m.Tau >= 0.0f && std::isfinite(m.Composite[0]) &&
+    std::isfinite(m.Composite[1]) && std::isfinite(m.Composite[2]);
 }
 
 // Every pixel of `p` at depths before, in, between, at the ends of and behind its segments.
@@ -105,7 +109,7 @@ void CompareAll(const ProxySet& p, std::mt19937& rng)
         const SegmentMedium a = LookupSegmentSlots(t, x, y, d, &fetches);
         const SegmentMedium b = WalkSegments(p, x, y, d);
         mismatches += Same(a, b) && Finite(a) ? 0 : 1;
-        tooMany += fetches <= 1 + groupsLog + 3 ? 0 : 1;
+        tooMany += fetches <= 1 + groupsLog + 4 ? 0 : 1;
         ++compared;
         if (!Same(a, b) && mismatches < 4)
         {
@@ -158,6 +162,17 @@ int main()
     CHECK_NEAR(second.Emit[1], 0.4, 1e-6);
     CHECK_NEAR(LookupSegmentSlots(t, 0, 0, 7.0f).Vis, 0.125, 1e-6);
     CHECK(LookupSegmentSlots(t, 0, 0, 1.0f).Vis == 1.0f);
+    // What the ray holds from the eye: half of slot 0's optical depth and colour at its middle,
+    // slot 0 whole in the gap, both behind (slot 1 seen through slot 0's 1 - 0.5).
+    CHECK_NEAR(mid.Tau, 0.5 * std::log(2.0), 1e-6);
+    CHECK_NEAR(mid.Composite[0], 0.5 * (1.0 - std::sqrt(0.5)), 1e-6);
+    CHECK_NEAR(gap.Tau, std::log(2.0), 1e-6);
+    CHECK_NEAR(gap.Composite[0], 0.25, 1e-6);
+    const SegmentMedium behind = LookupSegmentSlots(t, 0, 0, 7.0f);
+    CHECK_NEAR(behind.Tau, std::log(8.0), 1e-5);
+    CHECK_NEAR(behind.Composite[0], 0.25, 1e-6);
+    CHECK_NEAR(behind.Composite[1], 0.5 * 0.3, 1e-6);
+    CHECK(LookupSegmentSlots(t, 0, 0, 1.0f).Tau == 0.0f);
   }
   {
     // Non-finite input: finite media everywhere; the slots before a bad depth are kept.
@@ -193,7 +208,7 @@ int main()
     ProxySet p = View(2, 2, 4);
     p.HasSegments = false;
     const SegmentSlotArrays t = PackSegmentSlots(p);
-    CHECK(t.Slots == 1 && t.Groups == 1 && t.Data.size() == 4u * 4u * 4u);
+    CHECK(t.Slots == 1 && t.Groups == 1 && t.Data.size() == 4u * 4u * 6u);
     CHECK(LookupSegmentSlots(t, 1, 1, 3.0f).Vis == 1.0f);
   }
   return testing::Finish("TestCoreRenderingSegmentSlots");

@@ -187,6 +187,12 @@ proxyimages_headless_test(SetSegmentStepsHigh RC 2
 proxyimages_headless_test(SetSegmentStepsText RC 2
   ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps many
   STDERR "error: malformed value 'many' for --segment-steps")
+proxyimages_headless_test(SetSegmentReductionZero RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-reduction 0
+  STDERR "error: malformed value '0' for --segment-reduction" ABSENT "${dir}/x.png")
+proxyimages_headless_test(SetSegmentReductionNine RC 2
+  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-reduction 9
+  STDERR "error: malformed value '9' for --segment-reduction")
 proxyimages_headless_test(SetMaxMergedViewsZero RC 2
   ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --max-merged-views 0
   STDERR "error: malformed value '0' for --max-merged-views")

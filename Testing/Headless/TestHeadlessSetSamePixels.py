@@ -3,8 +3,8 @@ views with two depth layers and depth segments: MakeHeadlessBundles' set.pxi.exr
 settings drawn by a ParaView render view (Proxy Image display of the reader's multiblock) and by
 proxyimages-render (its own EGL context, DISPLAY removed) must agree to a floor, in Layers
 colouring (the set-layers pass) and in Reference colouring (the segment synthesis, with
---segment-steps, --max-merged-views and --show-confidence against SegmentSteps, MaxMergedViews
-and ShowConfidence), at a stored camera, halfway between two views and between them. The views
+--segment-steps, --segment-reduction, --max-merged-views and --show-confidence against SegmentSteps,
+SegmentReduction, MaxMergedViews and ShowConfidence), at a stored camera, halfway between two views and between them. The views
 the CLI chose (--print-view's "views:" line) are those the display reports (LastNearestView,
 LastNumberOfChosenViews), and each setting changes the picture.
 """
@@ -27,13 +27,15 @@ COLORS = [1.0, 0.8, 0.6, 0.5, 0.7, 1.0]
 OPACITIES = [0.6, 1.0]
 # Floor as headless.SamePixelsAsParaView: measured identical (inf dB, llvmpipe, 2026-12-17).
 FLOOR_DB = 50.0
-BASE = {"ProxyColoring": "Layers", "Relighting": 0, "SegmentSteps": 256, "MaxMergedViews": 4,
+BASE = {"ProxyColoring": "Layers", "Relighting": 0, "SegmentSteps": 256, "SegmentReduction": 1, "MaxMergedViews": 4,
         "ShowConfidence": 0, "RotationErrorThreshold": 1.0}  # no rotation warning text in the picture
 # (name, display properties, CLI options)
 CASES = [
     ("layers", {}, []),
     ("reference segments", {"ProxyColoring": "Reference", "SegmentSteps": 64},
      ["--coloring", "reference", "--segment-steps", "64"]),
+    ("reference reduced", {"ProxyColoring": "Reference", "SegmentSteps": 32, "SegmentReduction": 2},
+     ["--coloring", "reference", "--segment-steps", "32", "--segment-reduction", "2"]),
     ("reference one view", {"ProxyColoring": "Reference", "SegmentSteps": 64, "MaxMergedViews": 1},
      ["--coloring", "reference", "--segment-steps", "64", "--max-merged-views", "1"]),
     ("reference confidence", {"ProxyColoring": "Reference", "SegmentSteps": 64, "ShowConfidence": 1},

@@ -4,7 +4,9 @@ Closed forms (segment_fixtures.py): a semi-transparent spherical shell and a sla
 whose volume rendering at any camera is exact. Proxies with depth segments at stored cameras are
 drawn at turned cameras and compared with that truth (PSNR over the 8-bit view):
 - one view with segments, 15 deg away; two views 30 deg apart, merged halfway (15 deg); a ring
-  of 12 at 15 and 7.5 deg; each against a floor (the measured value minus a margin);
+  of 12 at 15 and 7.5 deg; the pair and the ring again with 16 march steps (the steps integrate
+  exactly, so few steps stay close to 256); each against a floor (the measured value minus a
+  margin);
 - at a stored camera of a set the view is the stored one (no merge), the same pixels as the
   single proxy image;
 pass counters:
@@ -155,6 +157,27 @@ for a in (15.0, 7.5, 105.0):
 finite_frame(d12, "ring of 12")
 d6 = show(ring(6), "ring6")
 results["ring of 6, 30 deg"] = T.psnr(render_at(d6, cam_at(30.0)), truth_at(cam_at(30.0)))
+# Few march steps: each step integrates what the source rays hold between its ends exactly, so
+# 16 steps lose under 1 dB against 256 (the former point samples lost 9-10 dB here: 32.88 and
+# 32.44 dB).
+d2few = show(pair, "pair16")
+d2few.SegmentSteps = 16
+results["two views halfway, 16 steps"] = T.psnr(render_at(d2few, cam_at(15.0)), truth_at(cam_at(15.0)))
+finite_frame(d2few, "pair, 16 steps")
+# Half resolution (SegmentReduction 2): one march per 2 x 2 pixels, upsampled inside the same
+# pass (one segment synthesis run a frame, as at full resolution).
+d2half = show(pair, "pair_half")
+d2half.SegmentReduction = 2
+before = counters(d2half)
+results["two views halfway, half resolution"] = T.psnr(render_at(d2half, cam_at(15.0)), truth_at(cam_at(15.0)))
+after = counters(d2half)
+T.check(after["SegmentSynthesisPassRuns"] == before["SegmentSynthesisPassRuns"] + 1,
+        "half resolution: the segment synthesis ran once (%s -> %s)" % (before, after))
+finite_frame(d2half, "pair, half resolution")
+d12few = show(ring(12), "ring12_16")
+d12few.SegmentSteps = 16
+results["ring of 12, 7.5 deg, 16 steps"] = T.psnr(render_at(d12few, cam_at(7.5)), truth_at(cam_at(7.5)))
+finite_frame(d12few, "ring of 12, 16 steps")
 
 # --- Layers colouring of a set: the other views fill what the nearest view missed --------------
 def layers_image(data, name, cam, counters_out=None):
@@ -258,21 +281,26 @@ T.check(strayed.max() == 0.0, "the refused set draws nothing")
 for k, v in results.items():
     print("PSNR %-36s %6.2f dB" % (k, v))
 
-# Floors: measured (llvmpipe under Xvfb, 80x64, SegmentSteps 256, 2026-12-17) minus about 2 dB;
-# the measured values in the comments.
+# Floors: measured (llvmpipe under Xvfb, 80x64, the default SegmentSteps 64 with the exact step
+# integration, 2026-12-17) minus about 2 dB; the measured values in the comments (the former
+# point samples at 256 steps gave 40.00 / 42.15 / 42.15 / 42.23 / 43.11 / 41.03 / 41.93 / 33.43 /
+# 27.50 / 39.82 for the turned rows).
 FLOORS = {
     "single, at its camera": 60.0,            # inf: the stored Reference, no synthesis
-    "single, 15 deg": 38.0,                   # 40.00
-    "two views 30 deg apart, halfway": 40.0,  # 42.15
+    "single, 15 deg": 38.0,                   # 40.05
+    "two views 30 deg apart, halfway": 39.8,  # 41.82
     "two views, at the second": 60.0,         # inf: that view alone
-    "ring of 12, 15.0 deg": 40.0,             # 42.15
-    "ring of 12, 7.5 deg": 40.0,              # 42.23
-    "ring of 12, 105.0 deg": 41.0,            # 43.11
-    "ring of 6, 30 deg": 39.0,                # 41.03
-    "single, 90 deg": 39.5,                   # 41.93
-    "single, 180 deg": 31.0,                  # 33.43
-    "inside the shell, moved 0.5": 25.0,      # 27.50
-    "orthographic, 15 deg": 37.5,             # 39.82
+    "ring of 12, 15.0 deg": 39.8,             # 41.82
+    "ring of 12, 7.5 deg": 39.8,              # 41.86
+    "ring of 12, 105.0 deg": 40.8,            # 42.85
+    "ring of 6, 30 deg": 38.5,                # 40.58
+    "two views halfway, 16 steps": 39.0,      # 41.28 (point samples: 32.88)
+    "ring of 12, 7.5 deg, 16 steps": 39.0,    # 41.55 (point samples: 32.44)
+    "two views halfway, half resolution": 32.0,  # 34.31 (80x64: the blurred outline is much of it)
+    "single, 90 deg": 39.5,                   # 41.59
+    "single, 180 deg": 31.0,                  # 33.32
+    "inside the shell, moved 0.5": 25.0,      # 27.53
+    "orthographic, 15 deg": 38.0,             # 40.04
     "layers, two views 60 deg apart, 40 deg": 20.0,  # 22.32 (one view: 9.84)
 }
 for k, floor in FLOORS.items():

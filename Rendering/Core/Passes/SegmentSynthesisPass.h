@@ -5,7 +5,9 @@
  * through the volume bounds; each view's segments give a piecewise-constant medium along its
  * rays, and the views' optical depths are averaged with weights of what each view saw of the
  * point and how close its ray is (ProxySegmentSynthesis_fs.glsl). Writes MergedColor
- * (premultiplied RGBA) over the view; publishes the view box of the bounds (SegmentRect).
+ * (premultiplied RGBA) over the view; publishes the view box of the bounds (SegmentRect). With
+ * SegmentReduction f > 1 the march runs at 1/f of the view's resolution each way (MergedReduced)
+ * and is upsampled bilinearly into MergedColor (ProxySegmentUpsample_fs.glsl), in the same pass.
  * Runs only when the frame merges segments (FrameContext::MergeSegments): proxies without
  * segments never run it.
  */
@@ -16,6 +18,10 @@
 
 namespace proxyimages
 {
+namespace gl
+{
+class Program;
+}
 namespace render
 {
 class SegmentSynthesisPass : public Pass
@@ -32,6 +38,8 @@ public:
   void Publish(FrameContext& ctx) const override;
 
 private:
+  /// The march over a target of w x h pixels covering the view (bound, cleared here).
+  void March(FrameContext& ctx, gl::Program& prog, int w, int h) const;
   int Rect[4] = { 0, 0, 0, 0 };
 };
 } // namespace render

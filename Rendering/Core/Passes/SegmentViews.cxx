@@ -110,7 +110,7 @@ std::vector<double> SegmentViewsKey(const FrameContext& ctx)
   std::vector<double> key = { double(v.Model), v.Position.x, v.Position.y, v.Position.z,
     v.FocalPoint.x, v.FocalPoint.y, v.FocalPoint.z, v.ViewUp.x, v.ViewUp.y, v.ViewUp.z,
     v.ViewAngle, v.ParallelScale, double(ctx.VW), double(ctx.VH), ctx.View.Near, ctx.View.Far,
-    double(ctx.Settings.SegmentSteps) };
+    double(ctx.Settings.SegmentSteps), double(ctx.Settings.SegmentReduction) };
   for (const ProxySet* p : ctx.SegmentViews)
   {
     key.push_back(p->Version);
