@@ -2,15 +2,17 @@
 depth segments ('Interval Runs', MaximumSegments 16, two isovalues), Reference colouring with
 relighting (of the Reference too), AO and enhancement, the camera turning from 7 degrees, per pass
 and in total, beside ParaView's volume rendering of the same view in the same run
-(bench_generator.time_volume_rendering), at 384^2 and 512^2 (quick: cfg["view_size"]), for each
-speed setting (SegmentSteps, the march's accuracy/time knob), with:
+(bench_generator.time_volume_rendering, timed before and after the proxies' frames: the median of
+the two is the ratio's base, both are printed), at 384^2 and 512^2 (quick: cfg["view_size"]), for
+each speed setting (SETTINGS: SegmentSteps, the march's steps; SegmentReduction, its resolution;
+and the layer meshes merged, MeshMergeTolerance 2 / MeshMergeLevels 3), with:
 - the set's bytes at Float/None and Half/ZIP (its bundle written once), and its generation time;
 - the PSNR of the shown Reference colouring (effects off: they change the colours) against the
   truth (the generator's Reference at the turned camera) at 0, 7.5 and 15 degrees from the ring's
   first view (15: halfway between two views).
 
 Registered in accuracy_vs_time.EXTRA_STAGES (run(scenes, cfg, rows, out, log) -> markdown). Rows:
-stage "set speed", synthesis "merged segments", variant "steps <n>", frame_ms the median turning
+stage "set speed", synthesis "merged segments", variant the setting's label, frame_ms the median turning
 frame with every effect, psnr_db against the truth at angle_deg, proxy_bytes the Half/ZIP set,
 generation_s. Standalone (same arguments as accuracy_vs_time.py, e.g. --quick):
 
@@ -23,8 +25,11 @@ import time
 
 import numpy as np
 
-# The speed settings measured (SegmentSteps; 256 is the default).
-STEPS = [256, 128, 64]
+# The speed settings measured: (label, SegmentSteps, SegmentReduction, layer meshes merged).
+# SegmentSteps 64 and SegmentReduction 1 are the defaults.
+SETTINGS = [("steps 256", 256, 1, False), ("steps 64", 64, 1, False), ("steps 16", 16, 1, False),
+            ("steps 16, reduction 2", 16, 2, False), ("steps 16, reduction 4", 16, 4, False),
+            ("steps 16, reduction 4, merged meshes", 16, 4, True)]
 ANGLES = [0.0, 7.5, 15.0]
 VIEWS = 12
 SEGMENTS = 16
@@ -95,10 +100,13 @@ def pass_times(H, view, d, scene, frames):
 def measure_size(H, scene, cfg, size, out, log):
     import stage_synthesis_speed as SS
     iso = list(scene.iso) + [SS.second_isovalue(scene)]
-    vr_s, _, drawn, _ = H.BG.time_volume_rendering(scene.src, scene.cam, size, cfg["vr_frames"],
-                                                   scene.lut, scene.pwf, scene.array)
-    vr_ms = 1e3 * vr_s
-    log("  %s %d: ParaView VR %.1f ms (%d frames drawn)" % (scene.name, size, vr_ms, drawn))
+    def vr_time():
+        vr_s, _, drawn, _ = H.BG.time_volume_rendering(scene.src, scene.cam, size, cfg["vr_frames"],
+                                                       scene.lut, scene.pwf, scene.array)
+        log("  %s %d: ParaView VR %.1f ms (%d frames drawn)" % (scene.name, size, 1e3 * vr_s, drawn))
+        return 1e3 * vr_s
+
+    vr_before = vr_time()
     truth = {}
     for a in ANGLES:
         g = make_set(H, scene, size, iso, pos=H.R.rotate_about(scene.pos, scene.fp, scene.up, a),
@@ -113,21 +121,26 @@ def measure_size(H, scene, cfg, size, out, log):
     nbytes = set_bytes(H, gen, out, size)
     view, d = H.proxy_view(scene, gen, size)
     results = []
-    for steps in STEPS:
+    for label, steps, reduction, merged in SETTINGS:
         d.SegmentSteps = steps
+        d.SegmentReduction = reduction
+        d.MeshMergeTolerance = 2.0 if merged else 0.0
+        d.MeshMergeLevels = 3 if merged else 1
         set_effects(d, True)
         frame = H.R.median_frame_ms(view, cfg["frames"], H.turning(view, scene, 7.0))
         passes = pass_times(H, view, d, scene, cfg["frames"])
         set_effects(d, False)
         psnr = {a: H.colour_metrics(capture_at(H, view, scene, a), truth[a])[0] for a in ANGLES}
-        results.append(dict(steps=steps, frame=frame, passes=passes, psnr=psnr))
-        log("    steps %4d: frame %7.1f ms (segment synthesis %7.1f), VR / frame %.2fx, PSNR %s" % (
-            steps, frame, passes[8], vr_ms / max(frame, 1e-9),
+        results.append(dict(label=label, frame=frame, passes=passes, psnr=psnr))
+        log("    %s: frame %7.1f ms (segment synthesis %7.1f), VR / frame %.2fx, PSNR %s" % (
+            label, frame, passes[8], vr_before / max(frame, 1e-9),
             " / ".join("%.2f" % psnr[a] for a in ANGLES)))
     H.Delete(d)
     H.Delete(view)
     H.Delete(gen)
-    return dict(size=size, vr_ms=vr_ms, gen_s=gen_s, bytes=nbytes, results=results)
+    vr_after = vr_time()
+    return dict(size=size, vr_ms=0.5 * (vr_before + vr_after), vr_each=(vr_before, vr_after),
+                gen_s=gen_s, bytes=nbytes, results=results)
 
 
 def run(scenes, cfg, rows, out, log):
@@ -144,7 +157,7 @@ def run(scenes, cfg, rows, out, log):
                 rows.append(H.point(
                     scene, "set speed", size, angle_deg=a, synthesis="merged segments",
                     precision="Half", compression="ZIP", effects="all",
-                    variant="steps %d" % r["steps"], frame_ms=r["frame"], psnr_db=r["psnr"][a],
+                    variant=r["label"], frame_ms=r["frame"], psnr_db=r["psnr"][a],
                     generation_s=m["gen_s"], proxy_bytes=m["bytes"][("Half", "ZIP")],
                     accuracy_of="shown Reference colouring (effects off) of a %d-view ring with "
                                 "segments vs the generator at the turned camera; frame with every "
@@ -158,18 +171,24 @@ def report(scene, measured):
           "%s, a ring of %d views with depth segments ('Interval Runs', MaximumSegments %d, two "
           "isovalues), Reference colouring with relighting (of the Reference too), AO and "
           "enhancement, the camera turning from 7 degrees (median frame); per pass: median "
-          "`PassTimes`; ParaView's volume rendering of the same view and size in the same run. "
-          "Speed setting: SegmentSteps (the march's steps over the bounds' diagonal). PSNR (dB) of "
-          "the Reference colouring (effects off) against the generator at the turned camera, at "
-          "%s degrees from the first view. Load average at the end: %.1f." % (
+          "`PassTimes`: segment synthesis, layer synthesis, lighting, composite; ParaView's volume "
+          "rendering of the same view and size in the same run, before and after the proxies' "
+          "frames (the ratio uses their mean). Speed setting: SegmentSteps (the march's steps over "
+          "the bounds' diagonal), SegmentReduction (one march per f x f pixels, upsampled), merged "
+          "layer meshes (MeshMergeTolerance 2, MeshMergeLevels 3). PSNR (dB) of the Reference "
+          "colouring (effects off) against the generator at the turned camera, at %s degrees from "
+          "the first view. Load average at the end: %.1f." % (
               scene.name, VIEWS, SEGMENTS, " / ".join("%g" % a for a in ANGLES), load), "",
-          "| size | steps | segment synthesis ms | frame ms | ParaView VR ms | VR / frame | PSNR dB | "
-          "generation s | set MiB Float | set MiB Half/ZIP | set / volume (Half/ZIP) |",
-          "|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|"]
+          "| size | setting | segment synthesis ms | layer synthesis ms | lighting ms | composite ms "
+          "| frame ms | ParaView VR ms (before / after) | VR / frame | PSNR dB | generation s | "
+          "set MiB Float | set MiB Half/ZIP | set / volume (Half/ZIP) |",
+          "|---|---|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---:|"]
     for m in measured:
         for r in m["results"]:
-            md.append("| %d² | %d | %.1f | %.1f | %.0f | %.2fx | %s | %.1f | %.1f | %.1f | %.2f |" % (
-                m["size"], r["steps"], r["passes"][8], r["frame"], m["vr_ms"],
+            md.append("| %d² | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f / %.0f | %.2fx | %s | %.1f "
+                      "| %.1f | %.1f | %.2f |" % (
+                m["size"], r["label"], r["passes"][8], r["passes"][0], r["passes"][3], r["passes"][5],
+                r["frame"], m["vr_each"][0], m["vr_each"][1],
                 m["vr_ms"] / max(r["frame"], 1e-9), " / ".join("%.2f" % r["psnr"][a] for a in ANGLES),
                 m["gen_s"], m["bytes"][("Float", "None")] / 2 ** 20,
                 m["bytes"][("Half", "ZIP")] / 2 ** 20,
