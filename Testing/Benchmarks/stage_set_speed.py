@@ -29,7 +29,10 @@ import numpy as np
 # SegmentSteps 64 and SegmentReduction 1 are the defaults.
 SETTINGS = [("steps 256", 256, 1, False), ("steps 64", 64, 1, False), ("steps 16", 16, 1, False),
             ("steps 16, reduction 2", 16, 2, False), ("steps 16, reduction 4", 16, 4, False),
-            ("steps 16, reduction 4, merged meshes", 16, 4, True)]
+            ("steps 16, reduction 4, merged meshes", 16, 4, True),
+            ("steps 16, reduction 8, merged meshes", 16, 8, True)]
+# The lit frame (every effect) of each setting is compared with the first setting's at this angle.
+LIT_ANGLE = 7.5
 ANGLES = [0.0, 7.5, 15.0]
 VIEWS = 12
 SEGMENTS = 16
@@ -129,12 +132,15 @@ def measure_size(H, scene, cfg, size, out, log):
         set_effects(d, True)
         frame = H.R.median_frame_ms(view, cfg["frames"], H.turning(view, scene, 7.0))
         passes = pass_times(H, view, d, scene, cfg["frames"])
+        lit = capture_at(H, view, scene, LIT_ANGLE)
+        lit_psnr = H.T.psnr(lit, results[0]["lit"], peak=1.0) if results else float("inf")
         set_effects(d, False)
         psnr = {a: H.colour_metrics(capture_at(H, view, scene, a), truth[a])[0] for a in ANGLES}
-        results.append(dict(label=label, frame=frame, passes=passes, psnr=psnr))
-        log("    %s: frame %7.1f ms (segment synthesis %7.1f), VR / frame %.2fx, PSNR %s" % (
+        results.append(dict(label=label, frame=frame, passes=passes, psnr=psnr, lit=lit,
+                            lit_psnr=lit_psnr))
+        log("    %s: frame %7.1f ms (segment synthesis %7.1f), VR / frame %.2fx, PSNR %s, lit %.2f" % (
             label, frame, passes[8], vr_before / max(frame, 1e-9),
-            " / ".join("%.2f" % psnr[a] for a in ANGLES)))
+            " / ".join("%.2f" % psnr[a] for a in ANGLES), lit_psnr))
     H.Delete(d)
     H.Delete(view)
     H.Delete(gen)
@@ -177,19 +183,21 @@ def report(scene, measured):
           "the bounds' diagonal), SegmentReduction (one march per f x f pixels, upsampled), merged "
           "layer meshes (MeshMergeTolerance 2, MeshMergeLevels 3). PSNR (dB) of the Reference "
           "colouring (effects off) against the generator at the turned camera, at %s degrees from "
-          "the first view. Load average at the end: %.1f." % (
-              scene.name, VIEWS, SEGMENTS, " / ".join("%g" % a for a in ANGLES), load), "",
+          "the first view; lit: the frame with every effect at %g degrees against the first "
+          "setting's. Load average at the end: %.1f." % (
+              scene.name, VIEWS, SEGMENTS, " / ".join("%g" % a for a in ANGLES), LIT_ANGLE, load), "",
           "| size | setting | segment synthesis ms | layer synthesis ms | lighting ms | composite ms "
-          "| frame ms | ParaView VR ms (before / after) | VR / frame | PSNR dB | generation s | "
+          "| frame ms | ParaView VR ms (before / after) | VR / frame | PSNR dB | lit PSNR dB | generation s | "
           "set MiB Float | set MiB Half/ZIP | set / volume (Half/ZIP) |",
-          "|---|---|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---:|"]
+          "|---|---|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---:|---:|"]
     for m in measured:
         for r in m["results"]:
-            md.append("| %d² | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f / %.0f | %.2fx | %s | %.1f "
-                      "| %.1f | %.1f | %.2f |" % (
+            md.append("| %d² | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f / %.0f | %.2fx | %s | %.2f "
+                      "| %.1f | %.1f | %.1f | %.2f |" % (
                 m["size"], r["label"], r["passes"][8], r["passes"][0], r["passes"][3], r["passes"][5],
                 r["frame"], m["vr_each"][0], m["vr_each"][1],
                 m["vr_ms"] / max(r["frame"], 1e-9), " / ".join("%.2f" % r["psnr"][a] for a in ANGLES),
+                min(r["lit_psnr"], 99.0),
                 m["gen_s"], m["bytes"][("Float", "None")] / 2 ** 20,
                 m["bytes"][("Half", "ZIP")] / 2 ** 20,
                 m["bytes"][("Half", "ZIP")] / float(scene.volume_bytes)))
