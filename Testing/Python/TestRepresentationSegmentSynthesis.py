@@ -174,6 +174,16 @@ after = counters(d2half)
 T.check(after["SegmentSynthesisPassRuns"] == before["SegmentSynthesisPassRuns"] + 1,
         "half resolution: the segment synthesis ran once (%s -> %s)" % (before, after))
 finite_frame(d2half, "pair, half resolution")
+# The largest reduction on this small view (10 x 8 rays for 80 x 64 pixels, the size not a
+# multiple of it): finite, and still the head where the full march has it.
+d2half.SegmentReduction = 8
+coarse = render_at(d2half, cam_at(15.0))
+finite_frame(d2half, "pair, reduction 8")
+d2half.SegmentReduction = 1
+full = render_at(d2half, cam_at(15.0))
+lit_full, lit_coarse = full.max(axis=2) > 8, coarse.max(axis=2) > 8
+overlap = (lit_full & lit_coarse).sum() / max(1, lit_full.sum())
+T.check(overlap > 0.9, "reduction 8 lights %.3f of the full march's pixels (> 0.9)" % overlap)  # measured 1.000
 d12few = show(ring(12), "ring12_16")
 d12few.SegmentSteps = 16
 results["ring of 12, 7.5 deg, 16 steps"] = T.psnr(render_at(d12few, cam_at(7.5)), truth_at(cam_at(7.5)))

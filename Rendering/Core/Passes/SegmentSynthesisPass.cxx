@@ -37,21 +37,23 @@ bool SegmentSynthesisPass::Run(FrameContext& ctx)
   if (f == 1)
   {
     ctx.BindTargets({ &r.Ensure(r.MergedColor, ctx.VW, ctx.VH) }, false, false);
-    this->March(ctx, *prog, ctx.VW, ctx.VH);
+    this->March(ctx, *prog, ctx.VW, ctx.VH, 0);
     r.FBO.Detach();
     return true;
   }
-  // Reduced: the march at (w, h), then upsampled bilinearly into the view's MergedColor. A ray
-  // through the centre of reduced pixel i is the view's ray at (i + 1/2) VW / w, the point that
-  // texture() at the view's own texture coordinate samples there.
+  // Reduced: the march at (w, h), then upsampled bilinearly into the view's MergedColor
+  // (ProxySegmentUpsample_fs.glsl). An image at most one 64-pixel tile wide (llvmpipe's unit of
+  // work per thread) is folded into (2 w) x ceil(h / 2), so two threads march it.
   const int w = (ctx.VW + f - 1) / f, h = (ctx.VH + f - 1) / f;
-  if (r.MergedReduced && (r.MergedReduced.Width() != w || r.MergedReduced.Height() != h))
+  const int fold = w <= 64 && h >= 2 ? (h + 1) / 2 : 0;
+  const int tw = fold ? 2 * w : w, th = fold ? fold : h;
+  if (r.MergedReduced && (r.MergedReduced.Width() != tw || r.MergedReduced.Height() != th))
   {
     r.MergedReduced.Reset();
   }
   if (!r.MergedReduced)
   {
-    r.MergedReduced.Allocate2D(w, h, nullptr, true);
+    r.MergedReduced.Allocate2D(tw, th, nullptr, false);
   }
   gl::Program* up = ctx.Shaders.Get("ProxyQuad_vs.glsl", "ProxySegmentUpsample_fs.glsl", {});
   if (!up)
@@ -59,23 +61,41 @@ bool SegmentSynthesisPass::Run(FrameContext& ctx)
     return false;
   }
   ctx.BindTargets({ &r.MergedReduced }, false, false);
-  this->March(ctx, *prog, w, h);
+  this->March(ctx, *prog, w, h, fold);
   ctx.BindTargets({ &r.Ensure(r.MergedColor, ctx.VW, ctx.VH) }, false, false);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   up->Use();
   r.MergedReduced.Bind(0);
   up->Set("uReduced", 0);
+  const float size[2] = { float(w), float(h) };
+  up->Set2("uReducedSize", size);
+  up->Set("uFoldRows", fold);
+  // Only the bounds' view box (the clear left the rest empty, as the full march does).
+  const int* b = this->Rect;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(b[0], b[1], std::max(0, b[2] - b[0]), std::max(0, b[3] - b[1]));
   ctx.DrawQuad();
+  glDisable(GL_SCISSOR_TEST);
   r.FBO.Detach();
   return true;
 }
 
-void SegmentSynthesisPass::March(FrameContext& ctx, gl::Program& prog, int w, int h) const
+void SegmentSynthesisPass::March(FrameContext& ctx, gl::Program& prog, int w, int h, int fold) const
 {
-  glViewport(0, 0, w, h);
+  const int tw = fold ? 2 * w : w, th = fold ? fold : h;
+  glViewport(0, 0, tw, th);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  BindSegmentViews(ctx, prog);
+  const float march[2] = { float(w), float(h) };
+  prog.Set2("uMarchSize", march);
+  prog.Set("uFoldRows", fold);
+  if (fold)
+  {
+    ctx.DrawQuad(); // both halves (rays outside the bounds end at once)
+    return;
+  }
   // Only the bounds' view box is marched (nothing outside it has matter), in this target's
   // pixels (the box scaled to w x h, rounded outwards).
   const int* b = this->Rect;
@@ -84,7 +104,6 @@ void SegmentSynthesisPass::March(FrameContext& ctx, gl::Program& prog, int w, in
   const int x1 = static_cast<int>(std::ceil(b[2] * sx)), y1 = static_cast<int>(std::ceil(b[3] * sy));
   glEnable(GL_SCISSOR_TEST);
   glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
-  BindSegmentViews(ctx, prog);
   ctx.DrawQuad();
   glDisable(GL_SCISSOR_TEST);
 }

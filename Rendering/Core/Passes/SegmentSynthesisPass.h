@@ -38,8 +38,9 @@ public:
   void Publish(FrameContext& ctx) const override;
 
 private:
-  /// The march over a target of w x h pixels covering the view (bound, cleared here).
-  void March(FrameContext& ctx, gl::Program& prog, int w, int h) const;
+  /// The march over w x h pixels covering the view, into the bound target (cleared here):
+  /// folded at row `fold` when fold > 0 (ProxySegmentSynthesis_fs.glsl).
+  void March(FrameContext& ctx, gl::Program& prog, int w, int h, int fold) const;
   int Rect[4] = { 0, 0, 0, 0 };
 };
 } // namespace render

@@ -155,6 +155,8 @@ void BindSegmentViews(FrameContext& ctx, gl::Program& prog)
   prog.Set3("uBoundsMax", bmax);
   const float vsize[2] = { float(ctx.VW), float(ctx.VH) };
   prog.Set2("uViewSize", vsize);
+  prog.Set2("uMarchSize", vsize); // every pixel of the view (SegmentSynthesisPass may reduce it)
+  prog.Set("uFoldRows", 0);
   prog.Set("uNear", static_cast<float>(ctx.View.Near));
   prog.Set("uFar", static_cast<float>(ctx.View.Far));
   prog.Set("uSteps", std::max(1, ctx.Settings.SegmentSteps));

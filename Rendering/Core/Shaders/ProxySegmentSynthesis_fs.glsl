@@ -53,6 +53,12 @@ in vec2 texCoord;
 #endif
 
 uniform vec2 uViewSize;
+// The march's own pixels (the view's, or fewer with SegmentReduction): pixel q of the target is
+// the view's ray at (q + 1/2) uViewSize / uMarchSize. A reduced image one 64-pixel tile wide is
+// folded (uFoldRows > 0): its rows from uFoldRows on sit to the right of the first ones, so a
+// CPU rasterizer, which shares tiles among its threads, marches it on two.
+uniform vec2 uMarchSize;
+uniform int uFoldRows;
 uniform vec3 uBoundsMin;
 uniform vec3 uBoundsMax;
 uniform float uNear;
@@ -367,7 +373,15 @@ bool clipRay(vec3 o, vec3 dir, out float t0, out float t1)
 
 void main()
 {
-  vec2 px = texCoord * uViewSize;
+  ivec2 q = ivec2(gl_FragCoord.xy);
+  int w = int(uMarchSize.x);
+  q = uFoldRows > 0 && q.x >= w ? ivec2(q.x - w, q.y + uFoldRows) : q;
+  if (q.y >= int(uMarchSize.y))
+  {
+    gl_FragData[0] = vec4(0.0); // the fold's spare row
+    return;
+  }
+  vec2 px = (vec2(q) + 0.5) * uViewSize / uMarchSize;
   vec3 o, dir;
   viewRay(px, o, dir);
   float t0, t1;
