@@ -109,6 +109,44 @@ ProxySet MakeSet(const CameraSpec& c, const std::vector<std::vector<float>>& lay
   return s;
 }
 
+/// A w x h volume distortion camera on the axis with k = 0.3 and z0 = 20: at that depth the
+/// proxy pixels are the pinhole pixels.
+CameraSpec DistortionPlaneCamera(int w, int h)
+{
+  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
+  c.DistortionStrength = 0.3;
+  c.DistortionNearDepth = 20.0;
+  return c;
+}
+
+/// Distortion proxies of a plane facing camera c at depth 20, hit where inside(i, j).
+template <class Inside>
+ProxySet DistortionPlane(const CameraSpec& c, Inside inside)
+{
+  const ProxyCamera cam(c);
+  const int w = c.Width, h = c.Height;
+  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
+  set.HasDistortion = true;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      if (!inside(i, j))
+      {
+        continue;
+      }
+      const size_t p = static_cast<size_t>(j) * w + i;
+      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
+      const double tt = (20.0 - glm::dot(r.Origin - c.Position, cam.Forward())) /
+        glm::dot(r.Direction, cam.Forward());
+      set.Depth[4 * p] = static_cast<float>(tt);
+      set.Distortion[4 * p] = static_cast<float>(
+        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+    }
+  }
+  return set;
+}
+
 bool Hit(float t)
 {
   return std::isfinite(t) && t >= 0.0f;
@@ -755,29 +793,16 @@ void TestDistortionRim()
 void TestDistortionOutlineSmoothing()
 {
   const int w = 16, h = 16;
-  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
-  c.DistortionStrength = 0.3;
-  c.DistortionNearDepth = 20.0;
+  const CameraSpec c = DistortionPlaneCamera(w, h);
   const ProxyCamera cam(c);
-  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
-  set.HasDistortion = true;
+  auto inside = [](int i, int j) { return i + 0.5 > 5.2 + 0.37 * (j + 0.5); };
+  const ProxySet set = DistortionPlane(c, inside);
   std::vector<int> first(h, -1);
   for (int j = 0; j < h; ++j)
   {
-    for (int i = 0; i < w; ++i)
+    for (int i = w - 1; i >= 0; --i)
     {
-      if (!(i + 0.5 > 5.2 + 0.37 * (j + 0.5)))
-      {
-        continue;
-      }
-      first[j] = first[j] < 0 ? i : first[j];
-      const size_t p = static_cast<size_t>(j) * w + i;
-      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
-      const double tt = (20.0 - glm::dot(r.Origin - c.Position, cam.Forward())) /
-        glm::dot(r.Direction, cam.Forward());
-      set.Depth[4 * p] = static_cast<float>(tt);
-      set.Distortion[4 * p] = static_cast<float>(
-        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
+      first[j] = inside(i, j) ? i : first[j];
     }
   }
   const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
@@ -832,35 +857,15 @@ void TestDistortionOutlineSmoothing()
 void TestDistortionOutlineCurved()
 {
   const int w = 32, h = 32;
-  CameraSpec c = Axis(CameraModelType::VolumeDistortion, w, h);
-  c.DistortionStrength = 0.3;
-  c.DistortionNearDepth = 20.0;
+  const CameraSpec c = DistortionPlaneCamera(w, h);
   const ProxyCamera cam(c);
-  ProxySet set = MakeSet(c, { std::vector<float>(static_cast<size_t>(w) * h, -1.0f) });
-  set.HasDistortion = true;
   const glm::dvec2 centre(16.2, 15.7);
   const double radius = 9.3;
   auto inside = [&](int i, int j) {
     return i >= 0 && j >= 0 && i < w && j < h &&
       glm::length(glm::dvec2(i + 0.5, j + 0.5) - centre) < radius;
   };
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      if (!inside(i, j))
-      {
-        continue;
-      }
-      const size_t p = static_cast<size_t>(j) * w + i;
-      const Ray r = cam.PixelRay(i + 0.5, j + 0.5);
-      const double tt = (20.0 - glm::dot(r.Origin - c.Position, cam.Forward())) /
-        glm::dot(r.Direction, cam.Forward());
-      set.Depth[4 * p] = static_cast<float>(tt);
-      set.Distortion[4 * p] = static_cast<float>(
-        cam.Distortion(glm::dvec2(i + 0.5, j + 0.5), r.Origin + tt * r.Direction));
-    }
-  }
+  const ProxySet set = DistortionPlane(c, inside);
   const LayerSurface s = BuildLayerSurface(set, cam, 0, 8.0);
   double stairSum = 0.0, stairSq = 0.0, meshSum = 0.0, meshSq = 0.0;
   int n = 0;

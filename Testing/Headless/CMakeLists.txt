@@ -178,27 +178,20 @@ proxyimages_headless_test(SetLayers RC 0
   ARGS "${dir}/set.pxi.exr" -o "${dir}/set-layers.png" --azimuth 45 --check-targets
   STDERR "non-finite target values: 0,.*passes: layer synthesis, composite, set layers[)]"
   FILES "${dir}/set-layers.png=52x44")
-proxyimages_headless_test(SetSegmentStepsLow RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps 7
-  STDERR "error: malformed value '7' for --segment-steps" ABSENT "${dir}/x.png")
-proxyimages_headless_test(SetSegmentStepsHigh RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps 4097
-  STDERR "error: malformed value '4097' for --segment-steps")
-proxyimages_headless_test(SetSegmentStepsText RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-steps many
-  STDERR "error: malformed value 'many' for --segment-steps")
-proxyimages_headless_test(SetSegmentReductionZero RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-reduction 0
-  STDERR "error: malformed value '0' for --segment-reduction" ABSENT "${dir}/x.png")
-proxyimages_headless_test(SetSegmentReductionNine RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --segment-reduction 9
-  STDERR "error: malformed value '9' for --segment-reduction")
-proxyimages_headless_test(SetMaxMergedViewsZero RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --max-merged-views 0
-  STDERR "error: malformed value '0' for --max-merged-views")
-proxyimages_headless_test(SetMaxMergedViewsFive RC 2
-  ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --max-merged-views 5
-  STDERR "error: malformed value '5' for --max-merged-views")
+# A set option given a value outside its range: exit 2, one line naming the value and the
+# option, and no picture written.
+function (proxyimages_headless_bad_set_value name option value)
+  proxyimages_headless_test(${name} RC 2
+    ARGS "${dir}/set.pxi.exr" -o "${dir}/x-${name}.png" ${option} ${value}
+    STDERR "error: malformed value '${value}' for ${option}" ABSENT "${dir}/x-${name}.png")
+endfunction ()
+proxyimages_headless_bad_set_value(SetSegmentStepsLow --segment-steps 7)
+proxyimages_headless_bad_set_value(SetSegmentStepsHigh --segment-steps 4097)
+proxyimages_headless_bad_set_value(SetSegmentStepsText --segment-steps many)
+proxyimages_headless_bad_set_value(SetSegmentReductionZero --segment-reduction 0)
+proxyimages_headless_bad_set_value(SetSegmentReductionNine --segment-reduction 9)
+proxyimages_headless_bad_set_value(SetMaxMergedViewsZero --max-merged-views 0)
+proxyimages_headless_bad_set_value(SetMaxMergedViewsFive --max-merged-views 5)
 proxyimages_headless_test(SetConfidenceValue RC 2
   ARGS "${dir}/set.pxi.exr" -o "${dir}/x.png" --show-confidence=1
   STDERR "error: option --show-confidence takes no value")
