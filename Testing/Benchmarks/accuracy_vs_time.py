@@ -147,6 +147,16 @@ def lut_colors(lut, values):
     return np.stack([np.interp(values, pts[:, 0], pts[:, c]) for c in (1, 2, 3)], axis=1)
 
 
+def run_standalone(run):
+    """A report stage run by itself (its module's __main__): its section for the command line's
+    datasets, printed, then the process ends (os._exit: ParaView 5.11 fails at interpreter exit
+    after rendering)."""
+    scenes = {n: make_scene(n, ARGS.cfg["analytic_dims"]) for n in ARGS.cfg["datasets"]}
+    print(run(scenes, ARGS.cfg, [], ARGS.out, log))
+    sys.stdout.flush()
+    os._exit(0)
+
+
 def make_scene(name, dims):
     s = Scene()
     s.name = name

@@ -179,10 +179,4 @@ def report(scene, lines):
 
 
 if __name__ == "__main__":
-    H = helpers()
-    args = H.ARGS
-    sc = {n: H.make_scene(n, args.cfg["analytic_dims"]) for n in args.cfg["datasets"]}
-    section = run(sc, args.cfg, [], args.out, H.log)
-    print(section)
-    sys.stdout.flush()
-    os._exit(0)
+    helpers().run_standalone(run)
