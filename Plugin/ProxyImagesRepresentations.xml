@@ -140,6 +140,22 @@
         <IntRangeDomain name="range" min="1" max="8" />
         <Documentation>Segment synthesis: march one ray per f x f block of pixels (1: one per pixel), and upsample that image bilinearly to the view. The march's time falls with the square of f; edges blur over f pixels (measured on MNI152 with a 12-view ring: Documentation/performance.md).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InteractiveSegmentSteps" command="SetInteractiveSegmentSteps" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="8" max="4096" />
+        <Documentation>SegmentSteps while the camera moves (ParaView's interactive renders); the still render after the move uses SegmentSteps. On MNI152 with a 12-view ring 16 steps keep 38-42 dB at 7.5-15 degrees from a view.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InteractiveSegmentReduction" command="SetInteractiveSegmentReduction" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="8" />
+        <Documentation>SegmentReduction while the camera moves; the still render after the move uses SegmentReduction. With 16 steps, 4 gave 37-48 dB at 8x the speed of ParaView's volume rendering on a CPU renderer, 8 gave 34-39 dB at 13-14x (Documentation/performance.md).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastSegmentSteps" command="GetLastSegmentSteps" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>The march steps of the last frame (SegmentSteps, or InteractiveSegmentSteps in an interactive render).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastSegmentReduction" command="GetLastSegmentReduction" information_only="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>The march's reduction of the last frame (SegmentReduction, or InteractiveSegmentReduction in an interactive render).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaxMergedViews" command="SetMaxMergedViews" number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="1" max="4" />
         <Documentation>Camera sets with depth segments: at most this many views nearest the camera are merged. Fewer are merged where the nearest views cover the view: a further view joins only while its angular weight 1 / (angle^2 + 0.5^2) is at least a tenth of the weights taken (one view at a stored camera, two halfway between two ring views).</Documentation>
@@ -333,6 +349,8 @@
             <Property name="ShowConfidence" />
             <Property name="SegmentSteps" />
             <Property name="SegmentReduction" />
+            <Property name="InteractiveSegmentSteps" />
+            <Property name="InteractiveSegmentReduction" />
             <Property name="MaxMergedViews" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -356,6 +374,8 @@
             <Property name="ConfidencePassRuns" panel_visibility="never" />
             <Property name="SetLayersPassRuns" panel_visibility="never" />
             <Property name="LastNumberOfChosenViews" panel_visibility="never" />
+            <Property name="LastSegmentSteps" panel_visibility="never" />
+            <Property name="LastSegmentReduction" panel_visibility="never" />
             <Property name="LastNearestView" panel_visibility="never" />
             <Property name="PassesRun" panel_visibility="never" />
             <Property name="ShadersCompiled" panel_visibility="never" />

@@ -416,7 +416,7 @@ void vtkProxyImageMapper::UpdateRotationWarning(
   }
 }
 
-void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
+void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s, bool interactive)
 {
   s.Colors = this->Coloring == ColorByReference ? render::Coloring::Reference
                                                 : render::Coloring::Layers;
@@ -446,8 +446,10 @@ void vtkProxyImageMapper::MakeSettings(render::FrameSettings& s)
   s.CheckTargets = this->CheckTargets;
   s.TimePasses = this->TimePasses;
   s.ShowConfidence = this->ShowConfidence;
-  s.SegmentSteps = this->SegmentSteps;
-  s.SegmentReduction = this->SegmentReduction;
+  s.SegmentSteps = interactive ? this->InteractiveSegmentSteps : this->SegmentSteps;
+  s.SegmentReduction = interactive ? this->InteractiveSegmentReduction : this->SegmentReduction;
+  this->LastSegmentSteps = s.SegmentSteps;
+  this->LastSegmentReduction = s.SegmentReduction;
   s.MaxMergedViews = this->MaxMergedViews;
   this->ResolveLayerAppearance(s.LayerColors, s.LayerOpacities);
   this->Internals->SampleOpacity(s);
@@ -470,7 +472,8 @@ void vtkProxyImageMapper::Render(vtkRenderer* ren, vtkActor* actor)
     return;
   }
   render::FrameSettings settings;
-  this->MakeSettings(settings);
+  // An interactive render (the camera moving) asks for more than one frame a second.
+  this->MakeSettings(settings, ren->GetRenderWindow()->GetDesiredUpdateRate() > 1.0);
   render::FrameStats stats;
   const int compiledBefore = in.Renderer.ShadersCompiled();
   const bool drawn = in.IsSet ? in.Renderer.Render(in.Views, view, settings, stats)
@@ -539,6 +542,8 @@ void vtkProxyImageMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShowConfidence: " << this->ShowConfidence << "\n";
   os << indent << "SegmentSteps: " << this->SegmentSteps << "\n";
   os << indent << "SegmentReduction: " << this->SegmentReduction << "\n";
+  os << indent << "InteractiveSegmentSteps: " << this->InteractiveSegmentSteps << "\n";
+  os << indent << "InteractiveSegmentReduction: " << this->InteractiveSegmentReduction << "\n";
   os << indent << "MaxMergedViews: " << this->MaxMergedViews << "\n";
   os << indent << "PassesRun: " << this->GetPassesRun() << "\n";
   os << indent << "ShadersCompiled: " << this->ShadersCompiled << "\n";

@@ -268,6 +268,13 @@ public:
   vtkGetMacro(ShowConfidence, bool);
   vtkSetClampMacro(SegmentSteps, int, 8, 4096);
   vtkSetClampMacro(SegmentReduction, int, 1, 8);
+  /// The same two while the camera moves: a render whose window asks for more than one frame a
+  /// second (ParaView's interactive renders ask for 5, its still renders for 0.002; VTK's
+  /// interactor for 15) uses these, and the still render after it the two above.
+  vtkSetClampMacro(InteractiveSegmentSteps, int, 8, 4096);
+  vtkSetClampMacro(InteractiveSegmentReduction, int, 1, 8);
+  int GetLastSegmentSteps() const { return this->LastSegmentSteps; }
+  int GetLastSegmentReduction() const { return this->LastSegmentReduction; }
   vtkSetClampMacro(MaxMergedViews, int, 1, 4);
   int GetLastNumberOfChosenViews() const { return this->LastNumberOfChosenViews; }
   int GetLastNearestView() const { return this->LastNearestView; }
@@ -286,7 +293,7 @@ protected:
   /// generating map; see SetLayerColor).
   void ResolveLayerAppearance(float colors[][3], float* opacities);
   /// The pass library's settings from the display's properties (and its maps).
-  void MakeSettings(proxyimages::render::FrameSettings& settings);
+  void MakeSettings(proxyimages::render::FrameSettings& settings, bool interactive);
   /// The radiality histogram, warning angle and the warning text for this view.
   void UpdateRotationWarning(
     const proxyimages::ProxyCamera& viewCamera, int viewWidth, bool merged);
@@ -334,6 +341,10 @@ protected:
   bool ShowConfidence = false;
   int SegmentSteps = 64;
   int SegmentReduction = 1;
+  int InteractiveSegmentSteps = 16;
+  int InteractiveSegmentReduction = 4;
+  int LastSegmentSteps = 0;
+  int LastSegmentReduction = 0;
   int MaxMergedViews = 4;
   int LastNumberOfChosenViews = 0;
   int LastNearestView = -1;

@@ -427,6 +427,10 @@ void vtkProxyImageRepresentation::SetTimePasses(int v) { this->Mapper->SetTimePa
 void vtkProxyImageRepresentation::SetShowConfidence(int v) { this->Mapper->SetShowConfidence(v != 0); }
 void vtkProxyImageRepresentation::SetSegmentSteps(int v) { this->Mapper->SetSegmentSteps(v); }
 void vtkProxyImageRepresentation::SetSegmentReduction(int v) { this->Mapper->SetSegmentReduction(v); }
+void vtkProxyImageRepresentation::SetInteractiveSegmentSteps(int v) { this->Mapper->SetInteractiveSegmentSteps(v); }
+void vtkProxyImageRepresentation::SetInteractiveSegmentReduction(int v) { this->Mapper->SetInteractiveSegmentReduction(v); }
+int vtkProxyImageRepresentation::GetLastSegmentSteps() { return this->Mapper->GetLastSegmentSteps(); }
+int vtkProxyImageRepresentation::GetLastSegmentReduction() { return this->Mapper->GetLastSegmentReduction(); }
 void vtkProxyImageRepresentation::SetMaxMergedViews(int v) { this->Mapper->SetMaxMergedViews(v); }
 int vtkProxyImageRepresentation::GetSegmentSynthesisPassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::SegmentSynthesisPass); }
 int vtkProxyImageRepresentation::GetConfidencePassRuns() { return this->Mapper->GetPassRuns(vtkProxyImageMapper::ConfidencePass); }

@@ -80,6 +80,10 @@ public:
   void SetShowConfidence(int v);
   void SetSegmentSteps(int v);
   void SetSegmentReduction(int v);
+  void SetInteractiveSegmentSteps(int v);
+  void SetInteractiveSegmentReduction(int v);
+  int GetLastSegmentSteps();
+  int GetLastSegmentReduction();
   void SetMaxMergedViews(int v);
   int GetSegmentSynthesisPassRuns();
   int GetConfidencePassRuns();

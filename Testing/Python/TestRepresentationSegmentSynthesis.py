@@ -184,6 +184,30 @@ full = render_at(d2half, cam_at(15.0))
 lit_full, lit_coarse = full.max(axis=2) > 8, coarse.max(axis=2) > 8
 overlap = (lit_full & lit_coarse).sum() / max(1, lit_full.sum())
 T.check(overlap > 0.9, "reduction 8 lights %.3f of the full march's pixels (> 0.9)" % overlap)  # measured 1.000
+# While the camera moves (ParaView's interactive render, the window asking for 5 frames a
+# second) the march takes InteractiveSegmentSteps / InteractiveSegmentReduction (16 / 4 by
+# default); the still render after it the display's own (64 / 1): each re-merges once.
+dmove = show(pair, "pair_moving")
+
+
+def march_settings(d):
+    d.UpdatePropertyInformation()
+    return (int(d.GetPropertyValue("LastSegmentSteps")), int(d.GetPropertyValue("LastSegmentReduction")),
+            int(d.GetPropertyValue("SegmentSynthesisPassRuns")))
+
+
+still_img = render_at(dmove, cam_at(15.0))
+still_settings = march_settings(dmove)
+view.SMProxy.InteractiveRender()
+moving_settings = march_settings(dmove)
+Render(view)
+after_settings = march_settings(dmove)
+T.check(still_settings[:2] == (64, 1) and moving_settings[:2] == (16, 4) and after_settings[:2] == (64, 1),
+        "interactive renders march with 16 steps at reduction 4, still ones with 64 at 1 (%s, %s, %s)"
+        % (still_settings, moving_settings, after_settings))
+T.check(moving_settings[2] == still_settings[2] + 1 and after_settings[2] == moving_settings[2] + 1,
+        "each switch re-merges once (%s, %s, %s)" % (still_settings, moving_settings, after_settings))
+finite_frame(dmove, "pair, after an interactive render")
 d12few = show(ring(12), "ring12_16")
 d12few.SegmentSteps = 16
 results["ring of 12, 7.5 deg, 16 steps"] = T.psnr(render_at(d12few, cam_at(7.5)), truth_at(cam_at(7.5)))
