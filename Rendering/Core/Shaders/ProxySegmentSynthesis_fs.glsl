@@ -309,7 +309,7 @@ ViewSample stepView(sampler3D segs, int v, vec3 xa, vec3 xb, vec3 xm, vec3 dir, 
   }
   refreshCorners(segs, v, ips, dhi, cache);
   float lo = 1e30, hi = 0.0, vis = 0.0, tau = 0.0, dt = 0.0;
-  vec3 dc = vec3(0.0), emax = vec3(0.0), fallback = vec3(0.0);
+  vec3 dc = vec3(0.0), emax = vec3(0.0);
   float sigma = 0.0;
   vec3 sigmaEmit = vec3(0.0);
   for (int k = 0; k < 4; ++k)
@@ -326,13 +326,14 @@ ViewSample stepView(sampler3D segs, int v, vec3 xa, vec3 xb, vec3 xm, vec3 dir, 
     dc += w[k] * (back.rgb - front[k].rgb);
     vis += w[k] * 0.5 * (frontVis[k] + backVis);
     emax = max(emax, cache.Emit[k].rgb);
-    fallback += w[k] * dtau * cache.Emit[k].rgb;
     sigma += w[k] * cache.Range[k].w;
     sigmaEmit += w[k] * cache.Range[k].w * cache.Emit[k].rgb;
   }
   // The step's colour: what it adds to the composite over what it takes away (exact), or where
-  // that is too small to divide by, the emission of the slots at its far end.
-  s.Emit = dt > 1e-6 ? max(dc, vec3(0.0)) / dt : (tau > 0.0 ? fallback / tau : vec3(0.0));
+  // that is too small to divide by (or the view grazes the step), the emission of the slots at
+  // its far end, weighted by their extinction.
+  vec3 farEmit = sigma > 0.0 ? sigmaEmit / sigma : vec3(0.0);
+  s.Emit = dt > 1e-6 ? max(dc, vec3(0.0)) / dt : farEmit;
   s.Emit = min(s.Emit, vec3(max(1.0, max(emax.r, max(emax.g, emax.b)))));
   cache.LastD = dhi;
   cache.LastValid = true;
@@ -342,7 +343,7 @@ ViewSample stepView(sampler3D segs, int v, vec3 xa, vec3 xb, vec3 xm, vec3 dir, 
   float len = length(xb - xa);
   bool grazing = dhi - dlo < 0.1 * len;
   s.Tau = grazing ? sigma * len : tau * len / max(dhi - dlo, 1e-30);
-  s.Emit = grazing ? (sigma > 0.0 ? sigmaEmit / sigma : vec3(0.0)) : s.Emit;
+  s.Emit = grazing ? farEmit : s.Emit;
   s.Vis = vis;
   float disagreement = hi > 0.0 ? (hi - lo) / hi : 0.0;
   s.Square = 1.0 - disagreement;
